@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+
+# The version lives in include/partrace/version.hpp; read it from there so it is written once.
+file(READ "${CMAKE_CURRENT_LIST_DIR}/include/partrace/version.hpp" partrace_version_header)
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX MATCH "#define PARTRACE_VERSION_${part} ([0-9]+)" _ "${partrace_version_header}")
+  set(partrace_version_${part} "${CMAKE_MATCH_1}")
+endforeach()
+
+project(partrace
+  VERSION ${partrace_version_MAJOR}.${partrace_version_MINOR}.${partrace_version_PATCH}
+  DESCRIPTION "Particle traces: find where a robot's plan or design is brittle"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" partrace_is_top_level)
+option(PARTRACE_BUILD_TESTS "Build the doctest suites" ${partrace_is_top_level})
+option(PARTRACE_BUILD_EXAMPLES "Build the example experiments" ${partrace_is_top_level})
+option(PARTRACE_BUILD_BENCHMARKS "Build the benchmark executables" ${partrace_is_top_level})
+option(PARTRACE_SANITIZE "Build tests and examples with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.65 REQUIRED)
+find_package(ccd REQUIRED)
+
+add_library(partrace INTERFACE)
+add_library(partrace::partrace ALIAS partrace)
+target_compile_features(partrace INTERFACE cxx_std_20)
+target_include_directories(partrace INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd)
+
+install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS partrace EXPORT partraceTargets)
+set(partrace_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/partrace)
+install(EXPORT partraceTargets NAMESPACE partrace:: DESTINATION ${partrace_cmake_dir})
+configure_package_config_file(cmake/partraceConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/partraceConfig.cmake
+  INSTALL_DESTINATION ${partrace_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/partraceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/partraceConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/partraceConfigVersion.cmake
+  DESTINATION ${partrace_cmake_dir})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/partrace)
+
+# Flags for the project's own executables (not propagated to consumers).
+add_library(partrace_project_options INTERFACE)
+target_compile_options(partrace_project_options INTERFACE -Wall -Wextra -Wpedantic)
+if(PARTRACE_SANITIZE)
+  target_compile_options(partrace_project_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(partrace_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(PARTRACE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PARTRACE_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PARTRACE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,97 @@
+// A contact-free double pendulum built with ModelBuilder and integrated by Boost.Odeint's
+// adaptive Dormand-Prince stepper: the smallest complete use of the multibody layer. Writes the
+// angles and the energy drift to `trajectory.csv` in the output folder.
+//
+//   double_pendulum [--duration SECONDS] [--out DIR] [--quiet] [--help]
+
+#include <partrace/partrace.hpp>
+
+#include <boost/numeric/odeint.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace partrace;
+using State = std::vector<double>;
+
+void usage(const char* program) {
+  std::fprintf(stderr, "usage: %s [--duration SECONDS] [--out DIR] [--quiet] [--help]\n", program);
+}
+
+Model double_pendulum() {
+  ModelBuilder builder;
+  builder.add_body("upper", "world", JointSpec::revolute("shoulder", Vector3::UnitY()),
+                   solid_box(500.0, Vector3(0.05, 0.05, 0.5)).expressed_in(Transform::from_translation(Vector3(0, 0, -0.25))));
+  builder.add_body("lower", "upper", JointSpec::revolute("elbow", Vector3::UnitY(), Transform::from_translation(Vector3(0, 0, -0.5))),
+                   solid_box(500.0, Vector3(0.04, 0.04, 0.4)).expressed_in(Transform::from_translation(Vector3(0, 0, -0.2))));
+  return builder.build();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double duration = 10.0;
+  std::string out = "results/double_pendulum";
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string option = argv[i];
+    if (option == "--duration" && i + 1 < argc) {
+      duration = std::atof(argv[++i]);
+    } else if (option == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (option == "--quiet") {
+      quiet = true;
+    } else if (option == "--help") {
+      usage(argv[0]);
+      return 0;
+    } else {
+      usage(argv[0]);
+      return 2;
+    }
+  }
+  if (!(duration > 0.0)) {
+    std::fprintf(stderr, "double_pendulum: --duration must be positive, got %g\n", duration);
+    return 2;
+  }
+  const Model model = double_pendulum();
+  Data data(model);
+  Eigen::VectorXd q(2), v(2), q_rate(2);
+  const Eigen::VectorXd tau = Eigen::VectorXd::Zero(2);
+  auto system = [&](const State& x, State& dxdt, double) {
+    q << x[0], x[1];
+    v << x[2], x[3];
+    configuration_rate(model, q, v, q_rate);
+    const Eigen::VectorXd& qdd = forward_dynamics(model, data, q, v, tau);
+    dxdt = {q_rate(0), q_rate(1), qdd(0), qdd(1)};
+  };
+  auto energy = [&](const State& x) {
+    q << x[0], x[1];
+    v << x[2], x[3];
+    forward_kinematics(model, data, q, v);
+    return kinetic_energy(model, data) + potential_energy(model, data);
+  };
+  State x{1.2, -0.7, 0.0, 0.0};
+  const double initial_energy = energy(x);
+  std::filesystem::create_directories(out);
+  std::ofstream csv(std::filesystem::path(out) / "trajectory.csv");
+  csv << "time,shoulder,elbow,energy_drift\n";
+  double worst_drift = 0.0;
+  namespace odeint = boost::numeric::odeint;
+  odeint::integrate_const(odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<State>()), system, x, 0.0, duration, 0.01,
+                          [&](const State& state, double t) {
+                            const double drift = energy(state) - initial_energy;
+                            worst_drift = std::max(worst_drift, std::abs(drift));
+                            csv << t << ',' << state[0] << ',' << state[1] << ',' << drift << '\n';
+                          });
+  if (!quiet) {
+    std::printf("double_pendulum: %.1f s simulated, worst energy drift %.3e J of %.3f J; wrote %s/trajectory.csv\n", duration,
+                worst_drift, std::abs(initial_energy), out.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,9 @@
+#pragma once
+/// \file
+/// The math layer: frames, transforms, spatial vectors, inertias, quaternions.
+
+#include <partrace/math/frames.hpp>
+#include <partrace/math/inertia.hpp>
+#include <partrace/math/quaternion.hpp>
+#include <partrace/math/spatial.hpp>
+#include <partrace/math/transform.hpp>

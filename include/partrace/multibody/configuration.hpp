@@ -1,0 +1,88 @@
+#pragma once
+/// \file
+/// Configuration-space operations: the neutral configuration and integration that keeps
+/// quaternions unit.
+
+#include <partrace/math/quaternion.hpp>
+#include <partrace/multibody/model.hpp>
+
+namespace partrace {
+
+/// The neutral configuration: zero joint positions, identity orientations, origin positions.
+inline Eigen::VectorXd neutral_configuration(const Model& model) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
+  for (const Body& body : model.bodies) {
+    if (body.joint_type == JointType::free) q(body.q_index + 3) = 1.0;
+  }
+  return q;
+}
+
+/// Writes into `q_out` the configuration reached from `q` by moving with constant velocity `v`
+/// for `dt` seconds. Free joints move along the exact se(3) exponential of their body twist and
+/// their quaternion is renormalised. `q_out` may alias `q`.
+template <typename ConfigIn, typename Velocity, typename ConfigOut>
+void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigIn>& q, const Eigen::MatrixBase<Velocity>& v,
+                             double dt, const Eigen::MatrixBase<ConfigOut>& q_out_expression) {
+  auto& q_out = const_cast<Eigen::MatrixBase<ConfigOut>&>(q_out_expression);
+  detail::check_size(q, model.nq, "q", "integrate_configuration");
+  detail::check_size(v, model.nv, "v", "integrate_configuration");
+  detail::check_size(q_out, model.nq, "q_out", "integrate_configuration");
+  for (const Body& body : model.bodies) {
+    switch (body.joint_type) {
+      case JointType::fixed: break;
+      case JointType::revolute:
+      case JointType::prismatic: q_out(body.q_index) = q(body.q_index) + dt * v(body.v_index); break;
+      case JointType::free: {
+        const int iq = body.q_index;
+        const Quaternion orientation = Quaternion(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6)).normalized();
+        const Transform pose{orientation.toRotationMatrix(), Vector3(q(iq), q(iq + 1), q(iq + 2))};
+        const Vector6 twist = v.template segment<6>(body.v_index) * dt;
+        const Transform step = twist_exp(twist);
+        const Vector3 position = pose.apply(step.translation);
+        Quaternion next = orientation * Quaternion(step.rotation);
+        next.normalize();
+        q_out.template segment<3>(iq) = position;
+        q_out(iq + 3) = next.w();
+        q_out(iq + 4) = next.x();
+        q_out(iq + 5) = next.y();
+        q_out(iq + 6) = next.z();
+        break;
+      }
+    }
+  }
+}
+
+/// Writes into `q_rate` the time derivative of the configuration for velocity `v`: joint rates
+/// for revolute and prismatic joints; for a free joint the position rate R v_linear (m/s) and the
+/// quaternion rate q * (0, omega) / 2. This lets Boost.Odeint integrate (q, v) of contact-free
+/// systems as a plain first-order system.
+template <typename Config, typename Velocity, typename Rate>
+void configuration_rate(const Model& model, const Eigen::MatrixBase<Config>& q, const Eigen::MatrixBase<Velocity>& v,
+                        const Eigen::MatrixBase<Rate>& q_rate_expression) {
+  auto& q_rate = const_cast<Eigen::MatrixBase<Rate>&>(q_rate_expression);
+  detail::check_size(q, model.nq, "q", "configuration_rate");
+  detail::check_size(v, model.nv, "v", "configuration_rate");
+  detail::check_size(q_rate, model.nq, "q_rate", "configuration_rate");
+  for (const Body& body : model.bodies) {
+    switch (body.joint_type) {
+      case JointType::fixed: break;
+      case JointType::revolute:
+      case JointType::prismatic: q_rate(body.q_index) = v(body.v_index); break;
+      case JointType::free: {
+        const int iq = body.q_index;
+        const Quaternion orientation(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6));
+        const Vector3 omega = v.template segment<3>(body.v_index);
+        const Vector3 linear_velocity = v.template segment<3>(body.v_index + 3);
+        q_rate.template segment<3>(iq) = orientation.normalized().toRotationMatrix() * linear_velocity;
+        const Quaternion rate = orientation * Quaternion(0.0, omega.x(), omega.y(), omega.z());
+        q_rate(iq + 3) = 0.5 * rate.w();
+        q_rate(iq + 4) = 0.5 * rate.x();
+        q_rate(iq + 5) = 0.5 * rate.y();
+        q_rate(iq + 6) = 0.5 * rate.z();
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace partrace

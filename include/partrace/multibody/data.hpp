@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// `Data`: the mutable workspace of one simulation of a Model. Every buffer is sized here, so the
+/// algorithms that fill it never allocate.
+
+#include <partrace/multibody/model.hpp>
+
+#include <vector>
+
+namespace partrace {
+
+/// Per-particle workspace for a Model. Each field says which algorithm fills it; all spatial
+/// quantities of a body are in that body's frame unless the name says world.
+struct Data {
+  /// Sizes every buffer for `model`; the model must outlive nothing here (Data keeps no reference).
+  explicit Data(const Model& model)
+      : q(Eigen::VectorXd::Zero(model.nq)),
+        v(Eigen::VectorXd::Zero(model.nv)),
+        X_parent(model.body_count()),
+        X_world(model.body_count()),
+        velocity(model.body_count(), Vector6::Zero()),
+        velocity_product(model.body_count(), Vector6::Zero()),
+        acceleration(model.body_count(), Vector6::Zero()),
+        body_force(model.body_count(), Vector6::Zero()),
+        composite_inertia(model.body_count()),
+        mass_matrix(Eigen::MatrixXd::Zero(model.nv, model.nv)),
+        mass_matrix_factor(Eigen::MatrixXd::Zero(model.nv, model.nv)),
+        bias_forces(Eigen::VectorXd::Zero(model.nv)),
+        tau(Eigen::VectorXd::Zero(model.nv)),
+        qdd(Eigen::VectorXd::Zero(model.nv)),
+        passive_forces(Eigen::VectorXd::Zero(model.nv)) {}
+
+  Eigen::VectorXd q;                        ///< (nq) configuration, copied by forward_kinematics
+  Eigen::VectorXd v;                        ///< (nv) velocity, copied by forward_kinematics
+  std::vector<Transform> X_parent;          ///< (bodies) X_PB, pose in the parent (world for roots); forward_kinematics
+  std::vector<Transform> X_world;           ///< (bodies) X_WB, pose in the world; forward_kinematics
+  std::vector<Vector6> velocity;            ///< (bodies) body twist, body frame; forward_kinematics
+  std::vector<Vector6> velocity_product;    ///< (bodies) v x (S qdot), the velocity-product acceleration; forward_kinematics
+  std::vector<Vector6> acceleration;        ///< (bodies) spatial acceleration incl. gravity offset; inverse_dynamics
+  std::vector<Vector6> body_force;          ///< (bodies) net spatial force transmitted by the joint; inverse_dynamics
+  std::vector<SpatialInertia> composite_inertia;  ///< (bodies) inertia of the subtree, body frame; mass_matrix
+  Eigen::MatrixXd mass_matrix;              ///< (nv x nv) joint-space inertia incl. armature, symmetric; mass_matrix
+  Eigen::MatrixXd mass_matrix_factor;       ///< (nv x nv) tree-sparse L^T D L factors of the mass matrix; factor_mass_matrix
+  Eigen::VectorXd bias_forces;              ///< (nv) C(q, v) v + g(q); bias_forces
+  Eigen::VectorXd tau;                      ///< (nv) generalised force; inverse_dynamics
+  Eigen::VectorXd qdd;                      ///< (nv) generalised acceleration; forward_dynamics
+  Eigen::VectorXd passive_forces;           ///< (nv) joint damping forces -d qdot; passive_forces
+};
+
+}  // namespace partrace

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// Centre of mass, momentum and energy of the tree.
+
+#include <partrace/multibody/data.hpp>
+
+namespace partrace {
+
+/// Kinetic energy (J), armature included; needs forward_kinematics.
+inline double kinetic_energy(const Model& model, const Data& data) {
+  double energy = 0.0;
+  for (int i = 0; i < model.body_count(); ++i) {
+    energy += 0.5 * data.velocity[i].dot(model.bodies[i].inertia * data.velocity[i]);
+  }
+  energy += 0.5 * data.v.dot(model.armature.cwiseProduct(data.v));
+  return energy;
+}
+
+/// Gravitational potential energy (J) relative to the world origin; needs poses.
+inline double potential_energy(const Model& model, const Data& data) {
+  double energy = 0.0;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const SpatialInertia& inertia = model.bodies[i].inertia;
+    energy -= inertia.mass() * model.gravity.dot(data.X_world[i].apply(inertia.com()));
+  }
+  return energy;
+}
+
+/// Centre of mass of the whole tree in the world (m); needs poses.
+inline Vector3 centre_of_mass(const Model& model, const Data& data) {
+  Vector3 weighted = Vector3::Zero();
+  double mass = 0.0;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const SpatialInertia& inertia = model.bodies[i].inertia;
+    weighted += inertia.mass() * data.X_world[i].apply(inertia.com());
+    mass += inertia.mass();
+  }
+  return weighted / mass;
+}
+
+/// Spatial momentum [angular about the world origin; linear] in world coordinates (kg m^2/s,
+/// kg m/s); needs forward_kinematics.
+inline Vector6 spatial_momentum(const Model& model, const Data& data) {
+  Vector6 momentum = Vector6::Zero();
+  for (int i = 0; i < model.body_count(); ++i) {
+    momentum += data.X_world[i].act_force(model.bodies[i].inertia * data.velocity[i]);
+  }
+  return momentum;
+}
+
+}  // namespace partrace

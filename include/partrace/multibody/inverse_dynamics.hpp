@@ -1,0 +1,75 @@
+#pragma once
+/// \file
+/// Recursive Newton-Euler inverse dynamics, bias forces and joint passive forces.
+
+#include <partrace/math/spatial.hpp>
+#include <partrace/multibody/data.hpp>
+
+namespace partrace {
+
+namespace detail {
+
+// RNEA over the kinematics in `data` with joint accelerations `qdd` (or zero when null). With
+// `with_velocity` false the velocity terms are dropped (gravity only). Writes data.tau.
+template <typename AccelerationPointer>
+void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, bool with_velocity) {
+  const Vector6 world_acceleration = spatial(Vector3::Zero(), -model.gravity);
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    const Vector6& parent_acceleration = body.parent == world_index ? world_acceleration : data.acceleration[body.parent];
+    Vector6 a = data.X_parent[i].inverse_act_motion(parent_acceleration);
+    if (with_velocity) a += data.velocity_product[i];
+    if (qdd != nullptr) {
+      for (int k = 0; k < body.nv; ++k) {
+        a += detail::motion_subspace_column(body.joint_type, body.joint_axis, k) * qdd[body.v_index + k];
+      }
+    }
+    data.acceleration[i] = a;
+    data.body_force[i] = body.inertia * a;
+    if (with_velocity) data.body_force[i] += cross_force(data.velocity[i], body.inertia * data.velocity[i]);
+  }
+  for (int i = model.body_count() - 1; i >= 0; --i) {
+    const Body& body = model.bodies[i];
+    for (int k = 0; k < body.nv; ++k) {
+      const int dof = body.v_index + k;
+      data.tau(dof) = detail::project_force(body.joint_type, body.joint_axis, k, data.body_force[i]);
+      if (qdd != nullptr) data.tau(dof) += model.armature(dof) * qdd[dof];
+    }
+    if (body.parent != world_index) data.body_force[body.parent] += data.X_parent[i].act_force(data.body_force[i]);
+  }
+}
+
+}  // namespace detail
+
+/// Inverse dynamics: the generalised force tau = M(q) qdd + C(q, v) v + g(q) (armature included,
+/// damping not) that produces joint accelerations `qdd`. Fills and returns `data.tau`; needs
+/// forward_kinematics.
+template <typename AccelerationVector>
+const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const Eigen::MatrixBase<AccelerationVector>& qdd) {
+  detail::check_size(qdd, model.nv, "qdd", "inverse_dynamics");
+  const Eigen::Ref<const Eigen::VectorXd> acceleration(qdd);
+  detail::newton_euler(model, data, acceleration.data(), true);
+  return data.tau;
+}
+
+/// Bias forces C(q, v) v + g(q) (N m or N per dof): inverse dynamics at zero acceleration. Fills
+/// and returns `data.bias_forces`; needs forward_kinematics.
+inline const Eigen::VectorXd& bias_forces(const Model& model, Data& data) {
+  detail::newton_euler(model, data, static_cast<const double*>(nullptr), true);
+  data.bias_forces = data.tau;
+  return data.bias_forces;
+}
+
+/// Gravity forces g(q) alone, for gravity compensation. Fills and returns `data.tau`; needs poses.
+inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
+  detail::newton_euler(model, data, static_cast<const double*>(nullptr), false);
+  return data.tau;
+}
+
+/// Joint damping forces -d qdot. Fills and returns `data.passive_forces`; needs forward_kinematics.
+inline const Eigen::VectorXd& passive_forces(const Model& model, Data& data) {
+  data.passive_forces = -model.damping.cwiseProduct(data.v);
+  return data.passive_forces;
+}
+
+}  // namespace partrace

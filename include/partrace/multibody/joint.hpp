@@ -1,0 +1,131 @@
+#pragma once
+/// \file
+/// Joint kinds, their description for the model builder, and their kinematics.
+///
+/// Every body hangs from its parent by one joint. The joint frame J is fixed in the parent at
+/// `placement` (X_PJ); the joint's motion gives the body frame B relative to J (X_JB(q)). The body
+/// frame is where the body's inertia and shapes are expressed.
+
+#include <partrace/math/quaternion.hpp>
+
+#include <limits>
+#include <string>
+#include <string_view>
+
+namespace partrace {
+
+/// The kinds of joint a body can hang from.
+enum class JointType {
+  fixed,      ///< welded to the parent: nq = nv = 0
+  revolute,   ///< rotation about `axis` (rad): nq = nv = 1
+  prismatic,  ///< translation along `axis` (m): nq = nv = 1
+  free,       ///< floating base: q = [position (m, in parent); quaternion w x y z], nq = 7;
+              ///< v = body twist [omega; v] in the body frame (rad/s, m/s), nv = 6
+};
+
+/// The name of a joint type, for messages.
+constexpr std::string_view to_string(JointType type) {
+  switch (type) {
+    case JointType::fixed: return "fixed";
+    case JointType::revolute: return "revolute";
+    case JointType::prismatic: return "prismatic";
+    case JointType::free: return "free";
+  }
+  return "unknown";
+}
+
+/// Number of configuration coordinates of a joint type.
+constexpr int configuration_size(JointType type) {
+  return type == JointType::free ? 7 : (type == JointType::fixed ? 0 : 1);
+}
+
+/// Number of velocity coordinates (degrees of freedom) of a joint type.
+constexpr int velocity_size(JointType type) {
+  return type == JointType::free ? 6 : (type == JointType::fixed ? 0 : 1);
+}
+
+/// What the model builder is told about a joint. Use the named constructors.
+struct JointSpec {
+  std::string name;                           ///< unique joint name
+  JointType type = JointType::fixed;          ///< kind of joint
+  Vector3 axis = Vector3::UnitZ();            ///< rotation / translation axis in J (normalised by the builder)
+  Transform placement;                        ///< X_PJ: the joint frame in the parent body frame
+  double lower = -std::numeric_limits<double>::infinity();  ///< lower position limit (rad or m)
+  double upper = std::numeric_limits<double>::infinity();   ///< upper position limit (rad or m)
+  double damping = 0.0;                       ///< viscous damping (N m s/rad or N s/m)
+  double armature = 0.0;                      ///< rotor inertia added to the mass matrix (kg m^2 or kg)
+
+  /// A welded joint.
+  static JointSpec fixed(std::string name, const Transform& placement = {}) {
+    return {std::move(name), JointType::fixed, Vector3::UnitZ(), placement};
+  }
+  /// A hinge about `axis` (in the joint frame).
+  static JointSpec revolute(std::string name, const Vector3& axis, const Transform& placement = {}) {
+    return {std::move(name), JointType::revolute, axis, placement};
+  }
+  /// A slider along `axis` (in the joint frame).
+  static JointSpec prismatic(std::string name, const Vector3& axis, const Transform& placement = {}) {
+    return {std::move(name), JointType::prismatic, axis, placement};
+  }
+  /// A six-DoF floating joint.
+  static JointSpec free(std::string name, const Transform& placement = {}) {
+    return {std::move(name), JointType::free, Vector3::UnitZ(), placement};
+  }
+
+  /// Returns a copy with position limits (rad or m).
+  JointSpec with_limits(double lower_limit, double upper_limit) const {
+    JointSpec copy = *this;
+    copy.lower = lower_limit;
+    copy.upper = upper_limit;
+    return copy;
+  }
+  /// Returns a copy with viscous damping and armature.
+  JointSpec with_damping(double joint_damping, double joint_armature = 0.0) const {
+    JointSpec copy = *this;
+    copy.damping = joint_damping;
+    copy.armature = joint_armature;
+    return copy;
+  }
+};
+
+namespace detail {
+
+/// X_JB: the body frame in the joint frame for joint coordinates `q` (nq entries).
+inline Transform joint_motion(JointType type, const Vector3& axis, const double* q) {
+  switch (type) {
+    case JointType::fixed: return {};
+    case JointType::revolute: return Transform::from_rotation(rotation_about(axis, q[0]));
+    case JointType::prismatic: return Transform::from_translation(axis * q[0]);
+    case JointType::free: {
+      const Quaternion orientation(q[3], q[4], q[5], q[6]);
+      return {orientation.normalized().toRotationMatrix(), Vector3(q[0], q[1], q[2])};
+    }
+  }
+  return {};
+}
+
+/// Column `k` of the joint's motion subspace S, in the body frame.
+inline Vector6 motion_subspace_column(JointType type, const Vector3& axis, int k) {
+  Vector6 s = Vector6::Zero();
+  switch (type) {
+    case JointType::revolute: s.head<3>() = axis; break;
+    case JointType::prismatic: s.tail<3>() = axis; break;
+    case JointType::free: s(k) = 1.0; break;
+    case JointType::fixed: break;
+  }
+  return s;
+}
+
+/// S^T f for column k: the generalised force that spatial force `f` exerts on dof k.
+inline double project_force(JointType type, const Vector3& axis, int k, const Vector6& f) {
+  switch (type) {
+    case JointType::revolute: return axis.dot(f.head<3>());
+    case JointType::prismatic: return axis.dot(f.tail<3>());
+    case JointType::free: return f(k);
+    case JointType::fixed: return 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace detail
+}  // namespace partrace

@@ -1,0 +1,66 @@
+#pragma once
+/// \file
+/// Forward kinematics: body poses and twists from (q, v).
+
+#include <partrace/math/spatial.hpp>
+#include <partrace/multibody/data.hpp>
+
+namespace partrace {
+
+/// Fills `X_parent`, `X_world`, `velocity` and `velocity_product` of `data` and copies q and v into
+/// it. Every other algorithm reads these fields, so call this first in a step.
+template <typename ConfigVector, typename VelocityVector>
+void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<ConfigVector>& q,
+                        const Eigen::MatrixBase<VelocityVector>& v) {
+  detail::check_size(q, model.nq, "q", "forward_kinematics");
+  detail::check_size(v, model.nv, "v", "forward_kinematics");
+  data.q = q;
+  data.v = v;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    data.X_parent[i] = body.joint_placement * detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
+    Vector6 joint_velocity = Vector6::Zero();
+    for (int k = 0; k < body.nv; ++k) {
+      joint_velocity += detail::motion_subspace_column(body.joint_type, body.joint_axis, k) * data.v(body.v_index + k);
+    }
+    const Vector6 parent_velocity =
+        body.parent == world_index ? Vector6::Zero() : data.X_parent[i].inverse_act_motion(data.velocity[body.parent]);
+    data.velocity[i] = parent_velocity + joint_velocity;
+    data.velocity_product[i] = cross_motion(data.velocity[i], joint_velocity);
+  }
+}
+
+/// Fills only the poses (`X_parent`, `X_world`) and copies q; velocities are left as they were.
+template <typename ConfigVector>
+void update_poses(const Model& model, Data& data, const Eigen::MatrixBase<ConfigVector>& q) {
+  detail::check_size(q, model.nq, "q", "update_poses");
+  data.q = q;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    data.X_parent[i] = body.joint_placement * detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
+  }
+}
+
+/// World position (m) of a point fixed in body `body` at `point_in_body` (body frame); needs poses.
+inline Vector3 point_position(const Model& model, const Data& data, int body, const Vector3& point_in_body) {
+  detail::check_body(model, body, "point_position");
+  return data.X_world[body].apply(point_in_body);
+}
+
+/// World-frame velocity (m/s) of a point fixed in body `body`; needs forward_kinematics.
+inline Vector3 point_velocity(const Model& model, const Data& data, int body, const Vector3& point_in_body) {
+  detail::check_body(model, body, "point_velocity");
+  const Vector6& twist = data.velocity[body];
+  const Vector3 velocity_in_body = twist.tail<3>() + twist.head<3>().cross(point_in_body);
+  return data.X_world[body].rotation * velocity_in_body;
+}
+
+/// World-frame angular velocity (rad/s) of body `body`; needs forward_kinematics.
+inline Vector3 angular_velocity_world(const Model& model, const Data& data, int body) {
+  detail::check_body(model, body, "angular_velocity_world");
+  return data.X_world[body].rotation * data.velocity[body].head<3>();
+}
+
+}  // namespace partrace

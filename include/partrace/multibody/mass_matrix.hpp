@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// Joint-space inertia: the composite-rigid-body algorithm and a tree-sparse factorisation.
+
+#include <partrace/multibody/data.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace partrace {
+
+/// Composite-rigid-body algorithm: fills `data.mass_matrix` (nv x nv, symmetric, armature on the
+/// diagonal) and `data.composite_inertia`. Needs the poses from forward_kinematics.
+inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
+  Eigen::MatrixXd& M = data.mass_matrix;
+  for (int i = 0; i < model.body_count(); ++i) data.composite_inertia[i] = model.bodies[i].inertia;
+  for (int i = model.body_count() - 1; i >= 0; --i) {
+    const Body& body = model.bodies[i];
+    if (body.parent != world_index) {
+      data.composite_inertia[body.parent] += data.composite_inertia[i].expressed_in(data.X_parent[i]);
+    }
+    for (int k = 0; k < body.nv; ++k) {
+      const int row = body.v_index + k;
+      // F: the spatial force needed to accelerate the subtree of i along dof `row`, carried up
+      // the tree; its projection onto each ancestor dof is one entry of M.
+      Vector6 force = data.composite_inertia[i] * detail::motion_subspace_column(body.joint_type, body.joint_axis, k);
+      for (int kk = 0; kk <= k; ++kk) {
+        const double entry = detail::project_force(body.joint_type, body.joint_axis, kk, force);
+        M(row, body.v_index + kk) = entry;
+        M(body.v_index + kk, row) = entry;
+      }
+      for (int j = i; model.bodies[j].parent != world_index;) {
+        force = data.X_parent[j].act_force(force);
+        j = model.bodies[j].parent;
+        const Body& ancestor = model.bodies[j];
+        for (int kk = 0; kk < ancestor.nv; ++kk) {
+          const double entry = detail::project_force(ancestor.joint_type, ancestor.joint_axis, kk, force);
+          M(row, ancestor.v_index + kk) = entry;
+          M(ancestor.v_index + kk, row) = entry;
+        }
+      }
+    }
+  }
+  M.diagonal() += model.armature;
+  return M;
+}
+
+/// Factors `data.mass_matrix` as L^T D L exploiting the tree's sparsity (Featherstone's LTDL):
+/// `data.mass_matrix_factor` holds D on its diagonal and L below it. Needs mass_matrix. Throws
+/// std::runtime_error if the matrix is not positive definite (a degenerate model).
+inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data) {
+  Eigen::MatrixXd& H = data.mass_matrix_factor;
+  // Only entries (k, ancestor of k) are ever non-zero; copy the lower triangle.
+  H.triangularView<Eigen::Lower>() = data.mass_matrix.triangularView<Eigen::Lower>();
+  for (int k = model.nv - 1; k >= 0; --k) {
+    const double pivot = H(k, k);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) {
+      throw std::runtime_error("factor_mass_matrix: the mass matrix is not positive definite at dof " + std::to_string(k));
+    }
+    for (int i = model.dof_parent[k]; i != -1; i = model.dof_parent[i]) {
+      const double ratio = H(k, i) / pivot;
+      for (int j = i; j != -1; j = model.dof_parent[j]) H(i, j) -= ratio * H(k, j);
+      H(k, i) = ratio;
+    }
+  }
+  return H;
+}
+
+/// Solves M x = b in place with the factors from factor_mass_matrix; `x` holds b on entry.
+/// Works on a vector or on each column of a matrix with nv rows.
+template <typename Derived>
+void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& x) {
+  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  if (x.rows() != model.nv) {
+    throw std::invalid_argument("solve_mass_matrix: right-hand side has " + std::to_string(x.rows()) +
+                                " rows, the model expects " + std::to_string(model.nv));
+  }
+  for (int i = model.nv - 1; i >= 0; --i) {
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(j) -= H(i, j) * x.row(i);
+  }
+  for (int i = 0; i < model.nv; ++i) x.row(i) /= H(i, i);
+  for (int i = 0; i < model.nv; ++i) {
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+  }
+}
+
+/// Overload for temporaries such as `Eigen::Ref` or blocks.
+template <typename Derived>
+void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<Derived>&& x) {
+  solve_mass_matrix(model, data, x);
+}
+
+}  // namespace partrace

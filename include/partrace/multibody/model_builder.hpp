@@ -1,0 +1,205 @@
+#pragma once
+/// \file
+/// `ModelBuilder`: assembles and validates a kinematic tree, then freezes it into a Model.
+
+#include <partrace/multibody/model.hpp>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace partrace {
+
+/// Collects bodies in any order (a parent may be added after its child) and builds a Model,
+/// validating everything a user can get wrong: names, parents, cycles, masses, inertias, axes,
+/// limits. Each error names the body or joint and the offending value.
+class ModelBuilder {
+ public:
+  /// Name that stands for the world as a parent.
+  static constexpr std::string_view world = "world";
+
+  /// Adds body `name` hanging from `parent` (a body name or `world`) by `joint`, with `inertia`
+  /// about the body frame (which coincides with the joint frame after the joint's motion).
+  ModelBuilder& add_body(std::string name, std::string parent, JointSpec joint, const SpatialInertia& inertia) {
+    pending_.push_back({std::move(name), std::move(parent), std::move(joint), inertia});
+    return *this;
+  }
+
+  /// Sets gravity (m/s^2, world frame); the default is -9.80665 along z.
+  ModelBuilder& set_gravity(const Vector3& gravity) {
+    if (!gravity.allFinite()) throw std::invalid_argument("ModelBuilder: gravity is not finite");
+    gravity_ = gravity;
+    return *this;
+  }
+
+  /// Validates and builds the model. Throws std::invalid_argument on the first problem found.
+  Model build() const {
+    std::map<std::string, int, std::less<>> index_of_name;
+    std::map<std::string, int, std::less<>> joint_names;
+    for (int i = 0; i < static_cast<int>(pending_.size()); ++i) {
+      const Pending& p = pending_[i];
+      if (p.name.empty() || p.name == world) fail("body " + std::to_string(i), "has the invalid name '" + p.name + "'");
+      if (!index_of_name.emplace(p.name, i).second) fail("body '" + p.name + "'", "is defined twice");
+      if (p.joint.name.empty()) fail("body '" + p.name + "'", "has a joint with an empty name");
+      if (!joint_names.emplace(p.joint.name, i).second) fail("joint '" + p.joint.name + "'", "is defined twice");
+    }
+    std::vector<int> parent_of(pending_.size(), world_index);
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      const Pending& p = pending_[i];
+      if (p.parent == world) continue;
+      const auto found = index_of_name.find(p.parent);
+      if (found == index_of_name.end()) fail("body '" + p.name + "'", "names the parent '" + p.parent + "', which does not exist");
+      parent_of[i] = found->second;
+    }
+    const std::vector<int> order = topological_order(parent_of);
+
+    Model model;
+    model.gravity = gravity_;
+    std::vector<int> new_index(pending_.size(), world_index);
+    for (int position = 0; position < static_cast<int>(order.size()); ++position) new_index[order[position]] = position;
+    for (const int old_index : order) {
+      const Pending& p = pending_[old_index];
+      Body body;
+      body.name = p.name;
+      body.parent = parent_of[old_index] == world_index ? world_index : new_index[parent_of[old_index]];
+      body.inertia = validated_inertia(p);
+      body.joint_name = p.joint.name;
+      body.joint_type = p.joint.type;
+      body.joint_axis = validated_axis(p.joint);
+      body.joint_placement = validated_placement(p.joint);
+      validate_joint_numbers(p.joint);
+      body.nq = configuration_size(p.joint.type);
+      body.nv = velocity_size(p.joint.type);
+      body.q_index = model.nq;
+      body.v_index = model.nv;
+      model.nq += body.nq;
+      model.nv += body.nv;
+      model.bodies.push_back(std::move(body));
+    }
+    fill_dof_tables(model, order);
+    return model;
+  }
+
+ private:
+  struct Pending {
+    std::string name;
+    std::string parent;
+    JointSpec joint;
+    SpatialInertia inertia;
+  };
+
+  [[noreturn]] static void fail(const std::string& who, const std::string& problem) {
+    throw std::invalid_argument("ModelBuilder: " + who + " " + problem);
+  }
+
+  // Parents before children, otherwise keeping the order of insertion; detects cycles.
+  std::vector<int> topological_order(const std::vector<int>& parent_of) const {
+    const int n = static_cast<int>(parent_of.size());
+    std::vector<int> order;
+    std::vector<char> placed(n, 0);
+    while (static_cast<int>(order.size()) < n) {
+      bool progress = false;
+      for (int i = 0; i < n; ++i) {
+        if (!placed[i] && (parent_of[i] == world_index || placed[parent_of[i]])) {
+          placed[i] = 1;
+          order.push_back(i);
+          progress = true;
+        }
+      }
+      if (!progress) {
+        for (int i = 0; i < n; ++i) {
+          if (!placed[i]) fail("body '" + pending_[i].name + "'", "is part of a cycle of parents (it never reaches the world)");
+        }
+      }
+    }
+    return order;
+  }
+
+  static SpatialInertia validated_inertia(const Pending& p) {
+    const std::string who = "ModelBuilder: body '" + p.name + "'";
+    const double mass = p.inertia.mass();
+    if (!(std::isfinite(mass) && mass > 0.0)) {
+      std::ostringstream message;
+      message << who << ": mass must be positive and finite, got " << mass;
+      throw std::invalid_argument(message.str());
+    }
+    return SpatialInertia::validated(mass, p.inertia.com(), p.inertia.inertia_about_com(), who);
+  }
+
+  static Vector3 validated_axis(const JointSpec& joint) {
+    if (joint.type != JointType::revolute && joint.type != JointType::prismatic) return joint.axis;
+    const double norm = joint.axis.norm();
+    if (!(std::isfinite(norm) && norm > 1e-12)) {
+      std::ostringstream message;
+      message << "has a zero or non-finite axis (" << joint.axis.transpose() << ")";
+      fail("joint '" + joint.name + "'", message.str());
+    }
+    return joint.axis / norm;
+  }
+
+  static Transform validated_placement(const JointSpec& joint) {
+    const Transform& x = joint.placement;
+    const bool orthonormal = (x.rotation.transpose() * x.rotation - Matrix3::Identity()).cwiseAbs().maxCoeff() < 1e-9 &&
+                             x.rotation.determinant() > 0.0;
+    if (!x.rotation.allFinite() || !x.translation.allFinite() || !orthonormal) {
+      fail("joint '" + joint.name + "'", "has a placement that is not a finite proper rotation and translation");
+    }
+    return x;
+  }
+
+  static void validate_joint_numbers(const JointSpec& joint) {
+    auto describe = [](double value) {
+      std::ostringstream out;
+      out << value;
+      return out.str();
+    };
+    if (std::isnan(joint.lower) || std::isnan(joint.upper) || joint.lower > joint.upper) {
+      fail("joint '" + joint.name + "'", "has limits [" + describe(joint.lower) + ", " + describe(joint.upper) + "]; need lower <= upper");
+    }
+    if (!(std::isfinite(joint.damping) && joint.damping >= 0.0)) {
+      fail("joint '" + joint.name + "'", "has damping " + describe(joint.damping) + "; need a finite value >= 0");
+    }
+    if (!(std::isfinite(joint.armature) && joint.armature >= 0.0)) {
+      fail("joint '" + joint.name + "'", "has armature " + describe(joint.armature) + "; need a finite value >= 0");
+    }
+    if (joint.type == JointType::free && (std::isfinite(joint.lower) || std::isfinite(joint.upper))) {
+      fail("joint '" + joint.name + "'", "is free and cannot have position limits");
+    }
+  }
+
+  void fill_dof_tables(Model& model, const std::vector<int>& order) const {
+    model.dof_parent.assign(model.nv, -1);
+    model.dof_body.assign(model.nv, world_index);
+    model.lower_limit.resize(model.nv);
+    model.upper_limit.resize(model.nv);
+    model.damping.resize(model.nv);
+    model.armature.resize(model.nv);
+    for (int b = 0; b < model.body_count(); ++b) {
+      const Body& body = model.bodies[b];
+      const JointSpec& joint = pending_[order[b]].joint;
+      // The last dof on the way to the root: the nearest ancestor joint that has dofs.
+      int previous = -1;
+      for (int a = body.parent; a != world_index; a = model.bodies[a].parent) {
+        if (model.bodies[a].nv > 0) {
+          previous = model.bodies[a].v_index + model.bodies[a].nv - 1;
+          break;
+        }
+      }
+      for (int k = 0; k < body.nv; ++k) {
+        const int dof = body.v_index + k;
+        model.dof_parent[dof] = previous;
+        model.dof_body[dof] = b;
+        model.lower_limit(dof) = joint.lower;
+        model.upper_limit(dof) = joint.upper;
+        model.damping(dof) = joint.damping;
+        model.armature(dof) = joint.armature;
+        previous = dof;
+      }
+    }
+  }
+
+  std::vector<Pending> pending_;
+  Vector3 gravity_{0.0, 0.0, -standard_gravity};
+};
+
+}  // namespace partrace

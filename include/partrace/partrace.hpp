@@ -1,0 +1,8 @@
+#pragma once
+/// \file
+/// Everything partrace offers, in one include.
+
+#include <partrace/version.hpp>
+
+#include <partrace/math.hpp>
+#include <partrace/multibody.hpp>

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.25)
+project(partrace_consumer LANGUAGES CXX)
+find_package(partrace REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE partrace::partrace)
