@@ -24,6 +24,7 @@ option(PARTRACE_SANITIZE "Build tests and examples with AddressSanitizer and Und
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.65 REQUIRED)
 find_package(ccd REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(partrace INTERFACE)
 add_library(partrace::partrace ALIAS partrace)
@@ -31,7 +32,7 @@ target_compile_features(partrace INTERFACE cxx_std_20)
 target_include_directories(partrace INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd)
+target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd nlohmann_json::nlohmann_json)
 
 install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS partrace EXPORT partraceTargets)

@@ -18,7 +18,7 @@
 namespace {
 
 using namespace partrace;
-using State = std::vector<double>;
+using OdeState = std::vector<double>;
 
 void usage(const char* program) {
   std::fprintf(stderr, "usage: %s [--duration SECONDS] [--out DIR] [--quiet] [--help]\n", program);
@@ -63,28 +63,28 @@ int main(int argc, char** argv) {
   Data data(model);
   Eigen::VectorXd q(2), v(2), q_rate(2);
   const Eigen::VectorXd tau = Eigen::VectorXd::Zero(2);
-  auto system = [&](const State& x, State& dxdt, double) {
+  auto system = [&](const OdeState& x, OdeState& dxdt, double) {
     q << x[0], x[1];
     v << x[2], x[3];
     configuration_rate(model, q, v, q_rate);
     const Eigen::VectorXd& qdd = forward_dynamics(model, data, q, v, tau);
     dxdt = {q_rate(0), q_rate(1), qdd(0), qdd(1)};
   };
-  auto energy = [&](const State& x) {
+  auto energy = [&](const OdeState& x) {
     q << x[0], x[1];
     v << x[2], x[3];
     forward_kinematics(model, data, q, v);
     return kinetic_energy(model, data) + potential_energy(model, data);
   };
-  State x{1.2, -0.7, 0.0, 0.0};
+  OdeState x{1.2, -0.7, 0.0, 0.0};
   const double initial_energy = energy(x);
   std::filesystem::create_directories(out);
   std::ofstream csv(std::filesystem::path(out) / "trajectory.csv");
   csv << "time,shoulder,elbow,energy_drift\n";
   double worst_drift = 0.0;
   namespace odeint = boost::numeric::odeint;
-  odeint::integrate_const(odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<State>()), system, x, 0.0, duration, 0.01,
-                          [&](const State& state, double t) {
+  odeint::integrate_const(odeint::make_dense_output(1e-10, 1e-10, odeint::runge_kutta_dopri5<OdeState>()), system, x, 0.0, duration, 0.01,
+                          [&](const OdeState& state, double t) {
                             const double drift = energy(state) - initial_energy;
                             worst_drift = std::max(worst_drift, std::abs(drift));
                             csv << t << ',' << state[0] << ',' << state[1] << ',' << drift << '\n';

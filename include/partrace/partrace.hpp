@@ -4,5 +4,8 @@
 
 #include <partrace/version.hpp>
 
+#include <partrace/contact.hpp>
+#include <partrace/geometry.hpp>
 #include <partrace/math.hpp>
 #include <partrace/multibody.hpp>
+#include <partrace/sim.hpp>

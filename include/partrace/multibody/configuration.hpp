@@ -17,9 +17,11 @@ inline Eigen::VectorXd neutral_configuration(const Model& model) {
   return q;
 }
 
-/// Writes into `q_out` the configuration reached from `q` by moving with constant velocity `v`
-/// for `dt` seconds. Free joints move along the exact se(3) exponential of their body twist and
-/// their quaternion is renormalised. `q_out` may alias `q`.
+/// Writes into `q_out` the configuration reached from `q` by moving with velocity `v` for `dt`
+/// seconds. A free joint's origin moves along the straight line of its velocity, `p + v dt`,
+/// while it turns by `exp(omega_body dt)`; its quaternion is renormalised. Moving the origin
+/// straight (rather than along the screw of the whole twist) keeps a rolling body's centre at its
+/// height, as MuJoCo's semi-implicit Euler does. `q_out` may alias `q`.
 template <typename ConfigIn, typename Velocity, typename ConfigOut>
 void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigIn>& q, const Eigen::MatrixBase<Velocity>& v,
                              double dt, const Eigen::MatrixBase<ConfigOut>& q_out_expression) {
@@ -35,11 +37,10 @@ void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigI
       case JointType::free: {
         const int iq = body.q_index;
         const Quaternion orientation = Quaternion(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6)).normalized();
-        const Transform pose{orientation.toRotationMatrix(), Vector3(q(iq), q(iq + 1), q(iq + 2))};
-        const Vector6 twist = v.template segment<6>(body.v_index) * dt;
-        const Transform step = twist_exp(twist);
-        const Vector3 position = pose.apply(step.translation);
-        Quaternion next = orientation * Quaternion(step.rotation);
+        const Vector3 omega = v.template segment<3>(body.v_index);
+        const Vector3 linear_velocity = v.template segment<3>(body.v_index + 3);
+        const Vector3 position = Vector3(q(iq), q(iq + 1), q(iq + 2)) + linear_velocity * dt;
+        Quaternion next = orientation * quaternion_exp(omega * dt);
         next.normalize();
         q_out.template segment<3>(iq) = position;
         q_out(iq + 3) = next.w();
@@ -53,8 +54,8 @@ void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigI
 }
 
 /// Writes into `q_rate` the time derivative of the configuration for velocity `v`: joint rates
-/// for revolute and prismatic joints; for a free joint the position rate R v_linear (m/s) and the
-/// quaternion rate q * (0, omega) / 2. This lets Boost.Odeint integrate (q, v) of contact-free
+/// for revolute and prismatic joints; for a free joint the position rate (its linear velocity,
+/// m/s) and the quaternion rate q * (0, omega) / 2. This lets Boost.Odeint integrate (q, v) of contact-free
 /// systems as a plain first-order system.
 template <typename Config, typename Velocity, typename Rate>
 void configuration_rate(const Model& model, const Eigen::MatrixBase<Config>& q, const Eigen::MatrixBase<Velocity>& v,
@@ -73,7 +74,7 @@ void configuration_rate(const Model& model, const Eigen::MatrixBase<Config>& q, 
         const Quaternion orientation(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6));
         const Vector3 omega = v.template segment<3>(body.v_index);
         const Vector3 linear_velocity = v.template segment<3>(body.v_index + 3);
-        q_rate.template segment<3>(iq) = orientation.normalized().toRotationMatrix() * linear_velocity;
+        q_rate.template segment<3>(iq) = linear_velocity;
         const Quaternion rate = orientation * Quaternion(0.0, omega.x(), omega.y(), omega.z());
         q_rate(iq + 3) = 0.5 * rate.w();
         q_rate(iq + 4) = 0.5 * rate.x();

@@ -18,6 +18,7 @@ struct Data {
         v(Eigen::VectorXd::Zero(model.nv)),
         X_parent(model.body_count()),
         X_world(model.body_count()),
+        joint_rotation(model.body_count(), Matrix3::Identity()),
         velocity(model.body_count(), Vector6::Zero()),
         velocity_product(model.body_count(), Vector6::Zero()),
         acceleration(model.body_count(), Vector6::Zero()),
@@ -34,6 +35,7 @@ struct Data {
   Eigen::VectorXd v;                        ///< (nv) velocity, copied by forward_kinematics
   std::vector<Transform> X_parent;          ///< (bodies) X_PB, pose in the parent (world for roots); forward_kinematics
   std::vector<Transform> X_world;           ///< (bodies) X_WB, pose in the world; forward_kinematics
+  std::vector<Matrix3> joint_rotation;      ///< (bodies) R_JB of free joints (identity otherwise); forward_kinematics
   std::vector<Vector6> velocity;            ///< (bodies) body twist, body frame; forward_kinematics
   std::vector<Vector6> velocity_product;    ///< (bodies) v x (S qdot), the velocity-product acceleration; forward_kinematics
   std::vector<Vector6> acceleration;        ///< (bodies) spatial acceleration incl. gravity offset; inverse_dynamics

@@ -21,7 +21,7 @@ void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, bool 
     if (with_velocity) a += data.velocity_product[i];
     if (qdd != nullptr) {
       for (int k = 0; k < body.nv; ++k) {
-        a += detail::motion_subspace_column(body.joint_type, body.joint_axis, k) * qdd[body.v_index + k];
+        a += detail::motion_subspace_column(body.joint_type, body.joint_axis, data.joint_rotation[i], k) * qdd[body.v_index + k];
       }
     }
     data.acceleration[i] = a;
@@ -32,7 +32,7 @@ void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, bool 
     const Body& body = model.bodies[i];
     for (int k = 0; k < body.nv; ++k) {
       const int dof = body.v_index + k;
-      data.tau(dof) = detail::project_force(body.joint_type, body.joint_axis, k, data.body_force[i]);
+      data.tau(dof) = detail::project_force(body.joint_type, body.joint_axis, data.joint_rotation[i], k, data.body_force[i]);
       if (qdd != nullptr) data.tau(dof) += model.armature(dof) * qdd[dof];
     }
     if (body.parent != world_index) data.body_force[body.parent] += data.X_parent[i].act_force(data.body_force[i]);

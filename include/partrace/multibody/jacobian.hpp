@@ -23,7 +23,7 @@ void frame_jacobian(const Model& model, const Data& data, int body, const Vector
   for (int j = body; j != world_index; j = model.bodies[j].parent) {
     const Body& b = model.bodies[j];
     for (int k = 0; k < b.nv; ++k) {
-      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, k));
+      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, data.joint_rotation[j], k));
       J.col(b.v_index + k).template head<3>() = column.head<3>();
       J.col(b.v_index + k).template tail<3>() = column.tail<3>() + column.head<3>().cross(point_world);
     }
@@ -45,7 +45,7 @@ void point_jacobian(const Model& model, const Data& data, int body, const Vector
   for (int j = body; j != world_index; j = model.bodies[j].parent) {
     const Body& b = model.bodies[j];
     for (int k = 0; k < b.nv; ++k) {
-      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, k));
+      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, data.joint_rotation[j], k));
       J.col(b.v_index + k) = column.tail<3>() + column.head<3>().cross(point_world);
     }
   }
@@ -60,7 +60,7 @@ void add_directional_jacobian(const Model& model, const Data& data, int body, co
   for (int j = body; j != world_index; j = model.bodies[j].parent) {
     const Body& b = model.bodies[j];
     for (int k = 0; k < b.nv; ++k) {
-      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, k));
+      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, data.joint_rotation[j], k));
       const Vector3 point_velocity = column.tail<3>() + column.head<3>().cross(point_world);
       row(b.v_index + k) += scale * direction.dot(point_velocity);
     }

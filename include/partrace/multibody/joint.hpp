@@ -19,8 +19,10 @@ enum class JointType {
   fixed,      ///< welded to the parent: nq = nv = 0
   revolute,   ///< rotation about `axis` (rad): nq = nv = 1
   prismatic,  ///< translation along `axis` (m): nq = nv = 1
-  free,       ///< floating base: q = [position (m, in parent); quaternion w x y z], nq = 7;
-              ///< v = body twist [omega; v] in the body frame (rad/s, m/s), nv = 6
+  free,       ///< floating base: q = [position of the origin (m); quaternion w x y z], nq = 7;
+              ///< v = [angular velocity in the body frame (rad/s); velocity of the origin (m/s)],
+              ///< nv = 6. Position and linear velocity are in the joint frame (the world for a
+              ///< root body), as in MuJoCo.
 };
 
 /// The name of a joint type, for messages.
@@ -104,24 +106,31 @@ inline Transform joint_motion(JointType type, const Vector3& axis, const double*
   return {};
 }
 
-/// Column `k` of the joint's motion subspace S, in the body frame.
-inline Vector6 motion_subspace_column(JointType type, const Vector3& axis, int k) {
+/// Column `k` of the joint's motion subspace S, in the body frame. `joint_rotation` is R_JB, used
+/// by free joints, whose linear velocity is given in the joint frame.
+inline Vector6 motion_subspace_column(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k) {
   Vector6 s = Vector6::Zero();
   switch (type) {
     case JointType::revolute: s.head<3>() = axis; break;
     case JointType::prismatic: s.tail<3>() = axis; break;
-    case JointType::free: s(k) = 1.0; break;
+    case JointType::free:
+      if (k < 3) {
+        s(k) = 1.0;
+      } else {
+        s.tail<3>() = joint_rotation.row(k - 3).transpose();
+      }
+      break;
     case JointType::fixed: break;
   }
   return s;
 }
 
-/// S^T f for column k: the generalised force that spatial force `f` exerts on dof k.
-inline double project_force(JointType type, const Vector3& axis, int k, const Vector6& f) {
+/// S^T f for column k: the generalised force that spatial force `f` (body frame) exerts on dof k.
+inline double project_force(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k, const Vector6& f) {
   switch (type) {
     case JointType::revolute: return axis.dot(f.head<3>());
     case JointType::prismatic: return axis.dot(f.tail<3>());
-    case JointType::free: return f(k);
+    case JointType::free: return k < 3 ? f(k) : joint_rotation.row(k - 3).dot(f.tail<3>());
     case JointType::fixed: return 0.0;
   }
   return 0.0;

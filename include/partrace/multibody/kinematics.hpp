@@ -7,7 +7,7 @@
 
 namespace partrace {
 
-/// Fills `X_parent`, `X_world`, `velocity` and `velocity_product` of `data` and copies q and v into
+/// Fills `X_parent`, `X_world`, `joint_rotation`, `velocity` and `velocity_product` of `data` and copies q and v into
 /// it. Every other algorithm reads these fields, so call this first in a step.
 template <typename ConfigVector, typename VelocityVector>
 void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<ConfigVector>& q,
@@ -18,28 +18,36 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<
   data.v = v;
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
-    data.X_parent[i] = body.joint_placement * detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    const Transform X_JB = detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    data.X_parent[i] = body.joint_placement * X_JB;
     data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
     Vector6 joint_velocity = Vector6::Zero();
     for (int k = 0; k < body.nv; ++k) {
-      joint_velocity += detail::motion_subspace_column(body.joint_type, body.joint_axis, k) * data.v(body.v_index + k);
+      joint_velocity += detail::motion_subspace_column(body.joint_type, body.joint_axis, X_JB.rotation, k) * data.v(body.v_index + k);
     }
     const Vector6 parent_velocity =
         body.parent == world_index ? Vector6::Zero() : data.X_parent[i].inverse_act_motion(data.velocity[body.parent]);
     data.velocity[i] = parent_velocity + joint_velocity;
     data.velocity_product[i] = cross_motion(data.velocity[i], joint_velocity);
+    if (body.joint_type == JointType::free) {
+      data.joint_rotation[i] = X_JB.rotation;
+      // S depends on q for a free joint: the rate of S qdot at constant qdot, [0; -omega x v_B].
+      data.velocity_product[i].tail<3>() -= joint_velocity.head<3>().cross(joint_velocity.tail<3>());
+    }
   }
 }
 
-/// Fills only the poses (`X_parent`, `X_world`) and copies q; velocities are left as they were.
+/// Fills only the poses (`X_parent`, `X_world`, `joint_rotation`) and copies q; velocities are left as they were.
 template <typename ConfigVector>
 void update_poses(const Model& model, Data& data, const Eigen::MatrixBase<ConfigVector>& q) {
   detail::check_size(q, model.nq, "q", "update_poses");
   data.q = q;
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
-    data.X_parent[i] = body.joint_placement * detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    const Transform X_JB = detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
+    data.X_parent[i] = body.joint_placement * X_JB;
     data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
+    if (body.joint_type == JointType::free) data.joint_rotation[i] = X_JB.rotation;
   }
 }
 

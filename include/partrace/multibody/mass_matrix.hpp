@@ -23,9 +23,9 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
       const int row = body.v_index + k;
       // F: the spatial force needed to accelerate the subtree of i along dof `row`, carried up
       // the tree; its projection onto each ancestor dof is one entry of M.
-      Vector6 force = data.composite_inertia[i] * detail::motion_subspace_column(body.joint_type, body.joint_axis, k);
+      Vector6 force = data.composite_inertia[i] * detail::motion_subspace_column(body.joint_type, body.joint_axis, data.joint_rotation[i], k);
       for (int kk = 0; kk <= k; ++kk) {
-        const double entry = detail::project_force(body.joint_type, body.joint_axis, kk, force);
+        const double entry = detail::project_force(body.joint_type, body.joint_axis, data.joint_rotation[i], kk, force);
         M(row, body.v_index + kk) = entry;
         M(body.v_index + kk, row) = entry;
       }
@@ -34,7 +34,7 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
         j = model.bodies[j].parent;
         const Body& ancestor = model.bodies[j];
         for (int kk = 0; kk < ancestor.nv; ++kk) {
-          const double entry = detail::project_force(ancestor.joint_type, ancestor.joint_axis, kk, force);
+          const double entry = detail::project_force(ancestor.joint_type, ancestor.joint_axis, data.joint_rotation[j], kk, force);
           M(row, ancestor.v_index + kk) = entry;
           M(ancestor.v_index + kk, row) = entry;
         }

@@ -1,0 +1,214 @@
+#pragma once
+/// \file
+/// The velocity-level contact problem of one (mini-)step: constraint rows, their Jacobian, the
+/// Delassus operator J M^-1 J^T and the right-hand side, in buffers reserved up front.
+///
+/// Rows: joint limit l owns row l; contact c owns rows nl + 3c (normal), nl + 3c + 1 and
+/// nl + 3c + 2 (tangents t1, t2). The unknown is the impulse per row (N s, or N m s for limits).
+/// After a solve, v+ = v* + M^-1 J^T impulse, where v* is the velocity the step reaches without
+/// constraints.
+///
+/// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
+/// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
+/// and activates the speculative ones only when it needs them.
+
+#include <partrace/contact/contact_settings.hpp>
+#include <partrace/contact/friction_cone.hpp>
+#include <partrace/multibody/jacobian.hpp>
+#include <partrace/multibody/mass_matrix.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace partrace::contact {
+
+/// One contact point between two bodies (either may be the world) as a constraint.
+struct ContactConstraint {
+  int pair = -1;                      ///< index of the collision model's candidate pair
+  int body_a = world_index;           ///< body of shape A (world_index for the environment)
+  int body_b = world_index;           ///< body of shape B
+  Vector3 position = Vector3::Zero(); ///< world, m
+  Vector3 normal = Vector3::UnitZ();  ///< world, unit, from A toward B
+  Vector3 t1 = Vector3::UnitX();      ///< first tangent (world, unit)
+  Vector3 t2 = Vector3::UnitY();      ///< second tangent (world, unit)
+  double distance = 0.0;              ///< signed distance at the start of the step, m
+  double friction = 1.0;              ///< Coulomb coefficient
+  double restitution = 0.0;           ///< Newton coefficient of restitution in [0, 1]
+};
+
+/// A joint position limit as a unilateral constraint: sign * (q - bound) >= 0.
+struct LimitConstraint {
+  int dof = 0;            ///< limited dof
+  double sign = 1.0;      ///< +1 for a lower limit, -1 for an upper limit
+  double distance = 0.0;  ///< sign * (q - bound) at the start of the step (rad or m)
+};
+
+/// The assembled problem for one mini-step; sized for `max_contacts` contacts and every limited
+/// dof of the model when it is made, so assembling and solving never allocate.
+class ContactProblem {
+ public:
+  ContactProblem(const Model& model, const ContactSettings& settings)
+      : settings_(settings), nv_(model.nv), limit_capacity_(2 * limited_dof_count(model)) {
+    contacts_.reserve(settings.max_contacts);
+    limits_.reserve(limit_capacity_);
+    const int rows = row_capacity();
+    jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
+    inverse_mass_jacobian_t_ = Eigen::MatrixXd::Zero(nv_, rows);
+    delassus_ = Eigen::MatrixXd::Zero(rows, rows);
+    free_row_velocity_ = Eigen::VectorXd::Zero(rows);
+    target_ = Eigen::VectorXd::Zero(rows);
+    impulse_ = Eigen::VectorXd::Zero(rows);
+    velocity_before_ = Eigen::VectorXd::Zero(rows);
+  }
+
+  /// Most rows the problem can hold: 3 per contact plus two per limited dof.
+  int row_capacity() const { return 3 * settings_.max_contacts + limit_capacity_; }
+  /// Removes every constraint.
+  void clear() {
+    contacts_.clear();
+    limits_.clear();
+    active_contacts_ = 0;
+  }
+  /// Adds a contact; returns false (and adds nothing) when the capacity is used up.
+  bool add_contact(const ContactConstraint& contact) {
+    if (static_cast<int>(contacts_.size()) >= settings_.max_contacts) return false;
+    contacts_.push_back(contact);
+    return true;
+  }
+  /// Adds a joint-limit constraint (capacity is two per limited dof, so it is never exceeded).
+  void add_limit(const LimitConstraint& limit) {
+    if (static_cast<int>(limits_.size()) < limit_capacity_) limits_.push_back(limit);
+  }
+
+  int contact_count() const { return static_cast<int>(contacts_.size()); }   ///< contacts in the problem
+  int limit_count() const { return static_cast<int>(limits_.size()); }       ///< limits in the problem
+  int row_count() const { return 3 * contact_count() + limit_count(); }      ///< rows in use
+  int active_contact_count() const { return active_contacts_; }              ///< contacts a solve sees
+  int active_row_count() const { return limit_count() + 3 * active_contacts_; }  ///< rows a solve sees
+  /// First row of contact c.
+  int contact_row(int c) const { return limit_count() + 3 * c; }
+  /// Lets the first `count` contacts take part in solves; the rest keep zero impulse.
+  void set_active_contacts(int count) {
+    active_contacts_ = std::clamp(count, 0, contact_count());
+    impulse_.segment(active_row_count(), row_count() - active_row_count()).setZero();
+  }
+  /// Swaps contacts i and j (to order them before a solve; call before assemble).
+  void swap_contacts(int i, int j) { std::swap(contacts_[i], contacts_[j]); }
+  const std::vector<ContactConstraint>& contacts() const { return contacts_; }  ///< the contacts
+  const std::vector<LimitConstraint>& limits() const { return limits_; }        ///< the limits
+  const ContactSettings& settings() const { return settings_; }                 ///< engine settings
+
+  /// (rows x nv) constraint Jacobian; filled by assemble.
+  auto jacobian() const { return jacobian_.topRows(row_count()); }
+  /// (nv x rows) M^-1 J^T; filled by assemble.
+  auto inverse_mass_jacobian_t() const { return inverse_mass_jacobian_t_.leftCols(row_count()); }
+  /// (rows x rows) Delassus operator J M^-1 J^T, regularised; filled by assemble.
+  auto delassus() const { return delassus_.topLeftCorner(row_count(), row_count()); }
+  /// The active rows' block of the Delassus operator, what solvers work on.
+  auto active_delassus() const { return delassus_.topLeftCorner(active_row_count(), active_row_count()); }
+  /// (rows) J v*: the row velocities without constraint impulses; filled by set_free_velocity.
+  auto free_row_velocity() const { return free_row_velocity_.head(row_count()); }
+  /// (rows) for normal and limit rows the least admissible velocity after the step (m/s or
+  /// rad/s); zero for tangent rows; filled by set_free_velocity.
+  auto target() const { return target_.head(row_count()); }
+  /// (rows) J v: the row velocities at the start of the step; filled by assemble.
+  auto velocity_before() const { return velocity_before_.head(row_count()); }
+  /// (rows) the impulse per row: written by a contact solver, read by apply.
+  auto impulse() { return impulse_.head(row_count()); }
+  /// (rows) the impulse per row.
+  auto impulse() const { return impulse_.head(row_count()); }
+
+  /// Fills the Jacobian, M^-1 J^T and the Delassus operator. Needs the poses, velocities and the
+  /// mass-matrix factorisation in `data`.
+  void assemble(const Model& model, const Data& data) {
+    const int rows = row_count();
+    auto J = jacobian_.topRows(rows);
+    J.setZero();
+    for (int l = 0; l < limit_count(); ++l) J(l, limits_[l].dof) = limits_[l].sign;
+    for (int c = 0; c < contact_count(); ++c) {
+      const ContactConstraint& contact = contacts_[c];
+      const Vector3* directions[3] = {&contact.normal, &contact.t1, &contact.t2};
+      for (int r = 0; r < 3; ++r) {
+        auto row = J.row(contact_row(c) + r);
+        if (contact.body_b != world_index) add_directional_jacobian(model, data, contact.body_b, contact.position, *directions[r], 1.0, row);
+        if (contact.body_a != world_index) add_directional_jacobian(model, data, contact.body_a, contact.position, *directions[r], -1.0, row);
+      }
+    }
+    auto WJt = inverse_mass_jacobian_t_.leftCols(rows);
+    WJt = J.transpose();
+    solve_mass_matrix(model, data, WJt);
+    auto G = delassus_.topLeftCorner(rows, rows);
+    G.noalias() = J * WJt;
+    const double scale = rows > 0 ? G.diagonal().cwiseAbs().maxCoeff() : 0.0;
+    G.diagonal().array() += settings_.regularization * std::max(scale, 1e-300);
+    velocity_before_.head(rows).noalias() = J * data.v;
+  }
+
+  /// Sets the right-hand side for a mini-step of `h` seconds whose unconstrained velocity is
+  /// `free_velocity` (v*): J v* and the targets from gap closing, penetration removal and
+  /// restitution. Needs assemble.
+  template <typename Vector>
+  void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h) {
+    const int rows = row_count();
+    free_row_velocity_.head(rows).noalias() = jacobian_.topRows(rows) * free_velocity;
+    for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
+    for (int c = 0; c < contact_count(); ++c) {
+      const ContactConstraint& contact = contacts_[c];
+      const int row = contact_row(c);
+      target_(row) = normal_target(contact.distance, velocity_before_(row), contact.restitution, h);
+      target_(row + 1) = 0.0;
+      target_(row + 2) = 0.0;
+    }
+  }
+
+  /// v+ = v* + M^-1 J^T impulse, written into `velocity` (which holds v* on entry).
+  template <typename Vector>
+  void apply(Eigen::MatrixBase<Vector>& velocity) const {
+    velocity.noalias() += inverse_mass_jacobian_t_.leftCols(row_count()) * impulse_.head(row_count());
+  }
+
+  /// Row velocities after the impulses: J v* + G impulse (m/s), for residual checks and events.
+  template <typename Vector>
+  void row_velocity_after(Eigen::MatrixBase<Vector>& out) const {
+    const int rows = row_count();
+    out.noalias() = delassus_.topLeftCorner(rows, rows) * impulse_.head(rows);
+    out += free_row_velocity_.head(rows);
+  }
+
+ private:
+  static int limited_dof_count(const Model& model) {
+    int count = 0;
+    for (int k = 0; k < model.nv; ++k) {
+      if (std::isfinite(model.lower_limit(k)) || std::isfinite(model.upper_limit(k))) ++count;
+    }
+    return count;
+  }
+
+  // The least normal velocity after the step: close a gap no faster than it can be closed in
+  // h, push out a fraction of a penetration, and bounce with restitution when an impact happens.
+  double normal_target(double distance, double approach_velocity, double restitution, double h) const {
+    double target = distance >= 0.0 ? -distance / h
+                                    : std::min(settings_.stabilization * (-distance) / h, settings_.max_correction_speed);
+    const bool impact = distance <= settings_.touch_distance || distance + h * approach_velocity < 0.0;
+    if (restitution > 0.0 && impact && approach_velocity < -settings_.restitution_threshold) {
+      target = std::max(target, -restitution * approach_velocity);
+    }
+    return target;
+  }
+
+  ContactSettings settings_;
+  int nv_;
+  int active_contacts_ = 0;
+  int limit_capacity_;
+  std::vector<ContactConstraint> contacts_;
+  std::vector<LimitConstraint> limits_;
+  Eigen::MatrixXd jacobian_;
+  Eigen::MatrixXd inverse_mass_jacobian_t_;
+  Eigen::MatrixXd delassus_;
+  Eigen::VectorXd free_row_velocity_;
+  Eigen::VectorXd target_;
+  Eigen::VectorXd impulse_;
+  Eigen::VectorXd velocity_before_;
+};
+
+}  // namespace partrace::contact

@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// Continuous collision: conservative-advancement time of impact for shapes on an articulated
+/// tree moving with constant joint velocities over a step.
+
+#include <partrace/geometry/collision_model.hpp>
+#include <partrace/geometry/narrow_phase.hpp>
+#include <partrace/multibody/configuration.hpp>
+#include <partrace/multibody/kinematics.hpp>
+
+#include <cmath>
+#include <limits>
+#include <span>
+#include <vector>
+
+namespace partrace::geometry {
+
+/// An upper bound (m/s) on the speed of every point of geom `geom` (world pose `X_WG`) while the
+/// tree moves with joint velocity `v` from the poses in `data`: each revolute dof on the path to
+/// the root adds |qdot| times the distance from its axis origin to the geom centre plus the
+/// geom's bounding radius, each prismatic dof |qdot|, a free joint |omega_i| lever arms and
+/// |v_i|. Exact for a single free body; for chains the lever arms are taken at the start of the
+/// step, which is conservative to first order in the step. Static geoms do not move (0);
+/// an unbounded shape on a moving body gives infinity.
+template <typename Velocity>
+double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, const Transform& X_WG,
+                        const Eigen::MatrixBase<Velocity>& v) {
+  if (geom.body == world_index) return 0.0;
+  const double radius = bounding_radius(geom.shape);
+  double bound = 0.0;
+  for (int j = geom.body; j != world_index; j = model.bodies[j].parent) {
+    const Body& body = model.bodies[j];
+    const double lever = (X_WG.translation - data.X_world[j].translation).norm() + radius;
+    switch (body.joint_type) {
+      case JointType::fixed: break;
+      case JointType::revolute: bound += std::abs(v(body.v_index)) * lever; break;
+      case JointType::prismatic: bound += std::abs(v(body.v_index)); break;
+      case JointType::free:
+        for (int k = 0; k < 3; ++k) bound += std::abs(v(body.v_index + k)) * lever + std::abs(v(body.v_index + 3 + k));
+        break;
+    }
+  }
+  return bound;
+}
+
+/// Workspace for conservative advancement on one Model (a private pose buffer, so the caller's
+/// Data is left untouched). Sized when made; `advance` never allocates.
+class TimeOfImpact {
+ public:
+  /// Result of one search: the time (s) at which the pair first comes within the tolerance, or
+  /// the full horizon when it does not, and the conservative-advancement iterations used.
+  struct Result {
+    double time = 0.0;
+    bool impact = false;
+    int iterations = 0;
+  };
+
+  explicit TimeOfImpact(const Model& model)
+      : data_(model), q_(Eigen::VectorXd::Zero(model.nq)) {}
+
+  /// The first time in [0, horizon] (s) at which geoms `a` and `b`, starting `distance` apart
+  /// (m, > tolerance) with combined speed bound `speed_bound` (m/s), come within `tolerance` (m)
+  /// when the tree moves from `q` with constant velocity `v`. Each iteration advances by the
+  /// remaining gap over the speed bound, so it never steps past the first contact; it stops
+  /// within the tolerance band (tolerance / 2, tolerance].
+  template <typename Config, typename Velocity>
+  Result advance(const Model& model, const CollisionModel& collision, int a, int b, double distance, double speed_bound,
+                 const Eigen::MatrixBase<Config>& q, const Eigen::MatrixBase<Velocity>& v, double horizon, double tolerance,
+                 int max_iterations = 100) {
+    Result result;
+    if (!(speed_bound > 0.0) || distance - tolerance >= speed_bound * horizon) {
+      result.time = horizon;
+      return result;
+    }
+    const Geom& geom_a = collision.geoms()[a];
+    const Geom& geom_b = collision.geoms()[b];
+    double time = 0.0;
+    double gap = distance;
+    while (gap > tolerance && result.iterations < max_iterations) {
+      time += (gap - 0.5 * tolerance) / speed_bound;
+      ++result.iterations;
+      if (time >= horizon) {
+        result.time = horizon;
+        return result;
+      }
+      integrate_configuration(model, q, v, time, q_);
+      update_poses(model, data_, q_);
+      const Transform pose_a = geom_a.body == world_index ? geom_a.X_BG : data_.X_world[geom_a.body] * geom_a.X_BG;
+      const Transform pose_b = geom_b.body == world_index ? geom_b.X_BG : data_.X_world[geom_b.body] * geom_b.X_BG;
+      gap = signed_distance(geom_a.shape, pose_a, geom_b.shape, pose_b).distance;
+    }
+    result.time = time;
+    result.impact = true;
+    return result;
+  }
+
+ private:
+  Data data_;
+  Eigen::VectorXd q_;
+};
+
+}  // namespace partrace::geometry

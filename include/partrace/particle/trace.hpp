@@ -1,0 +1,105 @@
+#pragma once
+/// \file
+/// `Trace`: everything recorded about one particle — its sampled parameters, decimated telemetry,
+/// every contact event, its task metrics and how it ended. Traces are what the analysis reads
+/// and the report writers write.
+
+#include <partrace/contact/contact_event.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace partrace {
+
+/// How a particle's trace ended.
+enum class Outcome {
+  success,            ///< reached the end (or the task's goal) without failing
+  failure,            ///< a failure predicate fired (a fall, a dropped ball, a strike, ...)
+  numerical_failure,  ///< the simulation could not go on (non-finite state, contact solver failure, ...)
+};
+
+/// The name of an outcome, as written in reports.
+constexpr std::string_view to_string(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::success: return "success";
+    case Outcome::failure: return "failure";
+    case Outcome::numerical_failure: return "numerical_failure";
+  }
+  return "unknown";
+}
+
+/// A named number: a sampled parameter (`leg_length`, `link_length[3]`) or a task metric.
+struct NamedValue {
+  std::string name;   ///< identifier, with `[i]` for array elements
+  double value = 0.0; ///< in the unit the model documents for that field
+};
+
+/// A contact event with its shapes and bodies by name, as a trace keeps it.
+struct TraceEvent {
+  double time = 0.0;                                         ///< s
+  contact::ContactEventKind kind = contact::ContactEventKind::begin;
+  std::string shape_a;                                       ///< geom name of A
+  std::string shape_b;                                       ///< geom name of B
+  std::string body_a;                                        ///< body name of A ("world" for the environment)
+  std::string body_b;                                        ///< body name of B
+  Vector3 point = Vector3::Zero();                           ///< world, m
+  Vector3 normal = Vector3::UnitZ();                         ///< world, unit, from A toward B
+  double impulse = 0.0;                                      ///< N s
+
+  /// "A/B": the pair as the analysis and reports write it.
+  std::string pair() const { return shape_a + "/" + shape_b; }
+};
+
+/// Decimated time series of named channels (e.g. base roll, joint angles), sampled together.
+struct Telemetry {
+  std::vector<std::string> channel_names;  ///< one per channel
+  std::vector<double> times;               ///< s, one per sample
+  std::vector<double> values;              ///< row-major: sample i, channel j at i * channels + j
+
+  /// Number of channels.
+  std::size_t channel_count() const { return channel_names.size(); }
+  /// Number of samples.
+  std::size_t sample_count() const { return times.size(); }
+  /// Value of channel `channel` at sample `sample`.
+  double at(std::size_t sample, std::size_t channel) const { return values[sample * channel_count() + channel]; }
+  /// Index of the channel called `name`, if there is one.
+  std::optional<std::size_t> channel(std::string_view name) const {
+    for (std::size_t i = 0; i < channel_names.size(); ++i) {
+      if (channel_names[i] == name) return i;
+    }
+    return std::nullopt;
+  }
+};
+
+/// The record of one particle.
+struct Trace {
+  std::size_t index = 0;                ///< particle index in its ensemble (the random stream's id)
+  int group = 0;                        ///< group id (a policy, a plan, a grid cell)
+  std::string group_name;               ///< group label, e.g. "step_height=0.03"
+  std::vector<NamedValue> parameters;   ///< the sampled (true) parameters, flattened
+  Telemetry telemetry;                  ///< decimated channels
+  std::vector<TraceEvent> events;       ///< every contact event, in time order
+  std::vector<NamedValue> metrics;      ///< task-level numbers measured at the end (final ball position, ...)
+  std::vector<double> final_state;      ///< [q; v] at the end
+  Outcome outcome = Outcome::success;   ///< how it ended
+  std::string outcome_detail;           ///< why ("roll beyond pi/2", "contact_solver_failure: ..."), empty on success
+  double end_time = 0.0;                ///< s: when it ended (the duration unless terminated early)
+
+  /// The value of the parameter or metric called `name`, if present.
+  std::optional<double> parameter(std::string_view name) const { return find(parameters, name); }
+  /// The value of the metric called `name`, if present.
+  std::optional<double> metric(std::string_view name) const { return find(metrics, name); }
+
+ private:
+  static std::optional<double> find(const std::vector<NamedValue>& values, std::string_view name) {
+    for (const NamedValue& v : values) {
+      if (v.name == name) return v.value;
+    }
+    return std::nullopt;
+  }
+};
+
+}  // namespace partrace

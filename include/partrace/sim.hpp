@@ -1,0 +1,8 @@
+#pragma once
+/// \file
+/// The simulation layer: World, State and the time-stepping integrator.
+
+#include <partrace/sim/state.hpp>
+#include <partrace/sim/step_status.hpp>
+#include <partrace/sim/time_stepper.hpp>
+#include <partrace/sim/world.hpp>

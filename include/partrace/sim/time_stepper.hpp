@@ -1,0 +1,403 @@
+#pragma once
+/// \file
+/// `TimeStepper`: the velocity-level time-stepping complementarity integrator with continuous
+/// collision. It models Boost.Odeint's Stepper concept, so `integrate_const` and its observers
+/// can drive a World.
+///
+/// One step of dt is a sequence of mini-steps; each runs the same named stages:
+///
+///     kinematics -> actuation -> collision -> constraints -> solve -> time of impact -> events -> integrate
+///
+/// - kinematics: poses, twists, mass matrix and its factors, bias and passive forces;
+/// - actuation: the system's generalised forces tau at (state, time);
+/// - collision: broad phase, then every contact point closer than the margin, plus joint limits
+///   near their bounds;
+/// - constraints: Jacobian rows and the Delassus operator;
+/// - solve: free velocity v* = v + h M^-1 (tau + passive - bias), then the contact solver's
+///   impulses give v+ (semi-implicit Euler);
+/// - time of impact: conservative advancement along v+ for pairs that are apart; when one would
+///   touch before the mini-step ends, the mini-step is cut to that time and solved again, so a
+///   step never crosses a first contact (tolerance: ContactSettings::touch_distance, in metres;
+///   in time, that distance over the approach speed);
+/// - events: contact begin / end and stick / slip transitions, stamped with the mini-step's
+///   start time;
+/// - integrate: q advances along v+ on the configuration manifold.
+
+#include <partrace/contact/contact_event.hpp>
+#include <partrace/contact/contact_problem.hpp>
+#include <partrace/contact/contact_solvers.hpp>
+#include <partrace/geometry/broad_phase.hpp>
+#include <partrace/geometry/narrow_phase.hpp>
+#include <partrace/geometry/time_of_impact.hpp>
+#include <partrace/multibody/configuration.hpp>
+#include <partrace/multibody/forward_dynamics.hpp>
+#include <partrace/sim/state.hpp>
+#include <partrace/sim/step_status.hpp>
+#include <partrace/sim/world.hpp>
+
+#include <boost/numeric/odeint/stepper/stepper_categories.hpp>
+#include <boost/numeric/odeint/util/unwrap_reference.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace partrace {
+
+/// Counters a stepper keeps over its life.
+struct StepperStatistics {
+  long steps = 0;                ///< calls of step / do_step that succeeded
+  long substeps = 0;             ///< mini-steps taken
+  long time_of_impact_cuts = 0;  ///< mini-steps cut at a time of impact
+  long contact_solves = 0;       ///< contact problems solved (with at least one row)
+  long solver_fallbacks = 0;     ///< solves answered by the fallback solver
+  long solver_failures = 0;      ///< solves that no solver answered
+  long events = 0;               ///< contact events emitted
+  int most_contacts = 0;         ///< largest number of contact points in one mini-step
+};
+
+/// What a system driving a TimeStepper provides: generalised forces (N or N m per dof) at a
+/// state and time. It may also have `on_contact_event(const contact::ContactEvent&)`, which then
+/// receives every event.
+template <typename System>
+concept Actuation = requires(System& system, const State& x, double t, Eigen::Ref<Eigen::VectorXd> tau) {
+  { system(x, t, tau) };
+};
+
+/// The time-stepping complementarity integrator for one World; one per particle in flight.
+/// Every buffer is sized when it is made (contact capacity from ContactSettings::max_contacts), so
+/// a step never allocates. The World must outlive the stepper.
+template <contact::ContactSolver Solver = contact::DefaultContactSolver>
+class TimeStepper {
+ public:
+  using state_type = State;            ///< Boost.Odeint: the state
+  using deriv_type = State;            ///< Boost.Odeint: unused, required by the concept
+  using value_type = double;           ///< Boost.Odeint: scalar type
+  using time_type = double;            ///< Boost.Odeint: time type (s)
+  using order_type = unsigned short;   ///< Boost.Odeint: order type
+  using stepper_category = boost::numeric::odeint::stepper_tag;  ///< a fixed-step stepper
+
+  /// Semi-implicit Euler is first order.
+  static constexpr order_type order() { return 1; }
+
+  explicit TimeStepper(const World& world)
+      : world_(world),
+        data_(world.model()),
+        problem_(world.model(), world.settings()),
+        solver_(problem_),
+        broad_phase_(world.collision()),
+        time_of_impact_(world.model()),
+        tracker_(static_cast<int>(world.collision().candidate_pairs().size())),
+        geom_poses_(world.collision().geom_count()),
+        geom_speed_(world.collision().geom_count(), 0.0),
+        pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
+        pair_modes_(world.collision().candidate_pairs().size()),
+        pair_strongest_(world.collision().candidate_pairs().size(), -1.0),
+        tau_(Eigen::VectorXd::Zero(world.model().nv)),
+        free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
+        velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
+        q_next_(Eigen::VectorXd::Zero(world.model().nq)),
+        row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
+    touched_pairs_.reserve(world.collision().candidate_pairs().size());
+  }
+
+  /// Advances `x` from time `t` by `dt` seconds under `actuation`. On failure the state is left
+  /// at the start of the failing mini-step and the status says why (`failure_detail` more).
+  template <Actuation System>
+  StepStatus step(System& actuation, State& x, double t, double dt) {
+    if (!(std::isfinite(dt) && dt > 0.0)) {
+      failure_detail_ = "dt = " + std::to_string(dt) + " s; need a finite dt > 0";
+      return StepStatus::invalid_time_step;
+    }
+    const Model& model = world_.model();
+    detail::check_size(x.q, model.nq, "x.q", "TimeStepper::step");
+    detail::check_size(x.v, model.nv, "x.v", "TimeStepper::step");
+    double time = t;
+    double remaining = dt;
+    int cuts = 0;
+    while (remaining > 1e-12 * dt) {
+      double h = remaining;
+      const StepStatus status = substep(actuation, x, time, h, cuts < world_.settings().max_substeps);
+      if (status != StepStatus::ok) return status;
+      if (h < remaining) ++cuts;
+      time += h;
+      remaining -= h;
+    }
+    ++statistics_.steps;
+    return StepStatus::ok;
+  }
+
+  /// Boost.Odeint's entry point: advances `x` by `dt` under `system` (pass it with std::ref when
+  /// it must not be copied). Throws StepFailure when the step fails.
+  template <typename System>
+  void do_step(System system, State& x, double t, double dt) {
+    auto& actuation = static_cast<typename boost::numeric::odeint::unwrap_reference<System>::type&>(system);
+    const StepStatus status = step(actuation, x, t, dt);
+    if (status != StepStatus::ok) throw StepFailure(status, t, failure_detail_);
+  }
+
+  const World& world() const { return world_; }                                 ///< the simulated world
+  const Data& data() const { return data_; }                                    ///< kinematics of the last mini-step's start
+  const contact::ContactProblem& contact_problem() const { return problem_; }   ///< the last mini-step's contacts and impulses
+  const StepperStatistics& statistics() const { return statistics_; }           ///< counters
+  const std::string& failure_detail() const { return failure_detail_; }         ///< what the last failure was about
+  /// The contact mode of candidate pair `pair` after the last mini-step.
+  const contact::PairMode& pair_mode(int pair) const { return tracker_.mode(pair); }
+
+ private:
+  template <typename System>
+  StepStatus substep(System& actuation, State& x, double time, double& h, bool allow_cut) {
+    if (StepStatus s = kinematics(x); s != StepStatus::ok) return s;
+    if (StepStatus s = actuate(actuation, x, time); s != StepStatus::ok) return s;
+    if (StepStatus s = collide(x); s != StepStatus::ok) return s;
+    problem_.assemble(world_.model(), data_);
+    if (!(allow_cut && world_.settings().continuous_collision)) {
+      problem_.set_active_contacts(problem_.contact_count());
+      if (StepStatus s = solve(x, h); s != StepStatus::ok) return s;
+      return integrate_and_record(actuation, x, time, h);
+    }
+    // Touching contacts first; pairs that are apart are found by the time of impact instead, so
+    // that a first contact starts exactly when the shapes meet (and bounces from there).
+    problem_.set_active_contacts(touching_contacts_);
+    if (StepStatus s = solve(x, h); s != StepStatus::ok) return s;
+    const double impact = earliest_impact(x, h);
+    const bool cut = impact < h;
+    if (cut) {
+      h = std::max(impact, std::min(world_.settings().min_substep, h));
+      ++statistics_.time_of_impact_cuts;
+    }
+    if (cut || violates_speculative_contacts(h)) {
+      problem_.set_active_contacts(problem_.contact_count());
+      if (StepStatus s = solve(x, h); s != StepStatus::ok) return s;
+    }
+    return integrate_and_record(actuation, x, time, h);
+  }
+
+  // True when the velocity found without the speculative contacts would close one of their gaps
+  // within h (the time of impact can miss this when a body turns during the step).
+  bool violates_speculative_contacts(double h) const {
+    if (touching_contacts_ == problem_.contact_count()) return false;
+    const Eigen::MatrixXd::ConstRowsBlockXpr jacobian = problem_.jacobian();
+    for (int c = touching_contacts_; c < problem_.contact_count(); ++c) {
+      const double normal_velocity = jacobian.row(problem_.contact_row(c)).dot(velocity_next_);
+      if (problem_.contacts()[c].distance + h * normal_velocity < 0.0) return true;
+    }
+    return false;
+  }
+
+  StepStatus kinematics(const State& x) {
+    const Model& model = world_.model();
+    if (!x.q.allFinite() || !x.v.allFinite()) return fail(StepStatus::non_finite_state, "the state holds a non-finite value");
+    forward_kinematics(model, data_, x.q, x.v);
+    mass_matrix(model, data_);
+    try {
+      factor_mass_matrix(model, data_);
+    } catch (const std::runtime_error& error) {
+      return fail(StepStatus::non_finite_state, error.what());
+    }
+    bias_forces(model, data_);
+    passive_forces(model, data_);
+    return StepStatus::ok;
+  }
+
+  template <typename System>
+  StepStatus actuate(System& actuation, const State& x, double time) {
+    tau_.setZero();
+    actuation(x, time, Eigen::Ref<Eigen::VectorXd>(tau_));
+    if (!tau_.allFinite()) return fail(StepStatus::non_finite_state, "the actuation returned a non-finite force");
+    free_acceleration_ = tau_ + data_.passive_forces - data_.bias_forces;
+    solve_mass_matrix(world_.model(), data_, free_acceleration_);
+    return StepStatus::ok;
+  }
+
+  StepStatus collide(const State& x) {
+    const Model& model = world_.model();
+    const geometry::CollisionModel& collision = world_.collision();
+    const contact::ContactSettings& settings = world_.settings();
+    problem_.clear();
+    for (const int pair : touched_pairs_) pair_distance_[pair] = std::numeric_limits<double>::infinity();
+    touched_pairs_.clear();
+    collision.geom_world_poses(data_.X_world, geom_poses_);
+    const auto& geoms = collision.geoms();
+    for (const geometry::GeomPair& pair : broad_phase_.update(collision, geom_poses_, settings.margin)) {
+      geometry::collide(geoms[pair.a].shape, geom_poses_[pair.a], geoms[pair.b].shape, geom_poses_[pair.b], settings.margin, manifold_);
+      if (manifold_.empty()) continue;
+      const int index = world_.pair_index(pair.a, pair.b);
+      const geometry::Material& material = world_.pair_material(index);
+      double closest = std::numeric_limits<double>::infinity();
+      for (const geometry::ContactPoint& point : manifold_) {
+        contact::ContactConstraint constraint;
+        constraint.pair = index;
+        constraint.body_a = geoms[pair.a].body;
+        constraint.body_b = geoms[pair.b].body;
+        constraint.position = point.position;
+        constraint.normal = point.normal;
+        contact::tangent_basis(point.normal, constraint.t1, constraint.t2);
+        constraint.distance = point.distance;
+        constraint.friction = material.friction;
+        constraint.restitution = material.restitution;
+        if (!problem_.add_contact(constraint)) {
+          return fail(StepStatus::contact_capacity_exceeded,
+                      "more than " + std::to_string(settings.max_contacts) + " contact points; raise ContactSettings::max_contacts");
+        }
+        closest = std::min(closest, point.distance);
+      }
+      pair_distance_[index] = closest;
+      touched_pairs_.push_back(index);
+    }
+    // Touching contacts first (see substep).
+    touching_contacts_ = 0;
+    for (int c = 0; c < problem_.contact_count(); ++c) {
+      if (problem_.contacts()[c].distance <= settings.touch_distance) problem_.swap_contacts(c, touching_contacts_++);
+    }
+    for (int dof = 0; dof < model.nv; ++dof) {
+      const double position = x.q(model.bodies[model.dof_body[dof]].q_index);
+      const double above_lower = position - model.lower_limit(dof);
+      const double below_upper = model.upper_limit(dof) - position;
+      if (above_lower < settings.margin) problem_.add_limit({dof, 1.0, above_lower});
+      if (below_upper < settings.margin) problem_.add_limit({dof, -1.0, below_upper});
+    }
+    statistics_.most_contacts = std::max(statistics_.most_contacts, problem_.contact_count());
+    return StepStatus::ok;
+  }
+
+  StepStatus solve(const State& x, double h) {
+    velocity_next_ = x.v + h * free_acceleration_;
+    if (problem_.row_count() == 0) return StepStatus::ok;
+    problem_.set_free_velocity(velocity_next_, h);
+    const contact::ContactSolveReport report = solver_.solve(problem_);
+    ++statistics_.contact_solves;
+    if (report.fell_back) ++statistics_.solver_fallbacks;
+    if (!report.solved) {
+      ++statistics_.solver_failures;
+      return fail(StepStatus::contact_solver_failure, "residual " + std::to_string(report.residual) + " after " +
+                                                          std::to_string(report.iterations) + " iterations, " +
+                                                          std::to_string(problem_.contact_count()) + " contacts");
+    }
+    problem_.apply(velocity_next_);
+    return StepStatus::ok;
+  }
+
+  // The earliest time of impact within h of a pair that is apart now, moving along v+.
+  double earliest_impact(const State& x, double h) {
+    const Model& model = world_.model();
+    const geometry::CollisionModel& collision = world_.collision();
+    const contact::ContactSettings& settings = world_.settings();
+    const auto& geoms = collision.geoms();
+    double fastest = 0.0;
+    for (int g = 0; g < collision.geom_count(); ++g) {
+      geom_speed_[g] = geometry::geom_speed_bound(model, data_, geoms[g], geom_poses_[g], velocity_next_);
+      if (std::isfinite(geom_speed_[g])) fastest = std::max(fastest, geom_speed_[g]);
+    }
+    double earliest = h;
+    if (fastest == 0.0) return earliest;
+    for (const geometry::GeomPair& pair : broad_phase_.update(collision, geom_poses_, settings.margin + 2.0 * fastest * h)) {
+      const double bound = geom_speed_[pair.a] + geom_speed_[pair.b];
+      if (!std::isfinite(bound) || bound == 0.0) continue;
+      const int index = world_.pair_index(pair.a, pair.b);
+      double distance = pair_distance_[index];
+      if (!std::isfinite(distance)) {
+        distance = geometry::signed_distance(geoms[pair.a].shape, geom_poses_[pair.a], geoms[pair.b].shape, geom_poses_[pair.b]).distance;
+      }
+      if (distance <= settings.touch_distance) continue;
+      const auto result = time_of_impact_.advance(model, collision, pair.a, pair.b, distance, bound, x.q, velocity_next_, earliest,
+                                                  settings.touch_distance);
+      if (result.impact) earliest = std::min(earliest, result.time);
+    }
+    return earliest;
+  }
+
+  template <typename System>
+  StepStatus integrate_and_record(System& actuation, State& x, double time, double h) {
+    const Model& model = world_.model();
+    integrate_configuration(model, x.q, velocity_next_, h, q_next_);
+    if (!q_next_.allFinite() || !velocity_next_.allFinite()) {
+      return fail(StepStatus::non_finite_state, "the step produced a non-finite state");
+    }
+    record_modes(h);
+    const auto& pairs = world_.collision().candidate_pairs();
+    const auto& geoms = world_.collision().geoms();
+    statistics_.events += tracker_.finish_step(
+        time,
+        [&](int pair, contact::ContactEvent& event) {
+          event.geom_a = pairs[pair].a;
+          event.geom_b = pairs[pair].b;
+          event.body_a = geoms[pairs[pair].a].body;
+          event.body_b = geoms[pairs[pair].b].body;
+        },
+        [&](const contact::ContactEvent& event) {
+          if constexpr (requires { actuation.on_contact_event(event); }) actuation.on_contact_event(event);
+        });
+    x.q = q_next_;
+    x.v = velocity_next_;
+    ++statistics_.substeps;
+    return StepStatus::ok;
+  }
+
+  // Summarises each pair's contact points into a mode for the event tracker.
+  void record_modes(double h) {
+    const contact::ContactSettings& settings = world_.settings();
+    tracker_.begin_step();
+    auto row_velocity = row_velocity_.head(problem_.row_count());
+    if (problem_.row_count() > 0) problem_.row_velocity_after(row_velocity);
+    const auto impulse = std::as_const(problem_).impulse();
+    const auto& contacts = problem_.contacts();
+    for (const int pair : touched_pairs_) {
+      pair_modes_[pair] = contact::PairMode{};
+      pair_strongest_[pair] = -1.0;
+    }
+    for (int c = 0; c < problem_.contact_count(); ++c) {
+      const int row = problem_.contact_row(c);
+      const contact::ContactConstraint& point = contacts[c];
+      contact::PairMode& mode = pair_modes_[point.pair];
+      const double normal_impulse = std::max(impulse(row), 0.0);
+      const bool loaded = normal_impulse > settings.impulse_threshold;
+      // Touching: carrying load, or within the touch distance now and still at the end of the step.
+      if (loaded || std::max(point.distance, point.distance + h * row_velocity(row)) <= settings.touch_distance) mode.touching = true;
+      if (loaded && std::hypot(row_velocity(row + 1), row_velocity(row + 2)) > settings.slip_speed) mode.sliding = true;
+      // The point: impulse-weighted once loaded; the strongest (or, unloaded, the deepest) sets the normal.
+      const double strength = loaded ? normal_impulse : -1.0 - point.distance;
+      if (strength > pair_strongest_[point.pair]) {
+        pair_strongest_[point.pair] = strength;
+        mode.normal = point.normal;
+        if (mode.impulse == 0.0) mode.point = point.position;
+      }
+      if (loaded) {
+        mode.point = (mode.point * mode.impulse + point.position * normal_impulse) / (mode.impulse + normal_impulse);
+        mode.impulse += normal_impulse;
+      }
+    }
+    for (const int pair : touched_pairs_) tracker_.report(pair, pair_modes_[pair]);
+  }
+
+  StepStatus fail(StepStatus status, std::string detail) {
+    failure_detail_ = std::move(detail);
+    return status;
+  }
+
+  const World& world_;
+  Data data_;
+  contact::ContactProblem problem_;
+  Solver solver_;
+  geometry::BroadPhase broad_phase_;
+  geometry::ContactManifold manifold_;
+  geometry::TimeOfImpact time_of_impact_;
+  contact::ContactEventTracker tracker_;
+  std::vector<Transform> geom_poses_;     // (geoms) X_WG; collide
+  std::vector<double> geom_speed_;        // (geoms) speed bounds along v+, m/s; earliest_impact
+  std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
+  std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
+  std::vector<contact::PairMode> pair_modes_;  // (candidate pairs) mode summary; record_modes
+  std::vector<double> pair_strongest_;    // (candidate pairs) strength of the point setting the normal; record_modes
+  int touching_contacts_ = 0;             // contacts within the touch distance, ordered first; collide
+  Eigen::VectorXd tau_;                   // (nv) actuation; actuate
+  Eigen::VectorXd free_acceleration_;     // (nv) M^-1 (tau + passive - bias); actuate
+  Eigen::VectorXd velocity_next_;         // (nv) v+ ; solve
+  Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record
+  Eigen::VectorXd row_velocity_;          // (rows) constraint-row velocities after the impulses; record_modes
+  StepperStatistics statistics_;
+  std::string failure_detail_;
+};
+
+}  // namespace partrace

@@ -1,0 +1,265 @@
+// The contact engine: the validation scenes of issue 3 against closed forms (see
+// fixtures/contact_scenes.hpp), the friction cone, the contact solvers on contact problems,
+// events, continuous collision, Boost.Odeint compatibility, failure statuses and allocation.
+
+#include "allocation_counter.hpp"
+#include "fixtures/contact_scenes.hpp"
+
+#include <partrace/contact/contact_solvers.hpp>
+#include <partrace/contact/friction_cone.hpp>
+#include <partrace/sim/time_stepper.hpp>
+
+#include <boost/numeric/odeint/integrate/integrate_const.hpp>
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <limits>
+
+using namespace partrace;
+using namespace partrace::test;
+
+namespace {
+
+void check_scene(const SceneResult& result) {
+  CAPTURE(result.scene);
+  CAPTURE(result.measured);
+  CAPTURE(result.expected);
+  CHECK(std::isfinite(result.measured));
+  CHECK(result.error() <= result.tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("scene 1: a box at rest on a plane for 10 s neither sinks, drifts nor moves") {
+  for (const SceneResult& result : box_at_rest()) check_scene(result);
+}
+
+TEST_CASE("scene 2: a block sliding at 2 m/s with mu = 0.3 stops after v^2 / (2 mu g) within 1 %") {
+  check_scene(sliding_block());
+}
+
+TEST_CASE("scene 3: a block on an incline sticks below the friction angle and slides at g (sin - mu cos) above it") {
+  check_scene(block_on_incline(0.2, 0.5));  // tan 0.2 = 0.20 < 0.5: sticks
+  check_scene(block_on_incline(0.5, 0.3));  // tan 0.5 = 0.55 > 0.3: slides
+}
+
+TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta) within 1 %") {
+  check_scene(rolling_sphere(0.2));
+}
+
+TEST_CASE("scene 5: a ball with restitution e bounces to e^2 of its height and with e = 0 stays down") {
+  for (const SceneResult& result : bouncing_ball_apex(0.7)) check_scene(result);
+  for (const SceneResult& result : bouncing_ball_apex(0.0)) check_scene(result);
+}
+
+TEST_CASE("scene 6: a 1 cm pellet at 50 m/s never tunnels through a 2 mm plate and first touches on time") {
+  for (const SceneResult& result : tunnelling()) check_scene(result);
+}
+
+TEST_CASE("scene 7: a stack of four boxes stays standing for 5 s") {
+  check_scene(box_stack());
+}
+
+TEST_CASE("scene 8: a sphere squeezed between position-controlled pads is lifted 10 cm without slipping") {
+  for (const SceneResult& result : squeeze_lift()) check_scene(result);
+}
+
+TEST_CASE("scene 9: a disk rolling on its edge keeps rolling for 2 s without slip or bounce") {
+  for (const SceneResult& result : rolling_disk()) check_scene(result);
+}
+
+TEST_CASE("scene 10: a bouncing ball's begin and end events come at the analytic impact times") {
+  for (const SceneResult& result : bouncing_ball_events()) check_scene(result);
+}
+
+TEST_CASE("the friction polygon projection keeps inner points and projects outer ones onto the boundary") {
+  const Eigen::Vector2d inside(0.2, 0.1);
+  CHECK(contact::project_onto_friction_polygon(inside, 1.0, 4).isApprox(inside));
+  // The 4-edge polygon of radius 1 is the diamond |x| + |y| <= 1.
+  const Eigen::Vector2d outside(2.0, 0.0);
+  CHECK(contact::project_onto_friction_polygon(outside, 1.0, 4).isApprox(Eigen::Vector2d(1.0, 0.0)));
+  const Eigen::Vector2d diagonal(1.0, 1.0);
+  CHECK(contact::project_onto_friction_polygon(diagonal, 1.0, 4).isApprox(Eigen::Vector2d(0.5, 0.5)));
+  for (int edges : {4, 6, 8, 16}) {
+    const Eigen::Vector2d projected = contact::project_onto_friction_polygon(Eigen::Vector2d(3.0, -2.0), 0.5, edges);
+    CHECK(projected.norm() <= 0.5 + 1e-12);
+    CHECK(projected.norm() >= 0.5 * std::cos(M_PI / edges) - 1e-12);
+  }
+  CHECK(contact::project_onto_friction_polygon(Eigen::Vector2d(1.0, 1.0), 0.0, 4).norm() == 0.0);
+  Vector3 t1, t2;
+  const Vector3 normal = Vector3(0.3, -0.4, 0.8).normalized();
+  contact::tangent_basis(normal, t1, t2);
+  CHECK(std::abs(t1.dot(normal)) < 1e-15);
+  CHECK(std::abs(t2.dot(normal)) < 1e-15);
+  CHECK(t1.cross(t2).isApprox(normal, 1e-14));
+}
+
+TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impulses balance gravity") {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.15, 0.1);
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  const World world = scene.build();
+  const double dt = 1e-3;
+  auto normal_impulse = [&](auto& stepper) {
+    State x = State::neutral(world.model());
+    place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05));
+    Unactuated passive;
+    for (int i = 0; i < 20; ++i) REQUIRE(stepper.step(passive, x, i * dt, dt) == StepStatus::ok);
+    const contact::ContactProblem& problem = stepper.contact_problem();
+    double total = 0.0;
+    for (int c = 0; c < problem.contact_count(); ++c) total += problem.impulse()(problem.contact_row(c));
+    return total;
+  };
+  TimeStepper<contact::LemkeContactSolver> lemke(world);
+  TimeStepper<contact::PgsContactSolver> pgs(world);
+  const double weight_impulse = world.model().total_mass() * standard_gravity * dt;
+  CHECK(normal_impulse(lemke) == doctest::Approx(weight_impulse).epsilon(1e-6));
+  CHECK(normal_impulse(pgs) == doctest::Approx(weight_impulse).epsilon(1e-5));
+}
+
+TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with names") {
+  SceneBuilder scene;
+  const Vector3 size(0.1, 0.1, 0.05);
+  scene.free_body("block", solid_box(1000.0, size), geometry::Box::from_size(size), material(0.4));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.4));
+  const World world = scene.build();
+  TimeStepper<> stepper(world);
+  State x = State::neutral(world.model());
+  // Thrown forward from 2 cm up: lands sliding, stops sticking, and never leaves.
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.025 + 0.02), Quaternion::Identity(), spatial(Vector3::Zero(), Vector3(1.0, 0, 0)));
+  EventLog log;
+  for (int i = 0; i < 600; ++i) REQUIRE(stepper.step(log, x, i * 1e-3, 1e-3) == StepStatus::ok);
+  REQUIRE(log.events.size() >= 3);
+  CHECK(log.events[0].kind == contact::ContactEventKind::begin);
+  CHECK(log.events[1].kind == contact::ContactEventKind::slip);
+  CHECK(log.events.back().kind == contact::ContactEventKind::stick);
+  CHECK(world.pair_name(log.events[0]) == "block/ground");
+  CHECK(world.body_name(log.events[0].body_b) == "world");
+  // Free fall of 2 cm takes sqrt(2 h / g); the landing event comes at that time.
+  CHECK(log.events[0].time == doctest::Approx(std::sqrt(2 * 0.02 / standard_gravity)).epsilon(0.01));
+  CHECK(log.events[0].normal.isApprox(Vector3(0, 0, -1)));
+  CHECK(log.events[0].impulse > 0.0);
+  // The plastic landing's normal impulse m v_z brings a friction impulse mu m v_z that takes
+  // mu v_z off the forward speed; then it slides at mu g deceleration until it sticks.
+  const double landing_speed = std::sqrt(2 * standard_gravity * 0.02);
+  const double stop_time = log.events.back().time - log.events[1].time;
+  CHECK(stop_time == doctest::Approx((1.0 - 0.4 * landing_speed) / (0.4 * standard_gravity)).epsilon(0.02));
+}
+
+TEST_CASE("a joint limit stops a falling pendulum at the bound") {
+  ModelBuilder builder;
+  builder.add_body("arm", "world", JointSpec::revolute("hinge", Vector3::UnitY()).with_limits(-0.5, 0.5),
+                   point_mass(1.0, Vector3(0.3, 0, 0)));
+  Model model = builder.build();
+  geometry::CollisionModel collision(model);
+  const World world(std::move(model), std::move(collision));
+  TimeStepper<> stepper(world);
+  State x = State::neutral(world.model());
+  Unactuated passive;
+  double lowest = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    REQUIRE(stepper.step(passive, x, i * 1e-3, 1e-3) == StepStatus::ok);
+    lowest = std::max(lowest, x.q(0));
+  }
+  // Gravity swings the arm to positive angles about +y (x toward -z); the limit holds it at 0.5 rad.
+  CHECK(lowest < 0.5 + 1e-3);
+  CHECK(x.q(0) == doctest::Approx(0.5).epsilon(1e-3));
+  CHECK(std::abs(x.v(0)) < 1e-6);
+}
+
+TEST_CASE("Boost.Odeint's integrate_const drives the stepper and calls its observer") {
+  BouncingBall ball(0.0);
+  TimeStepper<> stepper(ball.world);
+  State x = State::neutral(ball.world.model());
+  place_free_body(ball.world.model(), x, 0, Vector3(0, 0, 0.05 + 0.2));
+  Unactuated passive;
+  int observed = 0;
+  double last_time = -1.0;
+  const std::size_t steps = boost::numeric::odeint::integrate_const(std::ref(stepper), std::ref(passive), x, 0.0, 1.0, 1e-3,
+                                                                    [&](const State&, double t) {
+                                                                      ++observed;
+                                                                      last_time = t;
+                                                                    });
+  CHECK(steps == 1000);
+  CHECK(observed == 1001);
+  CHECK(last_time == doctest::Approx(1.0));
+  CHECK(x.q(2) == doctest::Approx(0.05).epsilon(1e-3));
+}
+
+TEST_CASE("failures end the step with a status the caller sees") {
+  SUBCASE("a non-finite state") {
+    BouncingBall ball(0.0);
+    TimeStepper<> stepper(ball.world);
+    State x = State::neutral(ball.world.model());
+    x.v(3) = std::numeric_limits<double>::quiet_NaN();
+    Unactuated passive;
+    CHECK(stepper.step(passive, x, 0.0, 1e-3) == StepStatus::non_finite_state);
+    CHECK_THROWS_AS(stepper.do_step(std::ref(passive), x, 0.0, 1e-3), StepFailure);
+  }
+  SUBCASE("an actuation that returns NaN") {
+    BouncingBall ball(0.0);
+    TimeStepper<> stepper(ball.world);
+    State x = State::neutral(ball.world.model());
+    auto broken = [](const State&, double, Eigen::Ref<Eigen::VectorXd> tau) { tau.setConstant(std::numeric_limits<double>::infinity()); };
+    CHECK(stepper.step(broken, x, 0.0, 1e-3) == StepStatus::non_finite_state);
+  }
+  SUBCASE("more contact points than the reserved capacity") {
+    SceneBuilder scene;
+    scene.settings.max_contacts = 2;
+    const Vector3 size(0.1, 0.1, 0.1);
+    scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+    scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+    const World world = scene.build();
+    TimeStepper<> stepper(world);
+    State x = State::neutral(world.model());
+    place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05));
+    Unactuated passive;
+    CHECK(stepper.step(passive, x, 0.0, 1e-3) == StepStatus::contact_capacity_exceeded);
+    CHECK(stepper.failure_detail().find("max_contacts") != std::string::npos);
+  }
+  SUBCASE("a bad time step") {
+    BouncingBall ball(0.0);
+    TimeStepper<> stepper(ball.world);
+    State x = State::neutral(ball.world.model());
+    Unactuated passive;
+    CHECK(stepper.step(passive, x, 0.0, -1e-3) == StepStatus::invalid_time_step);
+    CHECK(stepper.step(passive, x, 0.0, 0.0) == StepStatus::invalid_time_step);
+  }
+}
+
+TEST_CASE("bad contact settings and materials throw naming the field") {
+  contact::ContactSettings settings;
+  settings.friction_edges = 3;
+  CHECK_THROWS_WITH_AS(settings.validate(), doctest::Contains("friction_edges"), std::invalid_argument);
+  settings = {};
+  settings.margin = -1.0;
+  CHECK_THROWS_WITH_AS(settings.validate(), doctest::Contains("margin"), std::invalid_argument);
+  settings = {};
+  settings.max_contacts = 0;
+  CHECK_THROWS_WITH_AS(settings.validate(), doctest::Contains("max_contacts"), std::invalid_argument);
+  BouncingBall ball(0.0);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material("ball", "ground", {-0.1, 0.0}), doctest::Contains("friction"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material("ball", "ground", {0.5, 1.5}), doctest::Contains("restitution"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material("ball", "table", {0.5, 0.0}), doctest::Contains("table"), std::invalid_argument);
+  ball.world.set_pair_material("ball", "ground", {0.9, 0.3});
+  CHECK(ball.world.pair_material(0).friction == 0.9);
+}
+
+TEST_CASE("the step loop allocates nothing") {
+  SqueezeLift scene;
+  const Model& model = scene.world.model();
+  TimeStepper<> stepper(scene.world);
+  State x = State::neutral(model);
+  x.q(1) = -0.06;
+  x.q(2) = 0.06;
+  place_free_body(model, x, model.body_index("ball"), Vector3(0, 0, SqueezeLift::ball_radius + 0.01));
+  SqueezeLift::Controller controller{model};
+  // Warm up through first contacts so every code path (time of impact, events) has run once.
+  for (int i = 0; i < 300; ++i) REQUIRE(stepper.step(controller, x, i * 1e-3, 1e-3) == StepStatus::ok);
+  REQUIRE(stepper.statistics().time_of_impact_cuts > 0);
+  const AllocationCounter allocations;
+  for (int i = 300; i < 800; ++i) REQUIRE(stepper.step(controller, x, i * 1e-3, 1e-3) == StepStatus::ok);
+  CHECK(allocations.count() == 0);
+  CHECK(stepper.statistics().contact_solves > 0);
+}
