@@ -51,7 +51,8 @@ install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/partrace)
 
 # Flags for the project's own executables (not propagated to consumers).
 add_library(partrace_project_options INTERFACE)
-target_compile_options(partrace_project_options INTERFACE -Wall -Wextra -Wpedantic)
+# Designated initializers that leave defaulted members out are the intended style, not a slip.
+target_compile_options(partrace_project_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(PARTRACE_SANITIZE)
   target_compile_options(partrace_project_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -8,4 +8,6 @@
 #include <partrace/geometry.hpp>
 #include <partrace/math.hpp>
 #include <partrace/multibody.hpp>
+#include <partrace/particle.hpp>
+#include <partrace/sampling.hpp>
 #include <partrace/sim.hpp>

@@ -5,6 +5,7 @@
 /// and the report writers write.
 
 #include <partrace/contact/contact_event.hpp>
+#include <partrace/sampling/named_value.hpp>
 
 #include <cstddef>
 #include <optional>
@@ -30,12 +31,6 @@ constexpr std::string_view to_string(Outcome outcome) {
   }
   return "unknown";
 }
-
-/// A named number: a sampled parameter (`leg_length`, `link_length[3]`) or a task metric.
-struct NamedValue {
-  std::string name;   ///< identifier, with `[i]` for array elements
-  double value = 0.0; ///< in the unit the model documents for that field
-};
 
 /// A contact event with its shapes and bodies by name, as a trace keeps it.
 struct TraceEvent {

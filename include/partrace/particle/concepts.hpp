@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// What a particle's parts must provide, as C++20 concepts with `static_assert` checks whose
+/// messages say what to add.
+///
+/// A **model** is a type with static members (a traits class):
+///   - `Params`: the parameters the uncertainty perturbs (copyable);
+///   - `static World build_world(const Params&)`: the robot and its environment;
+///   - `static State initial_state(const Params&, const World&)`: where the trace starts (may
+///     throw std::exception: the particle then ends as a numerical failure);
+///   - `static std::vector<std::string> channel_names()`: the telemetry channels;
+///   - `static void record(const World&, const State&, double time, std::span<double> channels)`;
+///   - `static std::optional<std::string> failure(const World&, const State&, double time)`: a
+///     task failure (a fall...) ends the trace when it returns a reason;
+///   - optionally `static std::vector<NamedValue> metrics(const World&, const State&, double time)`
+///     measured at the end, and `static void apply_command(const World&, const State&,
+///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
+///     command to generalised forces (actuator saturation); without it tau = command.
+///
+/// A **controller** is made from the nominal `Params` only, and provides `double period() const`
+/// (s; infinity for none) and `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>
+/// command)` writing an nv-sized command.
+
+#include <partrace/particle/sensors.hpp>
+#include <partrace/particle/trace.hpp>
+#include <partrace/sim/state.hpp>
+#include <partrace/sim/world.hpp>
+
+#include <concepts>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace partrace {
+
+/// A model a particle can simulate (see the file comment).
+template <class M>
+concept ParticleModel = requires(const typename M::Params& params, const World& world, const State& state, double time,
+                                 std::span<double> channels) {
+  requires std::copy_constructible<typename M::Params>;
+  { M::build_world(params) } -> std::same_as<World>;
+  { M::initial_state(params, world) } -> std::same_as<State>;
+  { M::channel_names() } -> std::same_as<std::vector<std::string>>;
+  { M::record(world, state, time, channels) };
+  { M::failure(world, state, time) } -> std::same_as<std::optional<std::string>>;
+};
+
+/// A controller for model M: made from the nominal Params, with a period and a control law.
+template <class C, class M>
+concept ParticleController = std::constructible_from<C, const typename M::Params&> &&
+                             requires(C& controller, const C& constant, const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
+                               { constant.period() } -> std::convertible_to<double>;
+                               { controller.control(readings, command) };
+                             };
+
+/// Checks ParticleModel<M> member by member so that a misuse names what is missing.
+template <class M>
+consteval bool check_particle_model() {
+  static_assert(requires { typename M::Params; }, "a particle model needs a nested `Params` type: the parameters the uncertainty perturbs");
+  static_assert(requires(const typename M::Params& p) {
+    { M::build_world(p) } -> std::same_as<World>;
+  }, "a particle model needs `static World build_world(const Params&)` that builds the robot and its environment");
+  static_assert(requires(const typename M::Params& p, const World& w) {
+    { M::initial_state(p, w) } -> std::same_as<State>;
+  }, "a particle model needs `static State initial_state(const Params&, const World&)`: where a trace starts");
+  static_assert(requires {
+    { M::channel_names() } -> std::same_as<std::vector<std::string>>;
+  }, "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");
+  static_assert(requires(const World& w, const State& x, double t, std::span<double> c) { M::record(w, x, t, c); },
+                "a particle model needs `static void record(const World&, const State&, double time, std::span<double> channels)`");
+  static_assert(requires(const World& w, const State& x, double t) {
+    { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
+  }, "a particle model needs `static std::optional<std::string> failure(const World&, const State&, double time)`; "
+     "return std::nullopt while the task goes on");
+  return ParticleModel<M>;
+}
+
+/// Checks ParticleController<C, M> so that a misuse names what is missing.
+template <class C, class M>
+consteval bool check_particle_controller() {
+  static_assert(std::constructible_from<C, const typename M::Params&>,
+                "a controller must be constructible from the model's nominal `const Params&` (it never sees the true ones)");
+  static_assert(requires(const C& c) {
+    { c.period() } -> std::convertible_to<double>;
+  }, "a controller needs `double period() const`: its control period in seconds");
+  static_assert(requires(C& c, const SensorReadings& r, Eigen::Ref<Eigen::VectorXd> u) { c.control(r, u); },
+                "a controller needs `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd> command)`");
+  return ParticleController<C, M>;
+}
+
+/// The controller of a passive robot: never acts.
+struct PassiveController {
+  template <typename Params>
+  explicit PassiveController(const Params&) {}
+  /// No control iterations.
+  double period() const { return std::numeric_limits<double>::infinity(); }
+  /// Writes nothing (the command stays zero).
+  void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>) {}
+};
+
+}  // namespace partrace

@@ -1,0 +1,214 @@
+#pragma once
+/// \file
+/// `Particle<Model, Distributions, Controller>`: one sampled robot traced from start to end.
+///
+/// For particle `index` of an ensemble seeded with `seed`:
+///   true Params = distributions.sample(stream(seed, index, parameters), nominal)
+///   World = Model::build_world(true Params); State = Model::initial_state(true Params, World)
+///   Controller made from the nominal Params (it never sees the true ones)
+///   loop until the duration or Model::failure:
+///     at every control period: noisy sensors -> controller -> command, which takes effect after
+///     the lag plus a jitter re-drawn every iteration; steps are cut at those times exactly
+///     record telemetry every telemetry period, and every contact event
+/// The trace depends only on (seed, index, configuration): never on threads or scheduling.
+
+#include <partrace/particle/concepts.hpp>
+#include <partrace/particle/control_lag.hpp>
+#include <partrace/sampling/concepts.hpp>
+#include <partrace/sampling/random_stream.hpp>
+#include <partrace/sim/time_stepper.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <span>
+#include <sstream>
+#include <type_traits>
+
+namespace partrace {
+
+/// How a particle is traced. Times in seconds.
+struct ParticleOptions {
+  double duration = 10.0;          ///< simulated time of a full trace
+  double time_step = 1e-3;         ///< largest physics step
+  double telemetry_period = 0.01;  ///< decimation of the telemetry channels
+  SensorNoise sensor_noise;        ///< per-read sensor noise
+  ControlLag control_lag;          ///< delay and per-iteration jitter of commands
+  bool nominal_first = false;      ///< particle 0 is the unperturbed nominal robot, as the paper compares with it
+  int command_capacity = 64;       ///< commands that may be in flight at once
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const {
+    auto positive = [](const char* name, double value) {
+      if (!(std::isfinite(value) && value > 0.0)) {
+        std::ostringstream message;
+        message << "ParticleOptions: " << name << " must be positive and finite, got " << value;
+        throw std::invalid_argument(message.str());
+      }
+    };
+    positive("duration", duration);
+    positive("time_step", time_step);
+    positive("telemetry_period", telemetry_period);
+    sensor_noise.validate();
+    control_lag.validate();
+    if (command_capacity < 1) throw std::invalid_argument("ParticleOptions: command_capacity must be >= 1");
+  }
+};
+
+/// One particle type: a model, the distributions of its uncertain parameters, and a controller.
+/// `Distributions` may be given as `decltype(set)` of a `constexpr auto set`: cv-qualifiers are dropped.
+template <class Model, class Distributions, class Controller>
+class Particle {
+  using distributions_type = std::remove_cvref_t<Distributions>;
+  static_assert(check_particle_model<Model>());
+  static_assert(sampling::check_parameter_distributions<distributions_type, typename Model::Params>());
+  static_assert(check_particle_controller<Controller, Model>());
+
+ public:
+  using model_type = Model;                     ///< the model
+  using params_type = typename Model::Params;   ///< its parameters
+  using controller_type = Controller;           ///< the controller
+
+  /// A particle type perturbing `nominal` with `distributions`; throws std::invalid_argument on
+  /// bad options.
+  Particle(distributions_type distributions, params_type nominal, ParticleOptions options)
+      : distributions_(std::move(distributions)), nominal_(std::move(nominal)), options_(options) {
+    options_.validate();
+  }
+
+  const params_type& nominal() const { return nominal_; }       ///< the nominal (expected) parameters
+  const ParticleOptions& options() const { return options_; }   ///< tracing options
+  const distributions_type& distributions() const { return distributions_; }  ///< the uncertainty
+
+  /// The true parameters of particle `index` of an ensemble seeded with `seed`.
+  params_type true_parameters(std::uint64_t seed, std::size_t index) const {
+    if (options_.nominal_first && index == 0) return nominal_;
+    sampling::RandomStream stream(seed, index, sampling::StreamId::parameters);
+    return distributions_.sample(stream, nominal_);
+  }
+
+  /// Traces particle `index`. Never throws for a numerical problem: a failed initial state, a
+  /// non-finite state or a contact-solver failure ends the trace as Outcome::numerical_failure.
+  Trace run(std::uint64_t seed, std::size_t index) const {
+    Trace trace;
+    trace.index = index;
+    const params_type truth = true_parameters(seed, index);
+    trace.parameters = distributions_.values(truth);
+    trace.telemetry.channel_names = Model::channel_names();
+    try {
+      const World world = Model::build_world(truth);
+      State state = Model::initial_state(truth, world);
+      simulate(world, state, seed, index, trace);
+    } catch (const std::exception& error) {
+      trace.outcome = Outcome::numerical_failure;
+      trace.outcome_detail = error.what();
+    }
+    return trace;
+  }
+
+ private:
+  // Records events with names, and applies the active command as generalised forces.
+  struct Plant {
+    const World& world;
+    const CommandPipeline& commands;
+    Trace& trace;
+    void operator()(const State& x, double, Eigen::Ref<Eigen::VectorXd> tau) {
+      if constexpr (requires { Model::apply_command(world, x, commands.active(), tau); }) {
+        Model::apply_command(world, x, commands.active(), tau);
+      } else {
+        tau = commands.active();
+      }
+    }
+    void on_contact_event(const contact::ContactEvent& event) {
+      trace.events.push_back({event.time, event.kind, world.geom_name(event.geom_a), world.geom_name(event.geom_b),
+                              world.body_name(event.body_a), world.body_name(event.body_b), event.point, event.normal, event.impulse});
+    }
+  };
+
+  void simulate(const World& world, State& state, std::uint64_t seed, std::size_t index, Trace& trace) const {
+    const int nv = world.model().nv;
+    Controller controller(nominal_);
+    TimeStepper<> stepper(world);
+    SensorSuite sensors(world, options_.sensor_noise);
+    CommandPipeline commands(nv, options_.command_capacity);
+    sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
+    sampling::RandomStream jitter_stream(seed, index, sampling::StreamId::control_jitter);
+    Plant plant{world, commands, trace};
+    Eigen::VectorXd command = Eigen::VectorXd::Zero(nv);
+    std::vector<double> geom_impulse(world.collision().geom_count(), 0.0);
+    std::vector<double> channels(trace.telemetry.channel_count(), 0.0);
+    const std::size_t expected_samples = static_cast<std::size_t>(options_.duration / options_.telemetry_period) + 2;
+    trace.telemetry.times.reserve(expected_samples);
+    trace.telemetry.values.reserve(expected_samples * channels.size());
+
+    const double period = controller.period();
+    const bool controlled = std::isfinite(period) && period > 0.0;
+    const double duration = options_.duration;
+    // Times are computed as multiples of their periods, so no drift accumulates.
+    long control_iteration = 0;
+    long sample_index = 0;
+    double last_step = 0.0;
+    double time = 0.0;
+    auto next_control = [&] { return controlled ? static_cast<double>(control_iteration) * period : std::numeric_limits<double>::infinity(); };
+    auto next_sample = [&] { return static_cast<double>(sample_index) * options_.telemetry_period; };
+    const double resolution = 1e-12 * std::max(1.0, duration);
+    while (true) {
+      if (next_sample() <= time + resolution) {
+        Model::record(world, state, time, std::span<double>(channels));
+        trace.telemetry.times.push_back(time);
+        trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
+        ++sample_index;
+      }
+      if (std::optional<std::string> reason = Model::failure(world, state, time)) {
+        trace.outcome = Outcome::failure;
+        trace.outcome_detail = *reason;
+        break;
+      }
+      if (time >= duration - resolution) break;
+      if (next_control() <= time + resolution) {
+        per_geom_impulse(stepper, world, geom_impulse);
+        const SensorReadings& readings =
+            sensors.read(world, state, time, last_step, [&](int geom) { return geom_impulse[geom]; }, noise_stream);
+        command.setZero();
+        controller.control(readings, command);
+        commands.push(command, time, options_.control_lag, jitter_stream);
+        ++control_iteration;
+      }
+      commands.release(time + resolution);
+      const double until = std::min({time + options_.time_step, duration, next_control(), next_sample(), commands.next_release()});
+      const double h = std::max(until - time, resolution);
+      const StepStatus status = stepper.step(plant, state, time, h);
+      if (status != StepStatus::ok) {
+        trace.outcome = Outcome::numerical_failure;
+        trace.outcome_detail = std::string(to_string(status)) + ": " + stepper.failure_detail();
+        break;
+      }
+      last_step = h;
+      time = until;
+    }
+    trace.end_time = time;
+    trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
+    trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());
+    if constexpr (requires { Model::metrics(world, state, time); }) trace.metrics = Model::metrics(world, state, time);
+  }
+
+  // Each geom's total normal impulse (N s) in the stepper's last mini-step.
+  static void per_geom_impulse(const TimeStepper<>& stepper, const World& world, std::vector<double>& impulse) {
+    std::fill(impulse.begin(), impulse.end(), 0.0);
+    const contact::ContactProblem& problem = stepper.contact_problem();
+    const auto& pairs = world.collision().candidate_pairs();
+    for (int c = 0; c < problem.contact_count(); ++c) {
+      const double value = problem.impulse()(problem.contact_row(c));
+      const geometry::GeomPair& pair = pairs[problem.contacts()[c].pair];
+      impulse[pair.a] += value;
+      impulse[pair.b] += value;
+    }
+  }
+
+  distributions_type distributions_;
+  params_type nominal_;
+  ParticleOptions options_;
+};
+
+}  // namespace partrace

@@ -1,0 +1,274 @@
+// The particle layer: control lag and jitter measured on a plant with a closed-form response,
+// sensor noise statistics, failure predicates, numerical failures, and bit-identical traces
+// across thread counts, shards and resumed runs.
+
+#include <partrace/multibody/model_builder.hpp>
+#include <partrace/particle.hpp>
+#include <partrace/sampling.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace partrace;
+
+namespace {
+
+// A 1 kg block on a frictionless rail along x (no gravity along it), started at rest.
+struct Slider {
+  struct Params {
+    double mass = 1.0;            ///< kg
+    double initial_velocity = 0;  ///< m/s; NaN makes the state non-finite (a planted failure)
+    double fail_beyond = 1e9;     ///< m: the task fails when the block passes this position
+  };
+  static World build_world(const Params& params) {
+    ModelBuilder builder;
+    builder.add_body("block", "world", JointSpec::prismatic("rail", Vector3::UnitX()), point_mass(params.mass, Vector3::Zero()));
+    Model model = builder.build();
+    geometry::CollisionModel collision(model);
+    return World(std::move(model), std::move(collision));
+  }
+  static State initial_state(const Params& params, const World& world) {
+    State state = State::neutral(world.model());
+    state.v(0) = params.initial_velocity;
+    return state;
+  }
+  static std::vector<std::string> channel_names() { return {"position", "velocity"}; }
+  static void record(const World&, const State& x, double, std::span<double> channels) {
+    channels[0] = x.q(0);
+    channels[1] = x.v(0);
+  }
+  static std::optional<std::string> failure(const World&, const State& x, double) {
+    if (x.q(0) > 0.05 && x.q(0) > fail_threshold(x)) return "passed the end of the rail";
+    return std::nullopt;
+  }
+  // The threshold travels in the state's velocity sign only for this test; a real model would keep it in Params.
+  static double fail_threshold(const State&) { return threshold; }
+  static inline double threshold = 1e9;
+  static std::vector<NamedValue> metrics(const World&, const State& x, double) {
+    return {{"final_position", x.q(0)}, {"final_velocity", x.v(0)}};
+  }
+};
+
+// Pushes with 1 N from its 10th iteration (t = 0.1 s) on, at 100 Hz.
+struct StepPusher {
+  explicit StepPusher(const Slider::Params&) {}
+  double period() const { return 0.01; }
+  void control(const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
+    command(0) = readings.time >= 0.1 - 1e-9 ? 1.0 : 0.0;
+  }
+};
+
+// Holds the block at the origin by PD on its noisy, lagged encoder.
+struct Holder {
+  explicit Holder(const Slider::Params& nominal) : mass(nominal.mass) {}
+  double mass;
+  double period() const { return 0.005; }
+  void control(const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
+    command(0) = -mass * (40.0 * readings.joint_position(0) + 12.0 * readings.joint_velocity(0));
+  }
+};
+
+constexpr auto no_uncertainty = distributions();
+constexpr auto slider_uncertainty = distributions(field<&Slider::Params::mass>("mass", normal_relative(0.1)),
+                                                  field<&Slider::Params::initial_velocity>("initial_velocity", uniform(-0.2, 0.2)));
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+void check_identical(const Trace& a, const Trace& b) {
+  CHECK(a.index == b.index);
+  CHECK(a.outcome == b.outcome);
+  CHECK(same_bits(a.end_time, b.end_time));
+  REQUIRE(a.telemetry.values.size() == b.telemetry.values.size());
+  for (std::size_t i = 0; i < a.telemetry.values.size(); ++i) REQUIRE(same_bits(a.telemetry.values[i], b.telemetry.values[i]));
+  REQUIRE(a.final_state.size() == b.final_state.size());
+  for (std::size_t i = 0; i < a.final_state.size(); ++i) CHECK(same_bits(a.final_state[i], b.final_state[i]));
+  REQUIRE(a.parameters.size() == b.parameters.size());
+  for (std::size_t i = 0; i < a.parameters.size(); ++i) CHECK(same_bits(a.parameters[i].value, b.parameters[i].value));
+}
+
+}  // namespace
+
+TEST_CASE("a command reaches the plant after the lag plus a jitter re-drawn every iteration") {
+  using P = Particle<Slider, decltype(no_uncertainty), StepPusher>;
+  ParticleOptions options;
+  options.duration = 0.5;
+  options.control_lag = {0.013, 0.0};
+  const P exact(no_uncertainty, Slider::Params{}, options);
+  // v(T) = (F / m) (T - t_on) for a unit force switched on at t_on (exact for semi-implicit
+  // Euler, whose velocity update is exact under a constant force): invert for t_on.
+  auto switch_on_time = [&](const Trace& trace, double mass) { return options.duration - mass * *trace.metric("final_velocity"); };
+  CHECK(switch_on_time(exact.run(1, 0), 1.0) == doctest::Approx(0.113).epsilon(1e-6));
+  options.control_lag = {0.02, 0.004};
+  const P jittered(no_uncertainty, Slider::Params{}, options);
+  double earliest = 1.0;
+  double latest = 0.0;
+  for (std::size_t i = 0; i < 40; ++i) {
+    const double t_on = switch_on_time(jittered.run(7, i), 1.0);
+    earliest = std::min(earliest, t_on);
+    latest = std::max(latest, t_on);
+  }
+  CHECK(earliest >= 0.12 - 0.004 - 1e-6);
+  CHECK(latest <= 0.12 + 0.004 + 1e-6);
+  CHECK(latest - earliest > 0.004);  // the jitter is really drawn: 40 draws span most of its 8 ms range
+}
+
+TEST_CASE("the command pipeline delays, orders and never overtakes") {
+  CommandPipeline pipeline(1, 4);
+  sampling::RandomStream stream(1, 0, sampling::StreamId::control_jitter);
+  Eigen::VectorXd command(1);
+  command << 1.0;
+  CHECK(pipeline.push(command, 0.0, {0.05, 0.0}, stream) == doctest::Approx(0.05));
+  command << 2.0;
+  // A shorter lag would land before the first command; it waits for it instead.
+  CHECK(pipeline.push(command, 0.01, {0.01, 0.0}, stream) == doctest::Approx(0.05));
+  pipeline.release(0.049);
+  CHECK(pipeline.active()(0) == 0.0);
+  pipeline.release(0.05);
+  CHECK(pipeline.active()(0) == 2.0);
+  CHECK(std::isinf(pipeline.next_release()));
+  for (int i = 0; i < 4; ++i) pipeline.push(command, 1.0, {1.0, 0.0}, stream);
+  CHECK_THROWS_AS(pipeline.push(command, 1.0, {1.0, 0.0}, stream), std::length_error);
+}
+
+TEST_CASE("sensor noise has the configured spread and a lagged, noisy PD still holds the block") {
+  using P = Particle<Slider, decltype(slider_uncertainty), Holder>;
+  ParticleOptions options;
+  options.duration = 2.0;
+  options.sensor_noise.joint_position = 1e-3;
+  options.control_lag = {0.01, 0.002};
+  const P particle(slider_uncertainty, Slider::Params{}, options);
+  const Trace trace = particle.run(3, 5);
+  CHECK(trace.outcome == Outcome::success);
+  CHECK(std::abs(*trace.metric("final_position")) < 0.01);
+  // The encoder noise: read the same state many times.
+  const World world = Slider::build_world({});
+  SensorSuite sensors(world, {.joint_position = 0.01, .joint_velocity = 0.1});
+  sampling::RandomStream noise(1, 2, sampling::StreamId::sensor_noise);
+  const State state = State::neutral(world.model());
+  double sum = 0.0, sum_squares = 0.0;
+  const int reads = 20000;
+  for (int i = 0; i < reads; ++i) {
+    const double value = sensors.read(world, state, 0.001 * i, 0.001, [](int) { return 0.0; }, noise).joint_position(0);
+    sum += value;
+    sum_squares += value * value;
+  }
+  const double mean = sum / reads;
+  const double sigma = std::sqrt(sum_squares / reads - mean * mean);
+  CHECK(std::abs(mean) < 5.0 * 0.01 / std::sqrt(reads));
+  CHECK(sigma == doctest::Approx(0.01).epsilon(0.03));
+}
+
+TEST_CASE("a failure predicate ends the trace early and records the time") {
+  using P = Particle<Slider, decltype(no_uncertainty), StepPusher>;
+  ParticleOptions options;
+  options.duration = 2.0;
+  Slider::threshold = 0.125;  // reached 0.5 s after the push begins: x = t^2 / 2
+  const P particle(no_uncertainty, Slider::Params{}, options);
+  const Trace trace = particle.run(1, 0);
+  Slider::threshold = 1e9;
+  CHECK(trace.outcome == Outcome::failure);
+  CHECK(trace.outcome_detail == "passed the end of the rail");
+  CHECK(trace.end_time == doctest::Approx(0.6).epsilon(0.01));
+  CHECK(trace.telemetry.times.back() <= trace.end_time);
+}
+
+TEST_CASE("a particle whose state goes non-finite is a numerical failure while the others complete") {
+  constexpr auto uncertainty = distributions(field<&Slider::Params::initial_velocity>("initial_velocity", uniform(-1.0, 1.0)));
+  struct NanAbove {
+    explicit NanAbove(const Slider::Params&) {}
+    double period() const { return 0.01; }
+    void control(const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
+      command(0) = readings.joint_velocity(0) > 0.5 ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    }
+  };
+  using P = Particle<Slider, decltype(uncertainty), NanAbove>;
+  ParticleOptions options;
+  options.duration = 0.2;
+  const Ensemble<P> ensemble(P(uncertainty, Slider::Params{}, options), 40, 11);
+  const std::vector<Trace> traces = ensemble.run({.threads = 2});
+  int failed = 0;
+  for (const Trace& trace : traces) {
+    const bool fast = *trace.parameter("initial_velocity") > 0.5;
+    CHECK(trace.outcome == (fast ? Outcome::numerical_failure : Outcome::success));
+    if (fast) {
+      ++failed;
+      CHECK(trace.outcome_detail.find("non_finite_state") != std::string::npos);
+    } else {
+      CHECK(trace.end_time == doctest::Approx(0.2));
+    }
+  }
+  CHECK(failed > 0);
+  CHECK(failed < 40);
+}
+
+TEST_CASE("traces are bit-identical for 1 and 2 threads, for shards and for a resumed run") {
+  using P = Particle<Slider, decltype(slider_uncertainty), Holder>;
+  ParticleOptions options;
+  options.duration = 0.5;
+  options.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2};
+  options.control_lag = {0.004, 0.002};
+  Ensemble<P> ensemble(5);
+  ensemble.add_group("slow", 6, P(slider_uncertainty, Slider::Params{}, options));
+  options.control_lag = {0.008, 0.002};
+  ensemble.add_group("laggy", 5, P(slider_uncertainty, Slider::Params{.mass = 2.0}, options));
+  const std::vector<Trace> serial = ensemble.run({.threads = 1});
+  const std::vector<Trace> parallel = ensemble.run({.threads = 2});
+  REQUIRE(serial.size() == 11);
+  REQUIRE(parallel.size() == 11);
+  for (std::size_t i = 0; i < serial.size(); ++i) check_identical(serial[i], parallel[i]);
+  CHECK(serial[7].group == 1);
+  CHECK(serial[7].group_name == "laggy");
+  // Two shards together are the whole run.
+  std::vector<Trace> shards = ensemble.run({.threads = 2, .shard = {0, 2}});
+  for (Trace& trace : ensemble.run({.threads = 1, .shard = {1, 2}})) shards.push_back(std::move(trace));
+  std::sort(shards.begin(), shards.end(), [](const Trace& a, const Trace& b) { return a.index < b.index; });
+  REQUIRE(shards.size() == 11);
+  for (std::size_t i = 0; i < shards.size(); ++i) check_identical(serial[i], shards[i]);
+  // A resumed run computes only what is missing, and the same bits.
+  int delivered = 0;
+  const std::vector<Trace> resumed = ensemble.run({.threads = 2, .finished = {0, 1, 2, 3, 9}, .on_finished = [&](const Trace&) { ++delivered; }});
+  CHECK(delivered == 6);
+  for (const Trace& trace : resumed) check_identical(serial[trace.index], trace);
+  // Different seeds give different particles.
+  Ensemble<P> other(6);
+  other.add_group("slow", 6, P(slider_uncertainty, Slider::Params{}, options));
+  CHECK(other.run_one(0).parameters[0].value != serial[0].parameters[0].value);
+}
+
+TEST_CASE("particle 0 can be the nominal robot, and sampled parameters are recorded") {
+  using P = Particle<Slider, decltype(slider_uncertainty), Holder>;
+  ParticleOptions options;
+  options.duration = 0.05;
+  options.nominal_first = true;
+  const P particle(slider_uncertainty, Slider::Params{.mass = 1.5}, options);
+  const Trace nominal = particle.run(9, 0);
+  CHECK(*nominal.parameter("mass") == 1.5);
+  CHECK(*nominal.parameter("initial_velocity") == 0.0);
+  const Trace sampled = particle.run(9, 1);
+  CHECK(*sampled.parameter("mass") != 1.5);
+  CHECK(std::abs(*sampled.parameter("mass") - 1.5) <= 3 * 0.15 + 1e-12);
+}
+
+TEST_CASE("bad ensemble input is refused before anything runs") {
+  using P = Particle<Slider, decltype(slider_uncertainty), Holder>;
+  ParticleOptions options;
+  Ensemble<P> ensemble(1);
+  CHECK_THROWS_WITH_AS(ensemble.run(), doctest::Contains("no groups"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ensemble.add_group("g", 0, P(slider_uncertainty, Slider::Params{}, options)), doctest::Contains("zero particles"),
+                       std::invalid_argument);
+  ensemble.add_group("g", 2, P(slider_uncertainty, Slider::Params{}, options));
+  CHECK_THROWS_WITH_AS(ensemble.add_group("g", 2, P(slider_uncertainty, Slider::Params{}, options)), doctest::Contains("twice"),
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ensemble.run({.threads = 0}), doctest::Contains("threads"), std::invalid_argument);
+  options.duration = -1.0;
+  CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("duration"), std::invalid_argument);
+  options = {};
+  options.control_lag.jitter = -0.1;
+  CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("jitter"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(Shard::parse("3/2"), doctest::Contains("3/2"), std::invalid_argument);
+  CHECK_THROWS_AS(Shard::parse("a/b"), std::invalid_argument);
+  CHECK(Shard::parse("1/4").count == 4);
+}
