@@ -268,7 +268,5 @@ TEST_CASE("bad ensemble input is refused before anything runs") {
   options = {};
   options.control_lag.jitter = -0.1;
   CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("jitter"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(Shard::parse("3/2"), doctest::Contains("3/2"), std::invalid_argument);
-  CHECK_THROWS_AS(Shard::parse("a/b"), std::invalid_argument);
-  CHECK(Shard::parse("1/4").count == 4);
+  CHECK_THROWS_WITH_AS(ensemble.run({.shard = {3, 2}}), doctest::Contains("shard 3/2"), std::invalid_argument);
 }

@@ -4,8 +4,10 @@
 
 #include <partrace/version.hpp>
 
+#include <partrace/analysis.hpp>
 #include <partrace/contact.hpp>
 #include <partrace/geometry.hpp>
+#include <partrace/io.hpp>
 #include <partrace/math.hpp>
 #include <partrace/multibody.hpp>
 #include <partrace/particle.hpp>

@@ -16,7 +16,6 @@
 #include <mutex>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -24,24 +23,14 @@
 
 namespace partrace {
 
-/// Which part of the index range a process runs: indices i with i % count == index.
+/// Which part of the index range a process runs: the particles i with i % count == index, so
+/// the shards of a job array are disjoint and together cover the ensemble.
 struct Shard {
-  int index = 0;  ///< this shard, in [0, count)
-  int count = 1;  ///< number of shards
+  std::size_t index = 0;  ///< this shard, 0-based: 0 <= index < count
+  std::size_t count = 1;  ///< number of shards
 
-  /// Parses "k/n" (0 <= k < n); throws std::invalid_argument naming the text otherwise.
-  static Shard parse(const std::string& text) {
-    Shard shard;
-    char slash = 0;
-    std::istringstream in(text);
-    if (!(in >> shard.index >> slash >> shard.count) || slash != '/' || !in.eof() || shard.count < 1 || shard.index < 0 ||
-        shard.index >= shard.count) {
-      throw std::invalid_argument("shard '" + text + "' is malformed; need k/n with 0 <= k < n, e.g. 0/4");
-    }
-    return shard;
-  }
   /// True when this shard runs particle `particle`.
-  bool owns(std::size_t particle) const { return particle % static_cast<std::size_t>(count) == static_cast<std::size_t>(index); }
+  bool owns(std::size_t particle) const { return particle % count == index; }
 };
 
 /// How an ensemble runs.
@@ -50,6 +39,7 @@ struct Execution {
   Shard shard;                                      ///< the part of the index range to run
   std::set<std::size_t> finished;                   ///< indices already done (a resumed run skips them)
   std::function<void(const Trace&)> on_finished;    ///< called (serialised) with each trace as it finishes
+  const std::atomic<bool>* cancel = nullptr;        ///< when it turns true, workers start no new particle (e.g. on SIGINT)
 };
 
 /// Runs groups of particles of type P.
@@ -108,11 +98,15 @@ class Ensemble {
   }
 
   /// Runs every particle this shard owns and has not finished, on `execution.threads` threads;
-  /// returns their traces in index order. Throws std::invalid_argument for a bad thread count
-  /// or an empty ensemble.
+  /// returns their traces in index order (only those finished before a cancellation). Throws
+  /// std::invalid_argument for a bad thread count or an empty ensemble.
   std::vector<Trace> run(const Execution& execution = {}) const {
     if (groups_.empty()) throw std::invalid_argument("Ensemble: no groups; add one with add_group");
     if (execution.threads < 1) throw std::invalid_argument("Ensemble: threads must be >= 1, got " + std::to_string(execution.threads));
+    if (execution.shard.count < 1 || execution.shard.index >= execution.shard.count) {
+      throw std::invalid_argument("Ensemble: shard " + std::to_string(execution.shard.index) + "/" + std::to_string(execution.shard.count) +
+                                  " is not a valid K/N with 0 <= K < N");
+    }
     std::vector<std::size_t> indices;
     for (std::size_t i = 0; i < size(); ++i) {
       if (execution.shard.owns(i) && !execution.finished.contains(i)) indices.push_back(i);
@@ -123,6 +117,7 @@ class Ensemble {
     std::exception_ptr failure;
     auto work = [&] {
       for (std::size_t k = next++; k < indices.size(); k = next++) {
+        if (execution.cancel != nullptr && execution.cancel->load()) break;
         try {
           Trace trace = run_one(indices[k]);
           if (execution.on_finished) {
@@ -144,7 +139,9 @@ class Ensemble {
     if (failure) std::rethrow_exception(failure);
     std::vector<Trace> traces;
     traces.reserve(slots.size());
-    for (std::optional<Trace>& slot : slots) traces.push_back(std::move(*slot));
+    for (std::optional<Trace>& slot : slots) {
+      if (slot) traces.push_back(std::move(*slot));
+    }
     return traces;
   }
 

@@ -1,0 +1,178 @@
+// Re-analyses a finished (or interrupted) output folder without simulating again: reads the
+// traces back, runs the divergence analysis, and rewrites summary.json and the plots. A folder
+// that is missing, broken or from another partrace format is reported, naming the file, and
+// nothing in it is touched. So is a folder cut short by an interrupted run, unless --partial asks
+// to analyse the traces it did finish.
+//
+//   partrace_report DIR [--channel NAME] [--heat-map X,Y] [--partial] [--help]
+
+#include <partrace/analysis.hpp>
+#include <partrace/io.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+using namespace partrace;
+
+constexpr const char* usage_text =
+    "usage: partrace_report DIR [--channel NAME] [--heat-map X,Y] [--partial]\n"
+    "Recomputes the analysis (summary.json) and the plots of the output folder DIR from its\n"
+    "traces.jsonl, traces.csv and events.csv.\n\n"
+    "options:\n"
+    "  --channel NAME   telemetry channel of the fan plot (default: the first channel)\n"
+    "  --heat-map X,Y   also plot the end time over the sampled parameters X and Y (grid designs)\n"
+    "  --partial        analyse a folder cut short by an interrupted run (its finished traces)\n"
+    "  --help           print this and exit\n";
+
+/// The command line: the folder, the fan plot's channel, the heat map's parameters.
+struct ReportOptions {
+  std::string directory;
+  std::string channel;
+  std::optional<io::HeatMapPlot> heat_map;
+  bool partial = false;
+};
+
+/// Parses the command line into `options`; returns the exit status when the program should stop.
+std::optional<int> parse(int argc, char** argv, ReportOptions& options) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view argument(argv[i]);
+    if (argument == "--help" || argument == "-h") {
+      std::fputs(usage_text, stdout);
+      return 0;
+    }
+    if (argument == "--channel") {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "partrace_report: --channel needs a value NAME\n\n%s", usage_text);
+        return 2;
+      }
+      options.channel = argv[++i];
+    } else if (argument == "--heat-map") {
+      const std::string_view parameters = i + 1 < argc ? std::string_view(argv[i + 1]) : std::string_view();
+      const std::size_t comma = parameters.find(',');
+      if (comma == std::string_view::npos || comma == 0 || comma + 1 == parameters.size()) {
+        std::fprintf(stderr, "partrace_report: --heat-map needs two parameter names X,Y\n\n%s", usage_text);
+        return 2;
+      }
+      options.heat_map = io::HeatMapPlot{
+          std::string(parameters.substr(0, comma)), std::string(parameters.substr(comma + 1)), "end time (s)", {}};
+      ++i;
+    } else if (argument == "--partial") {
+      options.partial = true;
+    } else if (argument.starts_with("-")) {
+      std::fprintf(stderr, "partrace_report: unknown option %s\n\n%s", argv[i], usage_text);
+      return 2;
+    } else if (options.directory.empty()) {
+      options.directory = argv[i];
+    } else {
+      std::fprintf(stderr, "partrace_report: unexpected argument \"%s\" (one folder only)\n\n%s", argv[i], usage_text);
+      return 2;
+    }
+  }
+  if (options.directory.empty()) {
+    std::fprintf(stderr, "partrace_report: which folder? give DIR\n\n%s", usage_text);
+    return 2;
+  }
+  return std::nullopt;
+}
+
+/// A sequence as the paper writes it, its middle elided when it is long.
+std::string abbreviated(const analysis::ContactSequence& sequence) {
+  constexpr std::size_t shown = 8;
+  if (sequence.size() <= shown) return analysis::signature_text(sequence);
+  const analysis::ContactSequence head(sequence.begin(), sequence.begin() + shown / 2);
+  const analysis::ContactSequence tail(sequence.end() - shown / 2, sequence.end());
+  std::string text = analysis::signature_text(head);
+  text.pop_back();
+  return text + ", ... " + std::to_string(sequence.size() - shown) + " more ..., " +
+         analysis::signature_text(tail).substr(1);
+}
+
+/// One paragraph per group on standard output.
+void print_group(const analysis::GroupReport& report) {
+  std::printf("group %d %s: %zu particles, %zu success, %zu failure, %zu numerical failure\n", report.group,
+              report.name.c_str(), report.particles, report.outcomes.success, report.outcomes.failure,
+              report.outcomes.numerical_failure);
+  if (report.success.rate) {
+    std::printf("  success rate %.3f (95 %% CI %.3f to %.3f)\n", *report.success.rate, report.success.ci95.low,
+                report.success.ci95.high);
+  }
+  const auto novel_clusters = std::count_if(report.clusters.begin(), report.clusters.end(),
+                                            [](const analysis::SequenceCluster& cluster) { return cluster.novel; });
+  std::printf("  %zu contact-sequence clusters (%td novel), %zu novel events, %zu outcome outliers\n",
+              report.clusters.size(), novel_clusters, report.novel_events.size(), report.outliers.size());
+  if (!report.clusters.empty()) {
+    const analysis::SequenceCluster& common = report.clusters.front();
+    std::printf("  most common (%zu traces): %s\n", common.size(), abbreviated(common.sequence).c_str());
+  }
+  if (!report.sensitivity.empty()) {
+    const analysis::ParameterSensitivity& top = report.sensitivity.front();
+    std::printf("  most telling parameter: %s (rank-biserial %.3f, %s)\n", top.parameter.c_str(), top.rank_biserial,
+                std::string(analysis::to_string(top.direction)).c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ReportOptions options;
+  if (const std::optional<int> exit_status = parse(argc, argv, options)) return *exit_status;
+
+  io::LoadedRun loaded;
+  try {
+    loaded = io::load_run(options.directory);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "partrace_report: %s\nnothing was written.\n", error.what());
+    return 1;
+  }
+  for (const std::string& warning : loaded.warnings) {
+    std::fprintf(stderr, "partrace_report: %s%s\n", options.partial ? "warning: " : "", warning.c_str());
+  }
+  if (!loaded.warnings.empty() && !options.partial) {
+    std::fprintf(stderr,
+                 "partrace_report: %s was cut short by an interrupted run; nothing was written. Pass --partial to "
+                 "analyse its %zu finished traces.\n",
+                 options.directory.c_str(), loaded.traces.size());
+    return 1;
+  }
+  if (loaded.traces.empty()) {
+    std::fprintf(stderr, "partrace_report: %s holds no finished trace; nothing was written.\n",
+                 options.directory.c_str());
+    return 1;
+  }
+  if (!options.channel.empty() &&
+      std::find(loaded.channels.begin(), loaded.channels.end(), options.channel) == loaded.channels.end()) {
+    std::string known;
+    for (const std::string& channel : loaded.channels) known += " " + channel;
+    std::fprintf(stderr, "partrace_report: --channel %s: no such channel; %s has:%s\n", options.channel.c_str(),
+                 options.directory.c_str(), known.empty() ? " none" : known.c_str());
+    return 2;
+  }
+
+  try {
+    const std::vector<analysis::GroupReport> reports = analysis::analyse(loaded.traces);
+    const auto summary = io::write_summary(options.directory, io::summary_json(loaded.run, loaded.traces, reports));
+    io::PlotOptions plot_options;
+    plot_options.telemetry_channel = options.channel;
+    plot_options.heat_map = options.heat_map;
+    const io::PlotReport plots = io::write_plots(options.directory, loaded.traces, reports, plot_options);
+    std::printf("%s: %zu traces of experiment \"%s\" (seed %llu)\n", options.directory.c_str(), loaded.traces.size(),
+                loaded.run.experiment.c_str(), static_cast<unsigned long long>(loaded.run.seed));
+    for (const analysis::GroupReport& report : reports) print_group(report);
+    std::printf("wrote %s and %zu plot scripts\n", summary.string().c_str(), plots.scripts.size());
+    for (const std::string& skipped : plots.skipped) std::printf("  skipped %s\n", skipped.c_str());
+    for (const std::string& image : plots.rendering.rendered) std::printf("  rendered %s\n", image.c_str());
+    for (const std::string& failure : plots.rendering.failures)
+      std::fprintf(stderr, "partrace_report: %s\n", failure.c_str());
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "partrace_report: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}

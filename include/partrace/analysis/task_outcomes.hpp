@@ -1,0 +1,83 @@
+#pragma once
+/// \file
+/// Task-level divergence: how many traces of a group succeeded or failed, the success rate with
+/// its Wilson interval, and the time to failure (Kaplan-Meier, successes censored at their end).
+
+#include <partrace/analysis/statistics.hpp>
+#include <partrace/analysis/survival.hpp>
+#include <partrace/analysis/trace_set.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace partrace::analysis {
+
+/// How the traces of a group ended.
+struct OutcomeCounts {
+  std::size_t success = 0;            ///< Outcome::success
+  std::size_t failure = 0;            ///< Outcome::failure
+  std::size_t numerical_failure = 0;  ///< Outcome::numerical_failure
+
+  /// Every trace counted.
+  std::size_t total() const { return success + failure + numerical_failure; }
+};
+
+/// Counts the outcomes of `traces`.
+inline OutcomeCounts count_outcomes(const TraceSet& traces) {
+  OutcomeCounts counts;
+  for (const Trace* trace : traces) {
+    switch (trace->outcome) {
+      case Outcome::success:
+        ++counts.success;
+        break;
+      case Outcome::failure:
+        ++counts.failure;
+        break;
+      case Outcome::numerical_failure:
+        ++counts.numerical_failure;
+        break;
+    }
+  }
+  return counts;
+}
+
+/// The task success rate. Numerical failures are left out of the denominator: they say the
+/// simulator could not go on, not that the robot failed its task, so counting them either way
+/// would bias the rate. Their number is reported beside it (OutcomeCounts) so it is never hidden.
+struct SuccessRate {
+  std::optional<double> rate;  ///< successes / (successes + failures); empty when both are 0
+  ProportionInterval ci95;     ///< Wilson score 95 % interval ([0, 1] when empty)
+};
+
+/// The success rate of `counts`, numerical failures excluded.
+inline SuccessRate success_rate(const OutcomeCounts& counts) {
+  const std::size_t trials = counts.success + counts.failure;
+  SuccessRate result;
+  if (trials > 0) result.rate = static_cast<double>(counts.success) / static_cast<double>(trials);
+  result.ci95 = wilson_interval(counts.success, trials);
+  return result;
+}
+
+/// Time to failure of a group. A failure is observed at its end time; a success, and a numerical
+/// failure (the run stopped, but the robot had not failed), is censored at its end time.
+struct TimeToFailure {
+  SurvivalCurve survival;        ///< Kaplan-Meier estimate
+  double mean = 0.0;             ///< s: restricted mean up to `survival.horizon` (see restricted_mean)
+  std::optional<double> median;  ///< s: empty when fewer than half are seen to fail
+};
+
+/// The time to failure of `traces`.
+inline TimeToFailure time_to_failure(const TraceSet& traces) {
+  std::vector<SurvivalObservation> observations;
+  observations.reserve(traces.size());
+  for (const Trace* trace : traces) observations.push_back({trace->end_time, trace->outcome == Outcome::failure});
+  TimeToFailure result;
+  result.survival = kaplan_meier(std::move(observations));
+  result.mean = restricted_mean(result.survival);
+  result.median = median_survival(result.survival);
+  return result;
+}
+
+}  // namespace partrace::analysis

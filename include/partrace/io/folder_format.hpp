@@ -1,0 +1,269 @@
+#pragma once
+/// \file
+/// The output folder's files and their formats: what `OutputFolder` writes as particles finish
+/// and `load_run` reads back.
+///
+/// - `traces.jsonl`: line 1 is a header (format name and version, partrace version, experiment,
+///   seed, configuration); then one JSON object per finished trace with everything but the
+///   telemetry: index, group, group_name, outcome, outcome_detail, end_time, parameters and
+///   metrics (objects name -> value, in the trace's order), final_state, channels (names),
+///   samples (telemetry sample count), events. A trace's line is written last, so it commits the
+///   trace: rows in the CSV files of a trace without a line are leftovers of an interrupted write.
+/// - `traces.csv`: decimated telemetry, header `index,group,time,<channel names>`, one row per
+///   sample.
+/// - `events.csv`: `index,group,time,kind,shape_a,shape_b,body_a,body_b,x,y,z,nx,ny,nz,impulse`,
+///   one row per event (world frame, metres, N s), for people and spreadsheets.
+///
+/// Numbers are written as the shortest decimal that reads back to the same double; non-finite
+/// numbers in `traces.jsonl` are the strings "nan", "inf", "-inf".
+
+#include <partrace/io/detail/csv_fields.hpp>
+#include <partrace/io/detail/exact_numbers.hpp>
+#include <partrace/particle/trace.hpp>
+#include <partrace/version.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace partrace::io {
+
+/// What was run: written into the header of `traces.jsonl` when the folder is opened (so an
+/// interrupted run still says what it was) and into `summary.json`.
+struct RunDescription {
+  std::string experiment;  ///< the experiment's name, e.g. "passive_walker"
+  std::uint64_t seed = 0;  ///< the ensemble's seed
+  /// Free-form settings worth keeping with the results (options, nominal constants, ...).
+  nlohmann::ordered_json configuration = nlohmann::ordered_json::object();
+};
+
+inline constexpr const char* summary_file_name = "summary.json";      ///< the analysis, written by finish
+inline constexpr const char* records_file_name = "traces.jsonl";      ///< one line per finished trace
+inline constexpr const char* telemetry_file_name = "traces.csv";      ///< decimated telemetry
+inline constexpr const char* events_file_name = "events.csv";         ///< every event
+inline constexpr const char* folder_format_name = "partrace.traces";  ///< `format` in the header line
+inline constexpr int folder_format_version = 1;  ///< `format_version` in the header line; bumped on any change
+
+/// The library version as "major.minor.patch".
+inline std::string version_text() {
+  return std::to_string(version.major) + "." + std::to_string(version.minor) + "." + std::to_string(version.patch);
+}
+
+namespace detail {
+
+using Json = nlohmann::ordered_json;
+
+/// The columns of events.csv.
+inline constexpr std::string_view events_header =
+    "index,group,time,kind,shape_a,shape_b,body_a,body_b,x,y,z,nx,ny,nz,impulse";
+
+/// `value` as JSON that reads back exactly: a number, or a string for a non-finite value.
+inline Json exact_json(double value) {
+  if (std::isfinite(value)) return value;
+  return exact_text(value);
+}
+
+/// Reads a number written by exact_json; throws std::invalid_argument otherwise.
+inline double read_exact(const Json& value) {
+  if (value.is_number()) return value.get<double>();
+  if (value.is_string()) {
+    if (const auto parsed = parse_double(value.get<std::string>()); parsed && !std::isfinite(*parsed)) return *parsed;
+  }
+  throw std::invalid_argument("expected a number, got " + value.dump());
+}
+
+/// The header line of traces.jsonl for `run` (without the line break).
+inline Json header_record(const RunDescription& run) {
+  Json header;
+  header["format"] = folder_format_name;
+  header["format_version"] = folder_format_version;
+  header["partrace_version"] = version_text();
+  header["experiment"] = run.experiment;
+  header["seed"] = run.seed;
+  header["configuration"] = run.configuration;
+  return header;
+}
+
+/// Reads a header written by header_record; throws std::invalid_argument saying what is wrong.
+inline RunDescription read_header(const Json& header) {
+  if (!header.is_object() || !header.contains("format") || header["format"] != folder_format_name) {
+    throw std::invalid_argument(std::string("not a partrace trace file (no \"format\": \"") + folder_format_name +
+                                "\" header)");
+  }
+  const Json& format_version = header.at("format_version");
+  if (!format_version.is_number_integer() || format_version.get<int>() != folder_format_version) {
+    throw std::invalid_argument("written in format version " + format_version.dump() + " by partrace " +
+                                header.value("partrace_version", std::string("?")) + "; this is partrace " +
+                                version_text() + ", which reads format version " +
+                                std::to_string(folder_format_version));
+  }
+  RunDescription run;
+  run.experiment = header.at("experiment").get<std::string>();
+  run.seed = header.at("seed").get<std::uint64_t>();
+  run.configuration = header.at("configuration");
+  return run;
+}
+
+/// Named values as a JSON object, in their order.
+inline Json named_values_json(const std::vector<NamedValue>& values) {
+  Json object = Json::object();
+  for (const NamedValue& value : values) object[value.name] = exact_json(value.value);
+  return object;
+}
+
+/// Reads an object written by named_values_json.
+inline std::vector<NamedValue> read_named_values(const Json& object) {
+  if (!object.is_object()) throw std::invalid_argument("expected an object of named values, got " + object.dump());
+  std::vector<NamedValue> values;
+  for (const auto& [name, value] : object.items()) values.push_back({name, read_exact(value)});
+  return values;
+}
+
+/// A 3-vector as a JSON array.
+inline Json vector_json(const Vector3& v) {
+  return Json::array({exact_json(v.x()), exact_json(v.y()), exact_json(v.z())});
+}
+
+/// Reads an array written by vector_json.
+inline Vector3 read_vector(const Json& array) {
+  if (!array.is_array() || array.size() != 3) throw std::invalid_argument("expected [x, y, z], got " + array.dump());
+  return {read_exact(array[0]), read_exact(array[1]), read_exact(array[2])};
+}
+
+/// The event kind called `name`; throws std::invalid_argument for an unknown name.
+inline contact::ContactEventKind event_kind_named(std::string_view name) {
+  for (auto kind : {contact::ContactEventKind::begin, contact::ContactEventKind::end, contact::ContactEventKind::slip,
+                    contact::ContactEventKind::stick}) {
+    if (to_string(kind) == name) return kind;
+  }
+  throw std::invalid_argument("unknown event kind \"" + std::string(name) + "\"");
+}
+
+/// The outcome called `name`; throws std::invalid_argument for an unknown name.
+inline Outcome outcome_named(std::string_view name) {
+  for (auto outcome : {Outcome::success, Outcome::failure, Outcome::numerical_failure}) {
+    if (to_string(outcome) == name) return outcome;
+  }
+  throw std::invalid_argument("unknown outcome \"" + std::string(name) + "\"");
+}
+
+/// The traces.jsonl record of `trace`: everything except the telemetry samples.
+inline Json trace_record(const Trace& trace) {
+  Json record;
+  record["index"] = trace.index;
+  record["group"] = trace.group;
+  record["group_name"] = trace.group_name;
+  record["outcome"] = to_string(trace.outcome);
+  record["outcome_detail"] = trace.outcome_detail;
+  record["end_time"] = exact_json(trace.end_time);
+  record["parameters"] = named_values_json(trace.parameters);
+  record["metrics"] = named_values_json(trace.metrics);
+  Json final_state = Json::array();
+  for (double value : trace.final_state) final_state.push_back(exact_json(value));
+  record["final_state"] = std::move(final_state);
+  record["channels"] = trace.telemetry.channel_names;
+  record["samples"] = trace.telemetry.sample_count();
+  Json events = Json::array();
+  for (const TraceEvent& event : trace.events) {
+    events.push_back(Json{{"time", exact_json(event.time)},
+                          {"kind", to_string(event.kind)},
+                          {"shape_a", event.shape_a},
+                          {"shape_b", event.shape_b},
+                          {"body_a", event.body_a},
+                          {"body_b", event.body_b},
+                          {"point", vector_json(event.point)},
+                          {"normal", vector_json(event.normal)},
+                          {"impulse", exact_json(event.impulse)}});
+  }
+  record["events"] = std::move(events);
+  return record;
+}
+
+/// A trace read from its record (telemetry names only; the samples live in traces.csv), and the
+/// number of samples the record promises. Throws std::invalid_argument or nlohmann::json::exception.
+inline Trace read_trace_record(const Json& record, std::size_t& samples) {
+  Trace trace;
+  trace.index = record.at("index").get<std::size_t>();
+  trace.group = record.at("group").get<int>();
+  trace.group_name = record.at("group_name").get<std::string>();
+  trace.outcome = outcome_named(record.at("outcome").get<std::string>());
+  trace.outcome_detail = record.at("outcome_detail").get<std::string>();
+  trace.end_time = read_exact(record.at("end_time"));
+  trace.parameters = read_named_values(record.at("parameters"));
+  trace.metrics = read_named_values(record.at("metrics"));
+  for (const Json& value : record.at("final_state")) trace.final_state.push_back(read_exact(value));
+  trace.telemetry.channel_names = record.at("channels").get<std::vector<std::string>>();
+  samples = record.at("samples").get<std::size_t>();
+  for (const Json& item : record.at("events")) {
+    TraceEvent event;
+    event.time = read_exact(item.at("time"));
+    event.kind = event_kind_named(item.at("kind").get<std::string>());
+    event.shape_a = item.at("shape_a").get<std::string>();
+    event.shape_b = item.at("shape_b").get<std::string>();
+    event.body_a = item.at("body_a").get<std::string>();
+    event.body_b = item.at("body_b").get<std::string>();
+    event.point = read_vector(item.at("point"));
+    event.normal = read_vector(item.at("normal"));
+    event.impulse = read_exact(item.at("impulse"));
+    trace.events.push_back(std::move(event));
+  }
+  return trace;
+}
+
+/// The header line of traces.csv for `channels`, with its line break.
+inline std::string telemetry_header(const std::vector<std::string>& channels) {
+  std::string line = "index,group,time";
+  for (const std::string& channel : channels) {
+    line += ',';
+    append_csv_field(line, channel);
+  }
+  line += '\n';
+  return line;
+}
+
+/// The traces.csv rows of `trace`, one per sample.
+inline std::string telemetry_rows(const Trace& trace) {
+  const Telemetry& telemetry = trace.telemetry;
+  const std::string key = std::to_string(trace.index) + "," + std::to_string(trace.group) + ",";
+  std::string rows;
+  for (std::size_t sample = 0; sample < telemetry.sample_count(); ++sample) {
+    rows += key;
+    append_exact(rows, telemetry.times[sample]);
+    for (std::size_t channel = 0; channel < telemetry.channel_count(); ++channel) {
+      rows += ',';
+      append_exact(rows, telemetry.at(sample, channel));
+    }
+    rows += '\n';
+  }
+  return rows;
+}
+
+/// The events.csv rows of `trace`, one per event.
+inline std::string event_rows(const Trace& trace) {
+  const std::string key = std::to_string(trace.index) + "," + std::to_string(trace.group) + ",";
+  std::string rows;
+  for (const TraceEvent& event : trace.events) {
+    rows += key;
+    append_exact(rows, event.time);
+    rows += ',';
+    rows += to_string(event.kind);
+    for (const std::string* name : {&event.shape_a, &event.shape_b, &event.body_a, &event.body_b}) {
+      rows += ',';
+      append_csv_field(rows, *name);
+    }
+    for (double value : {event.point.x(), event.point.y(), event.point.z(), event.normal.x(), event.normal.y(),
+                         event.normal.z(), event.impulse}) {
+      rows += ',';
+      append_exact(rows, value);
+    }
+    rows += '\n';
+  }
+  return rows;
+}
+
+}  // namespace detail
+}  // namespace partrace::io

@@ -1,0 +1,170 @@
+#pragma once
+/// \file
+/// `load_run` / `load_traces`: read an output folder back into traces — for resuming a run and for
+/// re-analysing one without simulating again.
+
+#include <partrace/io/detail/csv_fields.hpp>
+#include <partrace/io/detail/exact_numbers.hpp>
+#include <partrace/io/detail/line_reader.hpp>
+#include <partrace/io/folder_format.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace partrace::io {
+
+/// What an output folder holds.
+struct LoadedRun {
+  RunDescription run;                 ///< from the header of traces.jsonl
+  std::vector<Trace> traces;          ///< every committed trace, in ascending (group, index)
+  std::vector<std::string> channels;  ///< the telemetry columns of traces.csv
+  std::vector<std::string> warnings;  ///< what was tolerated (a cut-off last line, leftover rows)
+};
+
+namespace detail {
+
+/// A trace's identity within a folder.
+using TraceKey = std::pair<int, std::size_t>;  // (group, index)
+
+/// Reads traces.jsonl: the header and every committed record, into `loaded`; returns, per trace,
+/// the number of telemetry samples its record promises.
+inline std::map<TraceKey, std::size_t> read_records(const std::filesystem::path& path, LoadedRun& loaded) {
+  LineReader reader(path);
+  std::string line;
+  if (!reader.next(line) || !reader.finished()) {
+    throw std::runtime_error(path.string() + " line 1: no header line (not a partrace output folder, or cut off)");
+  }
+  try {
+    loaded.run = read_header(Json::parse(line));
+  } catch (const std::exception& error) {
+    throw std::runtime_error(reader.where() + error.what());
+  }
+  std::map<TraceKey, std::size_t> samples;
+  while (reader.next(line)) {
+    if (!reader.finished()) {
+      loaded.warnings.push_back(reader.where() + "ignored a cut-off last line (an interrupted write)");
+      break;
+    }
+    try {
+      std::size_t promised = 0;
+      Trace trace = read_trace_record(Json::parse(line), promised);
+      const TraceKey key{trace.group, trace.index};
+      if (!samples.emplace(key, promised).second) {
+        throw std::invalid_argument("a second record of group " + std::to_string(trace.group) + " particle " +
+                                    std::to_string(trace.index));
+      }
+      loaded.traces.push_back(std::move(trace));
+    } catch (const std::exception& error) {
+      throw std::runtime_error(reader.where() + "malformed trace record: " + error.what());
+    }
+  }
+  return samples;
+}
+
+/// Reads the telemetry of traces.csv into the committed traces of `loaded`; checks every trace
+/// got the samples its record promises.
+inline void read_telemetry(const std::filesystem::path& path, const std::map<TraceKey, std::size_t>& samples,
+                           LoadedRun& loaded) {
+  std::map<TraceKey, Trace*> by_key;
+  for (Trace& trace : loaded.traces) by_key[{trace.group, trace.index}] = &trace;
+  LineReader reader(path);
+  std::string line;
+  const auto header = reader.next(line) && reader.finished() ? split_csv_line(line) : std::nullopt;
+  if (!header || header->size() < 3 || (*header)[0] != "index" || (*header)[1] != "group" || (*header)[2] != "time") {
+    throw std::runtime_error(path.string() + " line 1: expected the header index,group,time,<channels>");
+  }
+  loaded.channels.assign(header->begin() + 3, header->end());
+  std::size_t leftover_rows = 0;
+  while (reader.next(line)) {
+    if (!reader.finished()) {
+      loaded.warnings.push_back(reader.where() + "ignored a cut-off last line (an interrupted write)");
+      break;
+    }
+    const auto fields = split_csv_line(line);
+    if (!fields || fields->size() != header->size()) {
+      throw std::runtime_error(reader.where() + "expected " + std::to_string(header->size()) + " fields");
+    }
+    const auto index = parse_integer<std::size_t>((*fields)[0]);
+    const auto group = parse_integer<int>((*fields)[1]);
+    if (!index || !group) throw std::runtime_error(reader.where() + "index and group must be integers");
+    const auto found = by_key.find({*group, *index});
+    if (found == by_key.end()) {
+      ++leftover_rows;
+      continue;
+    }
+    Telemetry& telemetry = found->second->telemetry;
+    for (std::size_t column = 2; column < fields->size(); ++column) {
+      const auto value = parse_double((*fields)[column]);
+      if (!value) throw std::runtime_error(reader.where() + "column " + (*header)[column] + " is not a number");
+      (column == 2 ? telemetry.times : telemetry.values).push_back(*value);
+    }
+  }
+  if (leftover_rows > 0) {
+    loaded.warnings.push_back(path.string() + ": ignored " + std::to_string(leftover_rows) +
+                              " rows of traces without a record in " + records_file_name + " (an interrupted write)");
+  }
+  for (Trace& trace : loaded.traces) {
+    const std::size_t promised = samples.at({trace.group, trace.index});
+    const std::size_t found = trace.telemetry.sample_count();
+    if (found != promised) {
+      throw std::runtime_error(path.string() + ": group " + std::to_string(trace.group) + " particle " +
+                               std::to_string(trace.index) + " has " + std::to_string(found) +
+                               " telemetry rows, its record promises " + std::to_string(promised));
+    }
+    if (promised > 0 && trace.telemetry.channel_names != loaded.channels) {
+      throw std::runtime_error(path.string() + ": group " + std::to_string(trace.group) + " particle " +
+                               std::to_string(trace.index) + " records other channels than the header's");
+    }
+  }
+}
+
+/// Checks that events.csv is there and has the expected header (its rows repeat what the records
+/// hold, for people; the records are what is read back).
+inline void check_events_file(const std::filesystem::path& path) {
+  LineReader reader(path);
+  std::string line;
+  if (!reader.next(line) || !reader.finished() || line != events_header) {
+    throw std::runtime_error(path.string() + " line 1: expected the header " + std::string(events_header));
+  }
+}
+
+}  // namespace detail
+
+/// Reads the output folder `directory`: the run description, every committed trace with its
+/// telemetry, and warnings about what was tolerated — a cut-off last line in a file (an
+/// interrupted write), rows of a trace whose record was never written. Throws
+/// std::runtime_error naming the file (and the line) when a file is missing, a line other than
+/// the last is malformed, a trace's rows and record disagree, or the folder was written in
+/// another format version.
+inline LoadedRun load_run(const std::filesystem::path& directory) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(directory, error))
+    throw std::runtime_error("no output folder at " + directory.string());
+  LoadedRun loaded;
+  const auto samples = detail::read_records(directory / records_file_name, loaded);
+  detail::read_telemetry(directory / telemetry_file_name, samples, loaded);
+  detail::check_events_file(directory / events_file_name);
+  std::sort(loaded.traces.begin(), loaded.traces.end(),
+            [](const Trace& a, const Trace& b) { return a.group != b.group ? a.group < b.group : a.index < b.index; });
+  return loaded;
+}
+
+/// The traces of the output folder `directory` (see load_run); each warning is written to
+/// `warnings` (default: standard error) as "partrace: warning: ...".
+inline std::vector<Trace> load_traces(const std::filesystem::path& directory, std::ostream& warnings = std::cerr) {
+  LoadedRun loaded = load_run(directory);
+  for (const std::string& warning : loaded.warnings) warnings << "partrace: warning: " << warning << '\n';
+  return std::move(loaded.traces);
+}
+
+}  // namespace partrace::io

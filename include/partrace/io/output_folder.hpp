@@ -1,0 +1,243 @@
+#pragma once
+/// \file
+/// `OutputFolder`: where a run's results go, written as particles finish so that an interrupted
+/// run keeps every finished particle, and finished with the summary and the plots.
+///
+/// Use from an ensemble:
+/// ```cpp
+/// // before any simulation; throws std::runtime_error naming the path if it cannot be written:
+/// io::OutputFolder folder(options.out, {"passive_walker", options.seed, configuration});
+/// // worker threads, as each particle finishes (thread-safe; flushed when it returns):
+/// folder.append(trace);
+/// // at the end, with every trace (folder.resumed() ones included when resuming):
+/// folder.finish(traces, analysis::analyse(traces), {.telemetry_channel = "roll"});
+/// ```
+
+#include <partrace/analysis/group_report.hpp>
+#include <partrace/io/detail/atomic_file.hpp>
+#include <partrace/io/folder_format.hpp>
+#include <partrace/io/load_traces.hpp>
+#include <partrace/io/plots.hpp>
+#include <partrace/io/summary.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace partrace::io {
+
+/// What to do with results already in the folder.
+enum class OpenMode {
+  overwrite,  ///< start afresh: the trace files are emptied and a stale summary.json removed
+  resume,     ///< keep the finished traces (see OutputFolder::resumed) and append after them
+};
+
+/// What finish wrote.
+struct FinishReport {
+  std::filesystem::path summary;  ///< the summary.json written
+  PlotReport plots;               ///< scripts written, plots skipped, rendering results
+};
+
+namespace detail {
+
+/// Throws std::invalid_argument when `trace` cannot be written so that it reads back the same:
+/// two parameters (or metrics) of one name, a line break in a channel name, or telemetry whose
+/// sizes disagree.
+inline void check_writable(const Trace& trace) {
+  const std::string which =
+      "trace of group " + std::to_string(trace.group) + " particle " + std::to_string(trace.index);
+  for (const auto* values : {&trace.parameters, &trace.metrics}) {
+    std::set<std::string> names;
+    for (const NamedValue& value : *values) {
+      if (!names.insert(value.name).second)
+        throw std::invalid_argument(which + ": two values named \"" + value.name + "\"");
+    }
+  }
+  for (const std::string& channel : trace.telemetry.channel_names) {
+    if (channel.find_first_of("\r\n") != std::string::npos) {
+      throw std::invalid_argument(which + ": a line break in channel name \"" + channel + "\"");
+    }
+  }
+  const Telemetry& telemetry = trace.telemetry;
+  if (telemetry.values.size() != telemetry.sample_count() * telemetry.channel_count()) {
+    throw std::invalid_argument(which + ": telemetry has " + std::to_string(telemetry.values.size()) + " values for " +
+                                std::to_string(telemetry.sample_count()) + " samples of " +
+                                std::to_string(telemetry.channel_count()) + " channels");
+  }
+}
+
+/// Opens `path` for writing (`mode` adds to std::ios::binary); throws std::runtime_error naming it.
+inline std::ofstream open_for_writing(const std::filesystem::path& path, std::ios::openmode mode) {
+  std::ofstream output(path, std::ios::binary | mode);
+  if (!output) throw std::runtime_error("cannot write " + path.string());
+  return output;
+}
+
+/// Writes `text` to `output` (the file `path`) and flushes; throws std::runtime_error naming the
+/// file when that fails (a full disk, a removed folder).
+inline void write_through(std::ofstream& output, const std::string& text, const std::filesystem::path& path) {
+  output << text;
+  output.flush();
+  if (!output) throw std::runtime_error("failed while writing " + path.string());
+}
+
+}  // namespace detail
+
+/// A run's output folder (file formats in folder_format.hpp). Opening it creates the folder and
+/// writes the file headers, so an unusable folder fails before any simulation; `append` writes a
+/// finished trace to traces.csv, events.csv and traces.jsonl (in that order: its record line
+/// commits it) and flushes; `finish` writes summary.json and the plots. `append` and `finish`
+/// are thread-safe (one mutex); writes go to the operating system at each flush, so killing the
+/// process keeps every appended trace (a power cut may not: there is no fsync).
+class OutputFolder {
+ public:
+  /// Opens `directory` (created if missing) for the run `run`. With OpenMode::resume and a
+  /// folder of an earlier run of the same experiment and seed, its finished traces are kept
+  /// (see resumed) and the files rewritten without the leftovers of an interrupted write.
+  /// Throws std::runtime_error naming the path when the folder cannot be created or written, or
+  /// (resume) when its files are broken or belong to another experiment or seed.
+  OutputFolder(std::filesystem::path directory, RunDescription run, OpenMode mode = OpenMode::overwrite)
+      : directory_(std::move(directory)), run_(std::move(run)) {
+    std::error_code error;
+    std::filesystem::create_directories(directory_, error);
+    if (error || !std::filesystem::is_directory(directory_, error)) {
+      throw std::runtime_error("cannot create output folder " + directory_.string() +
+                               (error ? ": " + error.message() : std::string()));
+    }
+    const bool earlier_run = mode == OpenMode::resume && std::filesystem::exists(records_path(), error);
+    if (earlier_run) {
+      load_earlier_run();
+    } else {
+      std::filesystem::remove(directory_ / summary_file_name, error);
+    }
+    rewrite_files();
+    records_ = detail::open_for_writing(records_path(), std::ios::app);
+    telemetry_ = detail::open_for_writing(telemetry_path(), std::ios::app);
+    events_ = detail::open_for_writing(events_path(), std::ios::app);
+  }
+
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  /// The folder.
+  const std::filesystem::path& directory() const { return directory_; }
+  /// The run it was opened for.
+  const RunDescription& run() const { return run_; }
+  /// The traces an earlier run had finished (OpenMode::resume), in ascending (group, index); an
+  /// ensemble skips these particles and analyses them with the new ones.
+  const std::vector<Trace>& resumed() const { return resumed_; }
+
+  /// Appends the finished `trace` and flushes. Thread-safe. Throws std::invalid_argument when the
+  /// trace cannot be written faithfully (duplicate names, its telemetry channels differ from the
+  /// earlier traces') or its (group, index) is in the folder already, and std::runtime_error
+  /// naming the file when writing fails.
+  void append(const Trace& trace) {
+    detail::check_writable(trace);
+    const std::string telemetry_rows = detail::telemetry_rows(trace);
+    const std::string event_rows = detail::event_rows(trace);
+    const std::string record =
+        detail::trace_record(trace).dump(-1, ' ', false, detail::Json::error_handler_t::replace) + "\n";
+    const std::lock_guard lock(mutex_);
+    if (written_.contains({trace.group, trace.index})) {
+      throw std::invalid_argument("group " + std::to_string(trace.group) + " particle " + std::to_string(trace.index) +
+                                  " is in " + directory_.string() + " already");
+    }
+    if (trace.telemetry.sample_count() > 0) adopt_channels(trace);
+    detail::write_through(telemetry_, telemetry_rows, telemetry_path());
+    detail::write_through(events_, event_rows, events_path());
+    detail::write_through(records_, record, records_path());
+    written_.insert({trace.group, trace.index});
+    if (trace.telemetry.sample_count() > 0) telemetry_rows_written_ = true;
+  }
+
+  /// Writes summary.json (through a temporary file, so a failure never leaves a partial summary
+  /// over a good one) for `traces` — every trace of the run, resumed ones included — and the
+  /// `reports` of analysis::analyse on them, then the plots (see write_plots). Thread-safe.
+  /// Throws std::runtime_error naming a file it cannot write; rendering problems are reported.
+  FinishReport finish(const std::vector<Trace>& traces, const std::vector<analysis::GroupReport>& reports,
+                      const PlotOptions& plots = {}) {
+    const std::lock_guard lock(mutex_);
+    FinishReport report;
+    report.summary = write_summary(directory_, summary_json(run_, traces, reports));
+    report.plots = write_plots(directory_, traces, reports, plots);
+    return report;
+  }
+
+ private:
+  std::filesystem::path records_path() const { return directory_ / records_file_name; }
+  std::filesystem::path telemetry_path() const { return directory_ / telemetry_file_name; }
+  std::filesystem::path events_path() const { return directory_ / events_file_name; }
+
+  /// Reads the earlier run in the folder into resumed_ after checking it is this run's.
+  void load_earlier_run() {
+    LoadedRun earlier = load_run(directory_);
+    if (earlier.run.experiment != run_.experiment || earlier.run.seed != run_.seed) {
+      throw std::runtime_error(records_path().string() + " holds experiment \"" + earlier.run.experiment + "\" seed " +
+                               std::to_string(earlier.run.seed) + ", not \"" + run_.experiment + "\" seed " +
+                               std::to_string(run_.seed) + "; resume it with those, or write elsewhere");
+    }
+    resumed_ = std::move(earlier.traces);
+    for (const Trace& trace : resumed_) {
+      written_.insert({trace.group, trace.index});
+      if (trace.telemetry.sample_count() > 0) telemetry_rows_written_ = true;
+    }
+    if (telemetry_rows_written_) channels_ = std::move(earlier.channels);
+  }
+
+  /// Writes the three trace files afresh: headers, then the resumed traces. The CSV files are
+  /// replaced before the records, so an interruption in between leaves no row without a record
+  /// that it would not also have left before.
+  void rewrite_files() {
+    detail::replace_file(telemetry_path(), [&](std::ostream& output) {
+      output << detail::telemetry_header(channels_);
+      for (const Trace& trace : resumed_) output << detail::telemetry_rows(trace);
+    });
+    detail::replace_file(events_path(), [&](std::ostream& output) {
+      output << detail::events_header << '\n';
+      for (const Trace& trace : resumed_) output << detail::event_rows(trace);
+    });
+    detail::replace_file(records_path(), [&](std::ostream& output) {
+      output << detail::header_record(run_).dump(-1, ' ', false, detail::Json::error_handler_t::replace) << '\n';
+      for (const Trace& trace : resumed_) {
+        output << detail::trace_record(trace).dump(-1, ' ', false, detail::Json::error_handler_t::replace) << '\n';
+      }
+    });
+  }
+
+  /// Makes `trace`'s channels the columns of traces.csv (rewriting its header while it has no
+  /// rows), or checks they are the columns already there. Called with the mutex held.
+  void adopt_channels(const Trace& trace) {
+    if (telemetry_rows_written_) {
+      if (trace.telemetry.channel_names != channels_) {
+        throw std::invalid_argument("trace of group " + std::to_string(trace.group) + " particle " +
+                                    std::to_string(trace.index) +
+                                    " has other telemetry channels than the traces before it");
+      }
+      return;
+    }
+    channels_ = trace.telemetry.channel_names;
+    telemetry_.close();
+    telemetry_ = detail::open_for_writing(telemetry_path(), std::ios::trunc);
+    detail::write_through(telemetry_, detail::telemetry_header(channels_), telemetry_path());
+  }
+
+  std::filesystem::path directory_;
+  RunDescription run_;
+  std::vector<Trace> resumed_;
+  std::set<detail::TraceKey> written_;   // (group, index) of every trace in the folder
+  std::vector<std::string> channels_;    // columns of traces.csv after index, group, time
+  bool telemetry_rows_written_ = false;  // once true, channels_ is fixed
+  std::mutex mutex_;
+  std::ofstream records_;
+  std::ofstream telemetry_;
+  std::ofstream events_;
+};
+
+}  // namespace partrace::io

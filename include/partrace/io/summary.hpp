@@ -1,0 +1,166 @@
+#pragma once
+/// \file
+/// `summary.json`: the run, the analysis of every group and one line of facts per trace, as one
+/// JSON document.
+///
+/// Schema (times in seconds; a number that is not finite, or does not exist, is `null`):
+/// ```
+/// { "partrace_version": "0.1.0", "experiment": str, "configuration": {...}, "seed": uint,
+///   "groups": [ { "group": int, "name": str, "particles": uint,
+///       "outcomes": {"success": uint, "failure": uint, "numerical_failure": uint},
+///       "success_rate": num|null,            // successes / (successes + failures)
+///       "success_ci95": [low, high],         // Wilson score interval
+///       "time_to_failure": {"mean": num, "median": num|null, "horizon": num,
+///                           "survival": {"times": [num], "survival": [num]}},
+///       "sequence_clusters": [{"signature": str, "count": uint, "particles": [uint],
+///                              "representative": uint, "novel": bool}],
+///       "novel_events": [{"particle": uint, "time": num, "pair": str, "kind": str,
+///                         "location": [x, y, z], "rarity": num}],
+///       "outliers": [{"particle": uint, "cluster": uint, "metric": str, "value": num, "score": num}],
+///       "sensitivity": [{"parameter": str, "auc": num, "rank_biserial": num, "direction": str,
+///                        "failures": uint, "successes": uint}] } ],
+///   "traces": [ { "index": uint, "group": int, "params": {name: num}, "outcome": str,
+///                 "outcome_detail": str, "end_time": num, "event_count": uint,
+///                 "metrics": {name: num} } ] }
+/// ```
+/// `mean` is the restricted mean time to failure up to `horizon` (successes censored at their end);
+/// `median` is null when fewer than half the group is seen to fail. An outlier's `cluster` is the
+/// position of its cluster in `sequence_clusters`.
+
+#include <partrace/analysis/group_report.hpp>
+#include <partrace/io/detail/atomic_file.hpp>
+#include <partrace/io/folder_format.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+namespace partrace::io {
+
+namespace detail {
+
+/// `value` as a JSON number, or null when it is not finite (JSON has no NaN or infinity).
+inline Json number_or_null(double value) {
+  if (std::isfinite(value)) return value;
+  return nullptr;
+}
+
+/// Named values as a JSON object of numbers (or nulls).
+inline Json named_numbers(const std::vector<NamedValue>& values) {
+  Json object = Json::object();
+  for (const NamedValue& value : values) object[value.name] = number_or_null(value.value);
+  return object;
+}
+
+/// Numbers as a JSON array (nulls for non-finite ones).
+inline Json number_array(const std::vector<double>& values) {
+  Json array = Json::array();
+  for (double value : values) array.push_back(number_or_null(value));
+  return array;
+}
+
+/// The "groups" entry of one group report.
+inline Json group_json(const analysis::GroupReport& report) {
+  Json group;
+  group["group"] = report.group;
+  group["name"] = report.name;
+  group["particles"] = report.particles;
+  group["outcomes"] = Json{{"success", report.outcomes.success},
+                           {"failure", report.outcomes.failure},
+                           {"numerical_failure", report.outcomes.numerical_failure}};
+  group["success_rate"] = report.success.rate ? number_or_null(*report.success.rate) : Json(nullptr);
+  group["success_ci95"] = Json::array({report.success.ci95.low, report.success.ci95.high});
+  const analysis::TimeToFailure& time = report.time_to_failure;
+  group["time_to_failure"] = Json{{"mean", number_or_null(time.mean)},
+                                  {"median", time.median ? number_or_null(*time.median) : Json(nullptr)},
+                                  {"horizon", number_or_null(time.survival.horizon)},
+                                  {"survival", Json{{"times", number_array(time.survival.times)},
+                                                    {"survival", number_array(time.survival.survival)}}}};
+  Json clusters = Json::array();
+  for (const analysis::SequenceCluster& cluster : report.clusters) {
+    clusters.push_back(Json{{"signature", cluster.signature},
+                            {"count", cluster.size()},
+                            {"particles", cluster.particles},
+                            {"representative", cluster.representative},
+                            {"novel", cluster.novel}});
+  }
+  group["sequence_clusters"] = std::move(clusters);
+  Json events = Json::array();
+  for (const analysis::NovelEvent& event : report.novel_events) {
+    events.push_back(Json{{"particle", event.particle},
+                          {"time", number_or_null(event.time)},
+                          {"pair", event.pair},
+                          {"kind", to_string(event.kind)},
+                          {"location", number_array({event.location.x(), event.location.y(), event.location.z()})},
+                          {"rarity", event.rarity}});
+  }
+  group["novel_events"] = std::move(events);
+  Json outliers = Json::array();
+  for (const analysis::OutcomeOutlier& outlier : report.outliers) {
+    outliers.push_back(Json{{"particle", outlier.particle},
+                            {"cluster", outlier.cluster},
+                            {"metric", outlier.metric},
+                            {"value", number_or_null(outlier.value)},
+                            {"score", number_or_null(outlier.score)}});
+  }
+  group["outliers"] = std::move(outliers);
+  Json sensitivity = Json::array();
+  for (const analysis::ParameterSensitivity& entry : report.sensitivity) {
+    sensitivity.push_back(Json{{"parameter", entry.parameter},
+                               {"auc", entry.auc},
+                               {"rank_biserial", entry.rank_biserial},
+                               {"direction", to_string(entry.direction)},
+                               {"failures", entry.failures},
+                               {"successes", entry.successes}});
+  }
+  group["sensitivity"] = std::move(sensitivity);
+  return group;
+}
+
+/// The "traces" entry of one trace.
+inline Json trace_summary_json(const Trace& trace) {
+  return Json{{"index", trace.index},
+              {"group", trace.group},
+              {"params", named_numbers(trace.parameters)},
+              {"outcome", to_string(trace.outcome)},
+              {"outcome_detail", trace.outcome_detail},
+              {"end_time", number_or_null(trace.end_time)},
+              {"event_count", trace.events.size()},
+              {"metrics", named_numbers(trace.metrics)}};
+}
+
+}  // namespace detail
+
+/// The summary document of a run (schema in this file's comment).
+inline nlohmann::ordered_json summary_json(const RunDescription& run, const std::vector<Trace>& traces,
+                                           const std::vector<analysis::GroupReport>& reports) {
+  detail::Json summary;
+  summary["partrace_version"] = version_text();
+  summary["experiment"] = run.experiment;
+  summary["configuration"] = run.configuration;
+  summary["seed"] = run.seed;
+  detail::Json groups = detail::Json::array();
+  for (const analysis::GroupReport& report : reports) groups.push_back(detail::group_json(report));
+  summary["groups"] = std::move(groups);
+  detail::Json entries = detail::Json::array();
+  for (const Trace& trace : traces) entries.push_back(detail::trace_summary_json(trace));
+  summary["traces"] = std::move(entries);
+  return summary;
+}
+
+/// Writes `summary` to `directory`/summary.json through a temporary file and a rename, so a
+/// failure never leaves a partial summary over a good one. Throws std::runtime_error naming the
+/// file when it cannot be written.
+inline std::filesystem::path write_summary(const std::filesystem::path& directory,
+                                           const nlohmann::ordered_json& summary) {
+  const std::filesystem::path path = directory / summary_file_name;
+  detail::replace_file(path, [&](std::ostream& output) {
+    output << summary.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+  });
+  return path;
+}
+
+}  // namespace partrace::io

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# An experiment binary interrupted by SIGINT keeps its finished particles, exits 130, and a run
+# resumed with --resume ends with exactly the records of an uninterrupted run. Bad options exit 2.
+# Usage: interrupt_resume.sh BINARY WORK_DIR
+set -euo pipefail
+binary=$1
+work=$2
+rm -rf "$work"
+mkdir -p "$work"
+run=("$binary" --particles 600 --threads 2 --seed 3 --duration 10 --quiet)
+
+"${run[@]}" --out "$work/full"
+
+"${run[@]}" --out "$work/cut" &
+pid=$!
+sleep 2
+kill -INT "$pid"
+set +e
+wait "$pid"
+status=$?
+set -e
+if [ "$status" -ne 130 ]; then echo "expected exit status 130 after SIGINT, got $status"; exit 1; fi
+kept=$(($(wc -l < "$work/cut/traces.jsonl") - 1))
+if [ "$kept" -le 0 ] || [ "$kept" -ge 600 ]; then echo "expected some but not all of 600 particles kept, got $kept"; exit 1; fi
+if [ -e "$work/cut/summary.json" ]; then echo "an interrupted run must not write summary.json"; exit 1; fi
+
+"${run[@]}" --out "$work/cut" --resume
+if ! cmp -s <(sort "$work/full/traces.jsonl") <(sort "$work/cut/traces.jsonl"); then
+  echo "the resumed run's records differ from the uninterrupted run's"; exit 1
+fi
+if ! cmp -s <(sort "$work/full/traces.csv") <(sort "$work/cut/traces.csv"); then
+  echo "the resumed run's telemetry differs from the uninterrupted run's"; exit 1
+fi
+
+for bad in "--particles 0" "--bogus" "--shard 3/2" "--duration -1"; do
+  set +e
+  # shellcheck disable=SC2086
+  "$binary" $bad --out "$work/bad" > /dev/null 2>&1
+  status=$?
+  set -e
+  if [ "$status" -ne 2 ]; then echo "'$bad' should exit 2, got $status"; exit 1; fi
+done
+echo "interrupt_resume: kept $kept of 600 at SIGINT; the resumed run matches the uninterrupted one"
