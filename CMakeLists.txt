@@ -19,6 +19,7 @@ string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" partrace_is_t
 option(PARTRACE_BUILD_TESTS "Build the doctest suites" ${partrace_is_top_level})
 option(PARTRACE_BUILD_EXAMPLES "Build the example experiments" ${partrace_is_top_level})
 option(PARTRACE_BUILD_BENCHMARKS "Build the benchmark executables" ${partrace_is_top_level})
+option(PARTRACE_WITH_MPI "Build the MPI variants of the examples and their tests when MPI is found" ON)
 option(PARTRACE_SANITIZE "Build tests and examples with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -10,3 +10,20 @@ if(PARTRACE_BUILD_TESTS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
   set_tests_properties(custom_particle_interrupt_and_resume PROPERTIES TIMEOUT 300)
 endif()
+
+# Distributed runs: the tutorial built against MPI, and a test that 2 ranks give the same bits as
+# 1 process.
+if(PARTRACE_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_FOUND)
+    add_executable(custom_particle_mpi custom_particle.cpp)
+    target_link_libraries(custom_particle_mpi PRIVATE partrace::partrace partrace_project_options MPI::MPI_CXX)
+    target_compile_definitions(custom_particle_mpi PRIVATE PARTRACE_WITH_MPI)
+    if(PARTRACE_BUILD_TESTS)
+      add_test(NAME custom_particle_two_mpi_ranks_match_one_process
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/mpi_matches_serial.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:custom_particle_mpi>
+                $<TARGET_FILE:custom_particle> ${CMAKE_CURRENT_BINARY_DIR}/mpi_matches_serial)
+      set_tests_properties(custom_particle_two_mpi_ranks_match_one_process PROPERTIES TIMEOUT 300)
+    endif()
+  endif()
+endif()

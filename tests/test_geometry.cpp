@@ -267,7 +267,7 @@ TEST_CASE("capsule against half-space: both segment ends") {
   CHECK(manifold.deepest().distance == doctest::Approx(0.15 - 0.5 * std::sin(tilt) - 0.1));
 }
 
-TEST_CASE("box on a plane: four bottom corners; tilted box: the deepest corner") {
+TEST_CASE("box on a plane gives four bottom corners and a tilted box the deepest corner") {
   const Box box = Box::make({0.5, 0.3, 0.2});
   const ContactManifold resting = contacts_of(box, pose({1.0, 0.0, 0.19}), HalfSpace{}, {}, 0.01);
   REQUIRE(resting.count == 4);

@@ -275,7 +275,7 @@ TEST_CASE("summary.json parses and has every key of the schema") {
   }
 }
 
-TEST_CASE("a cut-off last line is ignored with a warning; leftover rows of an unfinished trace too") {
+TEST_CASE("a cut-off last line is ignored with a warning, and so are leftover rows of an unfinished trace") {
   ScratchFolder scratch;
   const std::vector<Trace> written = write_folder(scratch.path(), 4);
   // An interrupted fifth append: its telemetry rows went out, half its events row, no record.

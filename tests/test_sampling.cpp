@@ -178,7 +178,7 @@ TEST_CASE("different seeds, particles and stream ids give unrelated sequences") 
   CHECK(all.size() == sequences.size() * 200);
 }
 
-TEST_CASE("uniform01 is uniform on [0, 1) with no lag-1 correlation") {
+TEST_CASE("uniform01 is uniform on the unit interval with no lag-1 correlation") {
   RandomStream stream(5, 0, StreamId::parameters);
   std::vector<double> u(draws);
   for (double& v : u) v = stream.uniform01();
@@ -256,7 +256,7 @@ TEST_CASE("normal_relative is centred on the nominal with sigma a fraction of |n
   check_moments(draw_many(normal_relative(0.1, std::numeric_limits<double>::infinity()), 4.0, 4), 4.0, 0.4);
 }
 
-TEST_CASE("the uniform family stays in range and matches its mean and sigma; constant is constant") {
+TEST_CASE("the uniform family stays in range and matches its mean and sigma, and constant is constant") {
   const std::vector<double> absolute = draw_many(uniform(-1.0, 3.0), 50.0, 5);
   check_moments(absolute, 1.0, 4.0 / std::sqrt(12.0));
   CHECK(*std::min_element(absolute.begin(), absolute.end()) >= -1.0);

@@ -19,6 +19,9 @@
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/progress.hpp>
 #include <partrace/particle/ensemble.hpp>
+#ifdef PARTRACE_WITH_MPI
+#include <partrace/io/mpi_ensemble.hpp>
+#endif
 
 #include <atomic>
 #include <csignal>
@@ -51,7 +54,10 @@ extern "C" inline void on_interrupt(int) { interrupted().store(true); }
 /// Runs an experiment binary and returns its exit status: 0 when it finished, 2 for a bad option
 /// or configuration (reported before any simulation, naming the field), 1 for a run-time
 /// failure (e.g. an unwritable folder), 130 when interrupted (finished particles are kept;
-/// rerun with `--resume`). `add_options(CommandLine&)` registers the experiment's own options;
+/// rerun with `--resume`). Built with PARTRACE_WITH_MPI and started by mpirun with several
+/// ranks, each rank runs its share and rank 0 gathers the traces and writes the folder (it
+/// appends the other ranks' traces when they arrive at the end; --shard and --resume are then
+/// refused). `add_options(CommandLine&)` registers the experiment's own options;
 /// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and may throw
 /// std::invalid_argument for a bad configuration.
 template <typename AddOptions, typename MakeEnsemble>
@@ -63,6 +69,22 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
   if (std::optional<int> status = command_line.handle(command_line.parse(argc, argv))) return *status;
   const CommonOptions& options = command_line.options();
   const std::string program = experiment.name;
+#ifdef PARTRACE_WITH_MPI
+  int initialised = 0;
+  MPI_Initialized(&initialised);
+  if (!initialised) MPI_Init(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { MPI_Finalize(); }
+  } finalize;
+  const MpiLayout layout = MpiLayout::world();
+  if (layout.size > 1 && (options.shard.count > 1 || resume)) {
+    std::cerr << program << ": --shard and --resume cannot be combined with several MPI ranks\n";
+    return 2;
+  }
+  const bool writer = layout.rank == 0;
+#else
+  const bool writer = true;
+#endif
   try {
     const auto ensemble = make_ensemble(options);
     nlohmann::ordered_json configuration = experiment.configuration;
@@ -70,6 +92,14 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     configuration["duration"] = options.duration;
     configuration["groups"] = nlohmann::ordered_json::array();
     for (const auto& group : ensemble.groups()) configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
+    if (!writer) {
+#ifdef PARTRACE_WITH_MPI
+      Execution execution;
+      execution.threads = static_cast<int>(options.threads);
+      run_distributed(ensemble, execution, layout);
+#endif
+      return 0;
+    }
     OutputFolder folder(options.out, {experiment.name, options.seed, configuration}, resume ? OpenMode::resume : OpenMode::overwrite);
     Execution execution;
     execution.threads = static_cast<int>(options.threads);
@@ -85,7 +115,23 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     detail::interrupted().store(false);
     execution.cancel = &detail::interrupted();
     const auto previous_handler = std::signal(SIGINT, detail::on_interrupt);
+#ifdef PARTRACE_WITH_MPI
+    std::vector<Trace> traces;
+    if (layout.size > 1) {
+      traces = run_distributed(ensemble, execution, layout);
+      // Rank 0's own traces (index % size == 0) went to the folder as they finished.
+      for (const Trace& trace : traces) {
+        if (trace.index % static_cast<std::size_t>(layout.size) != 0) {
+          folder.append(trace);
+          progress.completed();
+        }
+      }
+    } else {
+      traces = ensemble.run(execution);
+    }
+#else
     std::vector<Trace> traces = ensemble.run(execution);
+#endif
     std::signal(SIGINT, previous_handler);
     progress.finish();
     if (detail::interrupted().load()) {

@@ -13,7 +13,9 @@
 ///   - `static std::optional<std::string> failure(const World&, const State&, double time)`: a
 ///     task failure (a fall...) ends the trace when it returns a reason;
 ///   - optionally `static std::vector<NamedValue> metrics(const World&, const State&, double time)`
-///     measured at the end, and `static void apply_command(const World&, const State&,
+///     measured at the end;
+///   record, failure and metrics may instead take the particle's true `const Params&` first,
+///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
 ///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
 ///     command to generalised forces (actuator saturation); without it tau = command.
 ///
@@ -42,9 +44,45 @@ concept ParticleModel = requires(const typename M::Params& params, const World& 
   { M::build_world(params) } -> std::same_as<World>;
   { M::initial_state(params, world) } -> std::same_as<State>;
   { M::channel_names() } -> std::same_as<std::vector<std::string>>;
-  { M::record(world, state, time, channels) };
-  { M::failure(world, state, time) } -> std::same_as<std::optional<std::string>>;
+  requires requires { M::record(world, state, time, channels); } || requires { M::record(params, world, state, time, channels); };
+  requires requires {
+    { M::failure(world, state, time) } -> std::same_as<std::optional<std::string>>;
+  } || requires {
+    { M::failure(params, world, state, time) } -> std::same_as<std::optional<std::string>>;
+  };
 };
+
+namespace detail {
+
+// Calls the model's record, failure and metrics in whichever form it provides.
+template <class M>
+void record_channels(const typename M::Params& params, const World& world, const State& state, double time, std::span<double> channels) {
+  if constexpr (requires { M::record(params, world, state, time, channels); }) {
+    M::record(params, world, state, time, channels);
+  } else {
+    M::record(world, state, time, channels);
+  }
+}
+template <class M>
+std::optional<std::string> task_failure(const typename M::Params& params, const World& world, const State& state, double time) {
+  if constexpr (requires { M::failure(params, world, state, time); }) {
+    return M::failure(params, world, state, time);
+  } else {
+    return M::failure(world, state, time);
+  }
+}
+template <class M>
+std::vector<NamedValue> task_metrics(const typename M::Params& params, const World& world, const State& state, double time) {
+  if constexpr (requires { M::metrics(params, world, state, time); }) {
+    return M::metrics(params, world, state, time);
+  } else if constexpr (requires { M::metrics(world, state, time); }) {
+    return M::metrics(world, state, time);
+  } else {
+    return {};
+  }
+}
+
+}  // namespace detail
 
 /// A controller for model M: made from the nominal Params, with a period and a control law.
 template <class C, class M>
@@ -67,12 +105,18 @@ consteval bool check_particle_model() {
   static_assert(requires {
     { M::channel_names() } -> std::same_as<std::vector<std::string>>;
   }, "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");
-  static_assert(requires(const World& w, const State& x, double t, std::span<double> c) { M::record(w, x, t, c); },
-                "a particle model needs `static void record(const World&, const State&, double time, std::span<double> channels)`");
-  static_assert(requires(const World& w, const State& x, double t) {
-    { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
-  }, "a particle model needs `static std::optional<std::string> failure(const World&, const State&, double time)`; "
-     "return std::nullopt while the task goes on");
+  static_assert(requires(const typename M::Params& p, const World& w, const State& x, double t, std::span<double> c) {
+    requires requires { M::record(w, x, t, c); } || requires { M::record(p, w, x, t, c); };
+  }, "a particle model needs `static void record([const Params&,] const World&, const State&, double time, "
+     "std::span<double> channels)`");
+  static_assert(requires(const typename M::Params& p, const World& w, const State& x, double t) {
+    requires requires {
+      { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
+    } || requires {
+      { M::failure(p, w, x, t) } -> std::same_as<std::optional<std::string>>;
+    };
+  }, "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const State&, "
+     "double time)`; return std::nullopt while the task goes on");
   return ParticleModel<M>;
 }
 

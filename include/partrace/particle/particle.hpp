@@ -99,7 +99,7 @@ class Particle {
     try {
       const World world = Model::build_world(truth);
       State state = Model::initial_state(truth, world);
-      simulate(world, state, seed, index, trace);
+      simulate(truth, world, state, seed, index, trace);
     } catch (const std::exception& error) {
       trace.outcome = Outcome::numerical_failure;
       trace.outcome_detail = error.what();
@@ -126,7 +126,7 @@ class Particle {
     }
   };
 
-  void simulate(const World& world, State& state, std::uint64_t seed, std::size_t index, Trace& trace) const {
+  void simulate(const params_type& truth, const World& world, State& state, std::uint64_t seed, std::size_t index, Trace& trace) const {
     const int nv = world.model().nv;
     Controller controller(nominal_);
     TimeStepper<> stepper(world);
@@ -155,12 +155,12 @@ class Particle {
     const double resolution = 1e-12 * std::max(1.0, duration);
     while (true) {
       if (next_sample() <= time + resolution) {
-        Model::record(world, state, time, std::span<double>(channels));
+        detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
         trace.telemetry.times.push_back(time);
         trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
         ++sample_index;
       }
-      if (std::optional<std::string> reason = Model::failure(world, state, time)) {
+      if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {
         trace.outcome = Outcome::failure;
         trace.outcome_detail = *reason;
         break;
@@ -190,7 +190,7 @@ class Particle {
     trace.end_time = time;
     trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
     trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());
-    if constexpr (requires { Model::metrics(world, state, time); }) trace.metrics = Model::metrics(world, state, time);
+    trace.metrics = detail::task_metrics<Model>(truth, world, state, time);
   }
 
   // Each geom's total normal impulse (N s) in the stepper's last mini-step.

@@ -93,7 +93,7 @@ class TimeStepper {
         geom_speed_(world.collision().geom_count(), 0.0),
         pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_modes_(world.collision().candidate_pairs().size()),
-        pair_strongest_(world.collision().candidate_pairs().size(), -1.0),
+        pair_strongest_(world.collision().candidate_pairs().size(), -std::numeric_limits<double>::infinity()),
         tau_(Eigen::VectorXd::Zero(world.model().nv)),
         free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
@@ -345,7 +345,7 @@ class TimeStepper {
     const auto& contacts = problem_.contacts();
     for (const int pair : touched_pairs_) {
       pair_modes_[pair] = contact::PairMode{};
-      pair_strongest_[pair] = -1.0;
+      pair_strongest_[pair] = -std::numeric_limits<double>::infinity();
     }
     for (int c = 0; c < problem_.contact_count(); ++c) {
       const int row = problem_.contact_row(c);

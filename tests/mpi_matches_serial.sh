@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Two MPI ranks give the same traces, bit for bit, as one process with the same seed.
+# Usage: mpi_matches_serial.sh MPIEXEC MPI_BINARY SERIAL_BINARY WORK_DIR
+set -euo pipefail
+mpiexec=$1
+mpi_binary=$2
+serial_binary=$3
+work=$4
+rm -rf "$work"
+mkdir -p "$work"
+options=(--particles 40 --threads 1 --seed 5 --duration 5 --quiet)
+"$serial_binary" "${options[@]}" --out "$work/serial"
+"$mpiexec" --allow-run-as-root --oversubscribe -np 2 "$mpi_binary" "${options[@]}" --out "$work/mpi"
+for file in traces.jsonl traces.csv; do
+  if ! cmp -s <(sort "$work/serial/$file") <(sort "$work/mpi/$file"); then
+    echo "2 MPI ranks wrote a different $file than 1 process"; exit 1
+  fi
+done
+echo "mpi_matches_serial: 2 ranks and 1 process wrote identical traces"
