@@ -1,0 +1,256 @@
+#pragma once
+/// \file
+/// The arm, its ball and its table as a World, and `Arm`: the traits class a Particle simulates
+/// (see particle/concepts.hpp). Units and frames as in arm_params.hpp.
+///
+/// The Model's bodies, in order: `base` (welded), `link1` .. `link7` (link 7 is the hand),
+/// `left_proximal`, `left_distal`, `right_proximal`, `right_distal`, then `ball` on a free joint.
+/// So q = [7 arm angles; 4 finger angles; ball centre (3); ball orientation w x y z (4)] (nq = 18)
+/// and v = [7 arm rates; 4 finger rates; ball angular velocity, ball frame (3); ball centre
+/// velocity, world (3)] (nv = 17). The left finger sits on the hand's +z side and turns about +y,
+/// the right finger on the -z side about -y: on both, a negative angle opens.
+
+#include <partrace/geometry/collision_model.hpp>
+#include <partrace/multibody/model_builder.hpp>
+#include <partrace/robots/arm/arm_params.hpp>
+#include <partrace/sampling/named_value.hpp>
+#include <partrace/sim/state.hpp>
+#include <partrace/sim/world.hpp>
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace partrace::robots::arm {
+
+inline constexpr std::string_view hand_name = "link7";        ///< body: the hand (link 7)
+inline constexpr std::string_view ball_name = "ball";         ///< body and geom: the ball
+inline constexpr std::string_view palm_name = "palm";         ///< geom: the hand's palm plate
+inline constexpr std::string_view left_tip_name = "left_tip";    ///< geom: the left fingertip sphere
+inline constexpr std::string_view right_tip_name = "right_tip";  ///< geom: the right fingertip sphere
+inline constexpr std::string_view table_name = "table";       ///< geom: the table, a box
+inline constexpr std::string_view ground_name = "ground";     ///< geom: the ground, the half-space below z = 0
+
+inline constexpr int ball_q_index = robot_dof;  ///< index of the ball's centre x in q (then y, z, w, x, y, z)
+inline constexpr int ball_v_index = robot_dof;  ///< index of the ball's angular velocity in v (then its linear velocity at + 3)
+
+/// How close (m) both fingertips must be to the ball's surface for the ball to count as held.
+inline constexpr double held_contact_slack = 2e-3;
+/// How far (m) the ball must be above its resting height to count as held off the table.
+inline constexpr double held_clearance = 0.01;
+/// Success tolerance (m): a pick succeeds when the held ball ends within this of its planned position.
+inline constexpr double success_tolerance = 0.02;
+
+namespace detail {
+
+/// Body names of the four finger links in model order.
+inline constexpr std::array<std::string_view, finger_joint_count> finger_links{"left_proximal", "left_distal", "right_proximal",
+                                                                                "right_distal"};
+
+/// A revolute joint about `axis` whose zero is turned by `zero_offset` (rad) and that sits at
+/// `placement` in its parent, with the armature and damping of `params`.
+inline JointSpec offset_revolute(std::string name, const Vector3& axis, const Transform& placement, double zero_offset, double armature,
+                                 double damping) {
+  const Vector3 unit_axis = axis.normalized();
+  const Transform turned = placement * Transform::from_rotation(rotation_about(unit_axis, zero_offset));
+  return JointSpec::revolute(std::move(name), unit_axis, turned).with_damping(damping, armature);
+}
+
+/// Adds the robot (base, seven links, four finger links) of `params` to `builder`.
+inline void add_robot(const Params& params, ModelBuilder& builder) {
+  const double base_density = params.base_mass / std::pow(params.base_size, 3);
+  builder.add_body("base", std::string(ModelBuilder::world), JointSpec::fixed("base_weld", Transform::from_translation(params.base_position)),
+                   solid_box(base_density, Vector3::Constant(params.base_size)));
+  std::string parent = "base";
+  Vector3 joint_position(0.5 * params.base_size, 0.0, 0.0);
+  for (int j = 0; j < arm_joint_count; ++j) {
+    const double length = params.link_length[j];
+    const std::string name = "link" + std::to_string(j + 1);
+    const SpatialInertia link = solid_box(params.link_density, Vector3(length, params.link_width, params.link_width))
+                                    .expressed_in(Transform::from_translation(Vector3(0.5 * length, 0.0, 0.0)));
+    builder.add_body(name, parent,
+                     offset_revolute("joint" + std::to_string(j + 1), params.joint_axis[j], Transform::from_translation(joint_position),
+                                     params.joint_zero_offset[j], params.arm_armature, params.joint_damping),
+                     link);
+    parent = name;
+    joint_position = Vector3(length, 0.0, 0.0);
+  }
+  auto finger_link = [&](double length) {
+    const double density = params.finger_link_mass / (length * params.finger_width * params.finger_width);
+    return solid_box(density, Vector3(length, params.finger_width, params.finger_width))
+        .expressed_in(Transform::from_translation(Vector3(0.5 * length, 0.0, 0.0)));
+  };
+  for (int side = 0; side < 2; ++side) {
+    const double sign = side == 0 ? 1.0 : -1.0;
+    const int proximal = arm_joint_count + 2 * side;
+    const std::string proximal_name(finger_links[2 * side]);
+    const std::string distal_name(finger_links[2 * side + 1]);
+    const Vector3 axis = sign * Vector3::UnitY();
+    builder.add_body(proximal_name, parent,
+                     offset_revolute(proximal_name + "_joint", axis,
+                                     Transform::from_translation(Vector3(params.link_length[arm_joint_count - 1], 0.0, sign * params.finger_base_offset)),
+                                     params.joint_zero_offset[proximal], params.finger_armature, params.joint_damping),
+                     finger_link(params.proximal_length));
+    builder.add_body(distal_name, proximal_name,
+                     offset_revolute(distal_name + "_joint", axis, Transform::from_translation(Vector3(params.proximal_length, 0.0, 0.0)),
+                                     params.joint_zero_offset[proximal + 1], params.finger_armature, params.joint_damping),
+                     finger_link(params.distal_length));
+  }
+}
+
+/// The radius (m) of the sphere geom called `name`.
+inline double sphere_radius(const World& world, std::string_view name) {
+  const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(name)];
+  return std::get<geometry::Sphere>(geom.shape).radius;
+}
+
+/// Height (m) of the table's top face.
+inline double table_top(const World& world) {
+  const geometry::Geom& table = world.collision().geoms()[world.collision().geom_index(table_name)];
+  return table.X_BG.translation.z() + std::get<geometry::Box>(table.shape).half_extents.z();
+}
+
+/// The pose of body `body` in its ancestor `ancestor` for configuration q, walking the revolute
+/// and fixed joints in between (no Data needed, nothing allocated).
+inline Transform pose_in_ancestor(const Model& model, const Eigen::VectorXd& q, int body, int ancestor) {
+  Transform pose;
+  for (int b = body; b != ancestor; b = model.bodies[b].parent) {
+    const Body& link = model.bodies[b];
+    const Matrix3 turn = link.joint_type == JointType::revolute ? rotation_about(link.joint_axis, q(link.q_index)) : Matrix3::Identity();
+    pose = link.joint_placement * Transform::from_rotation(turn) * pose;
+  }
+  return pose;
+}
+
+/// Centre (m) of the fingertip geom `tip` in the hand frame.
+inline Vector3 tip_in_hand(const World& world, const Eigen::VectorXd& q, std::string_view tip) {
+  const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(tip)];
+  const Model& model = world.model();
+  return pose_in_ancestor(model, q, geom.body, model.body_index(hand_name)).apply(geom.X_BG.translation);
+}
+
+}  // namespace detail
+
+/// The robot alone, without ball or environment: the model the controller computes with.
+inline Model robot_model(const Params& params) {
+  params.validate();
+  ModelBuilder builder;
+  detail::add_robot(params, builder);
+  return builder.build();
+}
+
+/// Builds the World of `params` (validated first; throws std::invalid_argument naming a bad
+/// field): the robot, the ball resting on the table at `ball_position`, the table as a box
+/// standing on the ground, and the ground as the half-space z < 0.
+inline World build_world(const Params& params) {
+  params.validate();
+  ModelBuilder builder;
+  detail::add_robot(params, builder);
+  builder.add_body(std::string(ball_name), std::string(ModelBuilder::world), JointSpec::free("ball_free"),
+                   solid_sphere(params.ball_mass / (4.0 / 3.0 * M_PI * std::pow(params.ball_radius, 3)), params.ball_radius));
+  Model model = builder.build();
+  geometry::CollisionModel collision(model);
+  const geometry::Material finger{params.finger_friction, 0.0};
+  const int hand = model.body_index(hand_name);
+  const double palm_thickness = 0.02;
+  const double hand_length = params.link_length[arm_joint_count - 1];
+  collision.add({std::string(palm_name), hand, Transform::from_translation(Vector3(hand_length - 0.5 * palm_thickness, 0.0, 0.0)),
+                 geometry::Box::from_size(Vector3(palm_thickness, 0.03, 2.0 * params.finger_base_offset + params.finger_width)), finger});
+  for (int link = 0; link < finger_joint_count; ++link) {
+    const std::string name(detail::finger_links[link]);
+    const double length = link % 2 == 0 ? params.proximal_length : params.distal_length;
+    collision.add({name, model.body_index(name), Transform::from_translation(Vector3(0.5 * length, 0.0, 0.0)),
+                   geometry::Box::from_size(Vector3(length, params.finger_width, params.finger_width)), finger});
+  }
+  collision.add({std::string(left_tip_name), model.body_index("left_distal"), Transform::from_translation(Vector3(params.distal_length, 0.0, 0.0)),
+                 geometry::Sphere{params.tip_radius}, finger});
+  collision.add({std::string(right_tip_name), model.body_index("right_distal"), Transform::from_translation(Vector3(params.distal_length, 0.0, 0.0)),
+                 geometry::Sphere{params.tip_radius}, finger});
+  collision.add({std::string(ball_name), model.body_index(ball_name), Transform{}, geometry::Sphere{params.ball_radius},
+                 geometry::Material{params.ball_friction, 0.0}});
+  const Vector3 table_size(params.table_extent[0], params.table_extent[1], params.table_top_height);
+  const geometry::Material table{params.table_friction, 0.0};
+  collision.add({std::string(table_name), world_index,
+                 Transform::from_translation(Vector3(params.table_centre[0], params.table_centre[1], 0.5 * params.table_top_height)),
+                 geometry::Box::from_size(table_size), table});
+  collision.add({std::string(ground_name), world_index, Transform{}, geometry::HalfSpace{}, table});
+  // The distal links pass close to the palm without ever touching it.
+  collision.exclude_pair(palm_name, "left_distal");
+  collision.exclude_pair(palm_name, "right_distal");
+  return World(std::move(model), std::move(collision), params.contact);
+}
+
+/// The ball's centre (world, m) in state `x`.
+inline Vector3 ball_centre(const State& x) { return x.q.segment<3>(ball_q_index); }
+
+/// The gap (m) between the two fingertip spheres' surfaces in state `x`.
+inline double gripper_opening(const World& world, const State& x) {
+  const Vector3 left = detail::tip_in_hand(world, x.q, left_tip_name);
+  const Vector3 right = detail::tip_in_hand(world, x.q, right_tip_name);
+  return (left - right).norm() - detail::sphere_radius(world, left_tip_name) - detail::sphere_radius(world, right_tip_name);
+}
+
+/// True when the ball is held: both fingertips within `held_contact_slack` of its surface and
+/// the ball at least `held_clearance` above its resting height on the table.
+inline bool ball_held(const World& world, const State& x) {
+  const Model& model = world.model();
+  const Transform hand = detail::pose_in_ancestor(model, x.q, model.body_index(hand_name), world_index);
+  const Vector3 ball = ball_centre(x);
+  const double ball_radius = detail::sphere_radius(world, ball_name);
+  for (std::string_view tip : {left_tip_name, right_tip_name}) {
+    const double gap = (hand.apply(detail::tip_in_hand(world, x.q, tip)) - ball).norm() - ball_radius - detail::sphere_radius(world, tip);
+    if (gap > held_contact_slack) return false;
+  }
+  return ball.z() > detail::table_top(world) + ball_radius + held_clearance;
+}
+
+/// The arm picking a ball, as a particle model.
+struct Arm {
+  using Params = arm::Params;  ///< the parameters the uncertainty perturbs
+
+  /// The World of `params` (see arm::build_world).
+  static World build_world(const Params& params) { return arm::build_world(params); }
+
+  /// At rest: the arm at `start_arm_angles` (encoder angles), the gripper open, the ball resting
+  /// on the table at its true position.
+  static State initial_state(const Params& params, const World& world) {
+    State state = State::neutral(world.model());
+    for (int j = 0; j < arm_joint_count; ++j) state.q(j) = params.start_arm_angles[j];
+    for (int finger = 0; finger < 2; ++finger) {
+      state.q(arm_joint_count + 2 * finger) = params.open_angle;
+      state.q(arm_joint_count + 2 * finger + 1) = -params.open_angle;
+    }
+    state.q.segment<3>(ball_q_index) = Vector3(params.ball_position[0], params.ball_position[1], resting_ball_height(params));
+    return state;
+  }
+
+  /// Telemetry: the ball's centre (m, world) and the gripper's opening (m).
+  static std::vector<std::string> channel_names() { return {"ball_x", "ball_y", "ball_z", "gripper_opening"}; }
+
+  /// Writes the channels of channel_names() for state `x`.
+  static void record(const World& world, const State& x, double, std::span<double> channels) {
+    const Vector3 ball = ball_centre(x);
+    channels[0] = ball.x();
+    channels[1] = ball.y();
+    channels[2] = ball.z();
+    channels[3] = gripper_opening(world, x);
+  }
+
+  /// The pick is judged at the end (see pick_succeeded); the only failure during the run is the
+  /// ball falling off the table: its centre within a radius and 5 mm of the ground.
+  static std::optional<std::string> failure(const World& world, const State& x, double) {
+    if (ball_centre(x).z() < detail::sphere_radius(world, ball_name) + 5e-3) return "the ball fell off the table";
+    return std::nullopt;
+  }
+
+  /// At the end: the ball's centre (`ball_x`, `ball_y`, `ball_z`, m, world) and `held` (1 when
+  /// ball_held, else 0).
+  static std::vector<NamedValue> metrics(const World& world, const State& x, double) {
+    const Vector3 ball = ball_centre(x);
+    return {{"ball_x", ball.x()}, {"ball_y", ball.y()}, {"ball_z", ball.z()}, {"held", ball_held(world, x) ? 1.0 : 0.0}};
+  }
+};
+
+}  // namespace partrace::robots::arm

@@ -1,0 +1,190 @@
+#pragma once
+/// \file
+/// The parameters of the 11-DoF arm picking a ball (reference/robots.md, "Fixed-base arm"): the
+/// arm's links and joints, the two-finger gripper, the ball on its table, the ball's estimated
+/// position, the pick plan and the controller's gains. Lengths in metres, masses in kilograms,
+/// angles in radians, times in seconds.
+///
+/// Frames. The world has z up; the ground is the plane z = 0 and the table's top is the plane
+/// z = `table_top_height`. The base cube is welded to the world at `base_position`; joint 1 sits
+/// on its +x face and each link i is a box laid along its own x axis, with joint i at its inboard
+/// end and joint i + 1 at its outboard end, `link_length[i - 1]` further along x. Link 7 is the
+/// hand: the fingers hang from its outboard end. The hand frame is link 7's body frame: x points
+/// out of the hand toward the fingertips (the *approach* axis), z is the *pinch* axis along which
+/// the fingers close, and the fingers turn about y.
+///
+/// Departures from robots.md, so that the gripper can hold a ball: the finger bases sit
+/// +-`finger_base_offset` along the hand's z (the pinch axis) rather than along its y, so both
+/// fingers close in one plane through the ball's centre; the outer finger joint turns so as to keep
+/// the distal link parallel to the approach axis (a parallel-jaw motion); the base stands on a
+/// 0.4 m pedestal; the start pose is the planar pose `start_arm_angles` above the table rather
+/// than every joint at pi/2; and the arm's links 1-6 carry no collision shapes (only the palm and
+/// the fingers touch the world).
+
+#include <partrace/contact/contact_settings.hpp>
+#include <partrace/math/frames.hpp>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace partrace::robots::arm {
+
+inline constexpr int arm_joint_count = 7;     ///< revolute joints of the arm
+inline constexpr int finger_joint_count = 4;  ///< revolute joints of the gripper (two per finger)
+inline constexpr int robot_dof = arm_joint_count + finger_joint_count;  ///< the robot's 11 degrees of freedom
+
+/// The two pick plans the paper compares.
+enum class Plan {
+  path_a,  ///< straight line from the start to above the ball, descend onto it, close, lift
+  path_b,  ///< from above the ball move back and down beside it, slide in sideways so the fingers straddle it, close, lift
+};
+
+/// "path_A" or "path_B", as the example names its groups.
+constexpr std::string_view to_string(Plan plan) { return plan == Plan::path_a ? "path_A" : "path_B"; }
+
+/// The controller's gains and limits, and the pace of the plan.
+struct ControlGains {
+  double period = 1e-3;                ///< control period (s)
+  double arm_stiffness = 80.0;         ///< arm joint PD stiffness (N m/rad)
+  double arm_damping = 3.0;            ///< arm joint PD damping (N m s/rad)
+  double finger_stiffness = 2.0;       ///< finger joint PD stiffness (N m/rad)
+  double finger_damping = 0.02;        ///< finger joint PD damping (N m s/rad)
+  double finger_torque_limit = 0.25;   ///< the gripper's force limit: the most torque a finger joint applies (N m)
+  double cruise_speed = 0.15;          ///< mean hand speed along a straight segment (m/s)
+  double turn_rate = 1.0;              ///< mean hand turning rate (rad/s)
+  double shortest_move = 0.6;          ///< shortest duration of a hand move (s)
+  double close_duration = 0.5;         ///< time the gripper takes to close (s)
+  double settle_duration = 0.3;        ///< pause between closing and lifting (s)
+  double ik_damping = 0.05;            ///< damped-least-squares damping (m or rad)
+  double ik_sample_spacing = 0.005;    ///< hand travel between inverse-kinematics samples of a move (m)
+};
+
+/// Everything that defines one arm, its ball and its plan.
+struct Params {
+  // The arm.
+  Vector3 base_position{0.0, 0.0, 0.4};       ///< centre of the base cube in the world (m)
+  double base_size = 0.05;                    ///< edge of the base cube (m)
+  double base_mass = 1.0;                     ///< kg
+  std::array<double, arm_joint_count> link_length{0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1};  ///< joint i to joint i + 1 (link 7: joint 7 to the finger bases) (m)
+  double link_width = 0.02;                   ///< square cross-section of the link boxes (m)
+  double link_density = 2500.0;               ///< kg/m^3: 0.1 kg for a 0.1 x 0.02 x 0.02 m link
+  std::array<Vector3, arm_joint_count> joint_axis{Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ(), Vector3::UnitX(),
+                                                  Vector3::UnitY(), Vector3::UnitZ(), Vector3::UnitX()};  ///< in each joint frame (unit after normalising)
+  /// The angle (rad) by which each joint's true zero is turned from its encoder's zero, in model
+  /// order (7 arm joints, then left proximal, left distal, right proximal, right distal).
+  std::array<double, robot_dof> joint_zero_offset{};
+  double arm_armature = 0.01;                 ///< rotor inertia of each arm joint (kg m^2)
+  double finger_armature = 1e-4;              ///< rotor inertia of each finger joint (kg m^2)
+  double joint_damping = 0.01;                ///< viscous friction of every joint (N m s/rad)
+  std::array<double, arm_joint_count> start_arm_angles{0.0, -1.349, 0.0, 0.0, 2.628, 0.0, -1.571};  ///< arm pose at t = 0 (rad): the grasp point at (0.3, 0, 0.33) m
+
+  // The gripper.
+  double finger_base_offset = 0.035;  ///< the finger bases' distance from the hand axis, along the pinch axis (m)
+  double proximal_length = 0.04;      ///< inner finger link (m)
+  double distal_length = 0.04;        ///< outer finger link, joint to tip-sphere centre (m)
+  double finger_width = 0.01;         ///< square cross-section of the finger links (m)
+  double finger_link_mass = 0.05;     ///< each of the four finger links (kg): 0.1 kg a finger
+  double tip_radius = 0.01;           ///< fingertip spheres (m)
+  double finger_friction = 1.0;       ///< Coulomb friction of the fingers and palm
+  double open_angle = -1.2;           ///< inner finger joint angle of the open gripper (rad; negative opens)
+  double squeeze_angle = 0.35;        ///< how far past the ball's surface the closing gripper aims its inner joints (rad)
+
+  // The ball and its table.
+  double ball_radius = 0.035;            ///< m
+  double ball_mass = 0.1;                ///< kg
+  double ball_friction = 0.5;            ///< Coulomb friction of the ball (the pair uses the larger of its two materials)
+  std::array<double, 2> ball_position{0.25, 0.0};  ///< true (x, y) of the ball's centre on the table (m)
+  std::array<double, 2> ball_estimate{0.25, 0.0};  ///< where the plan believes the ball is (m): the estimation parameter
+  double table_top_height = 0.1;         ///< m above the ground
+  std::array<double, 2> table_centre{0.35, 0.0};    ///< (x, y) of the table's centre (m)
+  std::array<double, 2> table_extent{0.5, 0.8};    ///< table top's length along x and width along y (m)
+  double table_friction = 0.5;           ///< Coulomb friction of the table and the ground
+
+  // The plan.
+  Plan plan = Plan::path_a;       ///< which approach
+  double approach_height = 0.1;   ///< height of the hover point above the grasp (m)
+  double side_offset = 0.08;      ///< path B: how far beside the ball (toward the base, along -x) the hand descends (m)
+  double lift_height = 0.1;       ///< how far the ball is lifted (m)
+  ControlGains gains;             ///< controller gains and pace
+
+  contact::ContactSettings contact{};  ///< contact-engine settings
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const {
+    auto positive = [](std::string_view name, double value) {
+      if (!(std::isfinite(value) && value > 0.0)) throw std::invalid_argument("arm::Params: " + std::string(name) + " must be positive and finite, got " + std::to_string(value));
+    };
+    auto finite = [](std::string_view name, double value) {
+      if (!std::isfinite(value)) throw std::invalid_argument("arm::Params: " + std::string(name) + " must be finite");
+    };
+    positive("base_size", base_size);
+    positive("base_mass", base_mass);
+    for (double length : link_length) positive("link_length", length);
+    positive("link_width", link_width);
+    positive("link_density", link_density);
+    for (const Vector3& axis : joint_axis) {
+      if (!(axis.allFinite() && axis.norm() > 1e-9)) throw std::invalid_argument("arm::Params: joint_axis must be finite and non-zero");
+    }
+    for (double offset : joint_zero_offset) finite("joint_zero_offset", offset);
+    for (double angle : start_arm_angles) finite("start_arm_angles", angle);
+    positive("arm_armature", arm_armature);
+    positive("finger_armature", finger_armature);
+    finite("joint_damping", joint_damping);
+    positive("proximal_length", proximal_length);
+    positive("distal_length", distal_length);
+    positive("finger_width", finger_width);
+    positive("finger_link_mass", finger_link_mass);
+    positive("tip_radius", tip_radius);
+    positive("ball_radius", ball_radius);
+    positive("ball_mass", ball_mass);
+    positive("table_top_height", table_top_height);
+    for (double extent : table_extent) positive("table_extent", extent);
+    positive("lift_height", lift_height);
+    positive("approach_height", approach_height);
+    positive("side_offset", side_offset);
+    positive("gains.period", gains.period);
+    positive("gains.cruise_speed", gains.cruise_speed);
+    positive("gains.turn_rate", gains.turn_rate);
+    positive("gains.shortest_move", gains.shortest_move);
+    positive("gains.close_duration", gains.close_duration);
+    positive("gains.ik_sample_spacing", gains.ik_sample_spacing);
+    for (double value : {finger_friction, ball_friction, table_friction}) {
+      if (!(std::isfinite(value) && value >= 0.0)) throw std::invalid_argument("arm::Params: friction must be finite and >= 0");
+    }
+    if (!(std::abs(ball_radius + tip_radius - finger_base_offset) < proximal_length)) {
+      throw std::invalid_argument("arm::Params: the fingers cannot reach the ball's surface (|ball_radius + tip_radius - finger_base_offset| >= proximal_length)");
+    }
+  }
+};
+
+/// The nominal arm of reference/robots.md (with the departures of the file comment) running `plan`.
+inline Params nominal(Plan plan = Plan::path_a) {
+  Params params;
+  params.plan = plan;
+  return params;
+}
+
+/// The inner finger joint angle (rad) at which the fingertips just touch a ball centred between
+/// them, the distal links parallel to the approach axis.
+inline double contact_angle(const Params& params) {
+  return -std::asin((params.ball_radius + params.tip_radius - params.finger_base_offset) / params.proximal_length);
+}
+
+/// Depth of the grasp point along the hand's approach axis from joint 7 (m): where the ball's
+/// centre sits when the closed fingertips touch its equator.
+inline double grasp_depth(const Params& params) {
+  return params.link_length[arm_joint_count - 1] + params.proximal_length * std::cos(contact_angle(params)) + params.distal_length;
+}
+
+/// Height of the ball's centre resting on the table (m).
+inline double resting_ball_height(const Params& params) { return params.table_top_height + params.ball_radius; }
+
+/// Where the plan puts the ball (world, m): its estimated position lifted by `lift_height`.
+inline Vector3 planned_ball_position(const Params& params) {
+  return {params.ball_estimate[0], params.ball_estimate[1], resting_ball_height(params) + params.lift_height};
+}
+
+}  // namespace partrace::robots::arm

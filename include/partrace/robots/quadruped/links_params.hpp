@@ -1,0 +1,202 @@
+#pragma once
+/// \file
+/// The parameters of the Links quadruped (reference/robots.md, the paper's Figure 3): the model
+/// quantities the uncertainty perturbs, the environment (ground, curb), the initial state, and
+/// the settings of the gait experiments.
+///
+/// Per-leg arrays are indexed by `Leg` (LF, RF, LH, RH); per-joint arrays by
+/// `3 * leg + joint` with joints (abduction, hip pitch, knee), the order of the model's dofs.
+///
+/// Masses follow from density and size. The densities are chosen so that the nominal robot
+/// weighs what Links weighs (a 2.6 kg base and 0.1 kg links, 3.8 kg in all): the solid
+/// steel-and-servo links are denser than the paper's sampled ranges, which would make a 1.6 kg
+/// robot, so the uncertainty is applied relative to these values instead.
+
+#include <partrace/robots/quadruped/leg_kinematics.hpp>
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace partrace::robots::quadruped {
+
+/// Which feet the gait planner moves.
+enum class Gait {
+  stand,  ///< every foot stays in stance (the base still follows the commanded twist)
+  walk,   ///< one foot at a time: touchdown phases (LF, RF, LH, RH) = (0.25, 0.75, 0, 0.5), duty 0.75
+  trot,   ///< diagonal pairs: touchdown phases (0.25, 0.75, 0.75, 0.25), duty 0.6
+};
+
+/// Servo torque limit (N m), the same for every joint.
+inline constexpr double actuator_torque_limit = 7.3;
+/// Servo no-load speed (rad/s): the torque a servo can add in the direction it turns falls
+/// linearly from the limit at rest to zero at this speed.
+inline constexpr double actuator_speed_limit = 15.0;
+
+namespace detail {
+
+// The nominal joint axes: abduction about -x on the front legs and +x on the hind legs, hip
+// pitch about the outward y axis, knee about the inward y axis (robots.md's start angles then
+// put every foot under its hip with the knees bent toward the middle of the body).
+inline std::array<Vector3, joint_count> nominal_joint_axes() {
+  std::array<Vector3, joint_count> axes;
+  for (int leg = 0; leg < leg_count; ++leg) {
+    axes[3 * leg + 0] = -longitudinal_side(leg) * Vector3::UnitX();
+    axes[3 * leg + 1] = lateral_side(leg) * Vector3::UnitY();
+    axes[3 * leg + 2] = -lateral_side(leg) * Vector3::UnitY();
+  }
+  return axes;
+}
+
+// The density (kg/m^3) of a solid cylinder of `mass` (kg), `radius` and `length` (m).
+constexpr double cylinder_density(double mass, double radius, double length) { return mass / (M_PI * radius * radius * length); }
+
+// The same value for every leg.
+constexpr std::array<double, leg_count> per_leg(double value) { return {value, value, value, value}; }
+
+inline std::array<double, joint_count> start_joint_angles() {
+  return {0.2, 0.8, 1.2, -0.2, -0.8, -1.2, -0.2, -0.8, -1.2, 0.2, 0.8, 1.2};
+}
+
+}  // namespace detail
+
+/// Everything that defines one Links particle. SI units throughout.
+struct Params {
+  // --- Model -------------------------------------------------------------------------------
+  double base_density = 2.6 / (0.15 * 0.08 * 0.05);        ///< kg/m^3 (2.6 kg for the nominal box)
+  Vector3 base_size{0.15, 0.08, 0.05};                      ///< base box edge lengths x, y, z (m)
+  Vector3 hip_position{0.0775, 0.0625, 0.0};                ///< LF abduction joint in the base frame (m); others mirrored in x and y
+  std::array<double, leg_count> hip_length{0.025, 0.025, 0.025, 0.025};      ///< m
+  std::array<double, leg_count> thigh_length{0.077, 0.077, 0.077, 0.077};    ///< m
+  std::array<double, leg_count> shin_length{0.100, 0.100, 0.100, 0.100};     ///< knee to foot centre (m)
+  std::array<double, leg_count> hip_radius{0.01, 0.01, 0.01, 0.01};          ///< cylinder radius (m)
+  std::array<double, leg_count> thigh_radius{0.01, 0.01, 0.01, 0.01};        ///< m
+  std::array<double, leg_count> shin_radius{0.01, 0.01, 0.01, 0.01};         ///< m
+  std::array<double, leg_count> foot_radius{0.01, 0.01, 0.01, 0.01};         ///< sphere radius (m)
+  std::array<double, leg_count> hip_density = detail::per_leg(detail::cylinder_density(0.1, 0.01, 0.025));    ///< kg/m^3 (0.1 kg hip link)
+  std::array<double, leg_count> thigh_density = detail::per_leg(detail::cylinder_density(0.1, 0.01, 0.077));  ///< kg/m^3 (0.1 kg thigh)
+  std::array<double, leg_count> shin_density = detail::per_leg(detail::cylinder_density(0.1, 0.01, 0.100));   ///< kg/m^3 (0.1 kg shin)
+  std::array<double, leg_count> foot_density = detail::per_leg(0.01 / (4.0 / 3.0 * M_PI * 1e-6));            ///< kg/m^3 (0.01 kg foot)
+  std::array<Vector3, joint_count> joint_axis = detail::nominal_joint_axes();  ///< in the parent link's frame (unit)
+  std::array<double, joint_count> joint_zero_offset{};  ///< rad: the link sits at q + offset when the encoder reads q
+  double joint_armature = 2e-3;     ///< reflected servo rotor inertia per joint (kg m^2)
+  double joint_damping = 0.01;      ///< viscous joint friction (N m s/rad)
+
+  // --- Environment ---------------------------------------------------------------------------
+  double ground_friction = 0.5;     ///< Coulomb friction of feet on the ground and the curb
+  bool curb = false;                ///< place the curb (a box named "obstacle")
+  double curb_height = 0.03;        ///< m
+  double curb_edge = -0.085;        ///< world y of the curb's face (m); the curb fills y below it
+  double curb_length = 0.6;         ///< along world x, centred on the start position (m)
+  double curb_depth = 0.3;          ///< along world y (m)
+
+  // --- Initial state -------------------------------------------------------------------------
+  std::array<double, joint_count> initial_joint_angles = detail::start_joint_angles();  ///< rad
+  std::array<double, joint_count> initial_joint_velocities{};  ///< rad/s
+  /// Base position offset (m): x and y shift the start; z lifts the lowest foot above the ground
+  /// (a negative z starts it touching).
+  Vector3 initial_base_offset = Vector3::Zero();
+  Vector3 initial_base_rotation = Vector3::Zero();          ///< rotation vector of the start attitude (rad)
+  Vector3 initial_base_velocity = Vector3::Zero();          ///< world frame (m/s)
+  Vector3 initial_base_angular_velocity = Vector3::Zero();  ///< base frame (rad/s)
+
+  // --- Gait experiment (read by the controller) ---------------------------------------------
+  Gait gait = Gait::walk;           ///< foot schedule
+  double gait_period = 0.6;         ///< s
+  double step_height = 0.03;        ///< swing lift of the foot (m)
+  double sway = 0.0;                ///< walk: amplitude of the base's lean away from the swinging foot (m)
+  double forward_speed = 0.0;       ///< commanded base speed along its x axis (m/s)
+  double yaw_rate = 0.0;            ///< commanded base yaw rate (rad/s)
+  double control_period = 0.002;    ///< s
+  double joint_stiffness = 20.0;    ///< joint PD gain (N m/rad)
+  double joint_damping_gain = 0.3;  ///< joint PD gain (N m s/rad)
+
+  /// The nominal geometry of leg `leg`, as the controller knows it.
+  LegGeometry leg_geometry(int leg) const {
+    LegGeometry geometry;
+    geometry.hip = Vector3(longitudinal_side(leg) * hip_position.x(), lateral_side(leg) * hip_position.y(), hip_position.z());
+    geometry.side = lateral_side(leg);
+    const auto axes = detail::nominal_joint_axes();
+    geometry.axis_sign = {axes[3 * leg].x(), axes[3 * leg + 1].y(), axes[3 * leg + 2].y()};
+    geometry.knee_bend = -longitudinal_side(leg);
+    geometry.hip_length = hip_length[leg];
+    geometry.thigh_length = thigh_length[leg];
+    geometry.shin_length = shin_length[leg];
+    return geometry;
+  }
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
+};
+
+/// The total mass (kg) of the robot `params` describes, from its densities and sizes.
+inline double total_mass(const Params& params) {
+  double mass = params.base_density * params.base_size.prod();
+  for (int leg = 0; leg < leg_count; ++leg) {
+    auto cylinder = [](double density, double radius, double length) { return density * M_PI * radius * radius * length; };
+    mass += cylinder(params.hip_density[leg], params.hip_radius[leg], params.hip_length[leg]) +
+            cylinder(params.thigh_density[leg], params.thigh_radius[leg], params.thigh_length[leg]) +
+            cylinder(params.shin_density[leg], params.shin_radius[leg], params.shin_length[leg]) +
+            params.foot_density[leg] * 4.0 / 3.0 * M_PI * std::pow(params.foot_radius[leg], 3);
+  }
+  return mass;
+}
+
+inline void Params::validate() const {
+  auto fail = [](const std::string& field, double value, const char* need) {
+    std::ostringstream message;
+    message << "Links::Params: " << field << " = " << value << " is invalid; need " << need;
+    throw std::invalid_argument(message.str());
+  };
+  auto positive = [&](const std::string& field, double value) {
+    if (!(std::isfinite(value) && value > 0.0)) fail(field, value, "a finite value > 0");
+  };
+  auto finite = [&](const std::string& field, double value) {
+    if (!std::isfinite(value)) fail(field, value, "a finite value");
+  };
+  auto indexed = [](const char* name, int i) { return std::string(name) + "[" + std::to_string(i) + "]"; };
+  positive("base_density", base_density);
+  for (int i = 0; i < 3; ++i) positive(indexed("base_size", i), base_size(i));
+  for (int i = 0; i < 3; ++i) finite(indexed("hip_position", i), hip_position(i));
+  for (int leg = 0; leg < leg_count; ++leg) {
+    for (const auto& [name, values] : {std::pair{"hip_length", &hip_length}, std::pair{"thigh_length", &thigh_length},
+                                       std::pair{"shin_length", &shin_length}, std::pair{"hip_radius", &hip_radius},
+                                       std::pair{"thigh_radius", &thigh_radius}, std::pair{"shin_radius", &shin_radius},
+                                       std::pair{"foot_radius", &foot_radius}, std::pair{"hip_density", &hip_density},
+                                       std::pair{"thigh_density", &thigh_density}, std::pair{"shin_density", &shin_density},
+                                       std::pair{"foot_density", &foot_density}}) {
+      positive(indexed(name, leg), (*values)[leg]);
+    }
+  }
+  for (int j = 0; j < joint_count; ++j) {
+    if (!(joint_axis[j].allFinite() && joint_axis[j].norm() > 0.5)) fail(indexed("joint_axis", j), joint_axis[j].norm(), "a finite unit axis");
+    finite(indexed("joint_zero_offset", j), joint_zero_offset[j]);
+    finite(indexed("initial_joint_angles", j), initial_joint_angles[j]);
+    finite(indexed("initial_joint_velocities", j), initial_joint_velocities[j]);
+  }
+  if (!(std::isfinite(joint_armature) && joint_armature >= 0.0)) fail("joint_armature", joint_armature, "a finite value >= 0");
+  if (!(std::isfinite(joint_damping) && joint_damping >= 0.0)) fail("joint_damping", joint_damping, "a finite value >= 0");
+  if (!(std::isfinite(ground_friction) && ground_friction >= 0.0)) fail("ground_friction", ground_friction, "a finite value >= 0");
+  positive("curb_height", curb_height);
+  finite("curb_edge", curb_edge);
+  positive("curb_length", curb_length);
+  positive("curb_depth", curb_depth);
+  for (int i = 0; i < 3; ++i) {
+    finite(indexed("initial_base_offset", i), initial_base_offset(i));
+    finite(indexed("initial_base_rotation", i), initial_base_rotation(i));
+    finite(indexed("initial_base_velocity", i), initial_base_velocity(i));
+    finite(indexed("initial_base_angular_velocity", i), initial_base_angular_velocity(i));
+  }
+  positive("gait_period", gait_period);
+  if (!(std::isfinite(step_height) && step_height >= 0.0)) fail("step_height", step_height, "a finite value >= 0");
+  if (!(std::isfinite(sway) && sway >= 0.0)) fail("sway", sway, "a finite value >= 0");
+  finite("forward_speed", forward_speed);
+  finite("yaw_rate", yaw_rate);
+  positive("control_period", control_period);
+  positive("joint_stiffness", joint_stiffness);
+  if (!(std::isfinite(joint_damping_gain) && joint_damping_gain >= 0.0)) fail("joint_damping_gain", joint_damping_gain, "a finite value >= 0");
+}
+
+}  // namespace partrace::robots::quadruped

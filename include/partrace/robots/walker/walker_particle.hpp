@@ -1,0 +1,98 @@
+#pragma once
+/// \file
+/// The passive walker as a particle model: each particle's true parameters build its toy, a
+/// fixed-point search finds its own walking cycle, and the trace follows it down the ramp until
+/// it falls or the time is up. Units are nondimensional (g = 1, l = 1; time in sqrt(l / g)).
+
+#include <partrace/particle/concepts.hpp>
+#include <partrace/robots/walker/fixed_point.hpp>
+#include <partrace/robots/walker/walker_model.hpp>
+#include <partrace/robots/walker/walker_params.hpp>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace partrace::robots::walker {
+
+/// `params` with its leg inertia moved to the nearest physical tensor when the entries do not
+/// form one. The walker's leg is almost a line mass (principal moments 0.1985, 0.1984, 6e-5), so
+/// perturbing the six entries independently by 5 %, as the paper does, breaks the triangle
+/// inequality in most draws. Here the principal axes are kept and the smallest moment is raised
+/// just enough that it, plus the middle one, reaches the largest (and every moment stays above
+/// 1e-6); a physical tensor is returned unchanged.
+inline Params with_physical_inertia(Params params) {
+  const Matrix3 inertia = left_leg_inertia(params);
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(inertia);
+  Vector3 moments = eigen.eigenvalues();  // ascending
+  const double slack = 1e-9 * moments.cwiseAbs().sum();
+  bool changed = false;
+  for (int i = 0; i < 3; ++i) {
+    if (moments(i) < 1e-6) {
+      moments(i) = 1e-6;
+      changed = true;
+    }
+  }
+  if (moments(0) + moments(1) < moments(2) + slack) {
+    moments(0) = moments(2) - moments(1) + 2.0 * slack;
+    changed = true;
+  }
+  if (!changed) return params;
+  Matrix3 physical = eigen.eigenvectors() * moments.asDiagonal() * eigen.eigenvectors().transpose();
+  physical.diagonal().array() -= inertia_diagonal_padding;  // left_leg_inertia adds it back
+  params.Ixx = physical(0, 0);
+  params.Iyy = physical(1, 1);
+  params.Izz = physical(2, 2);
+  params.Ixy = physical(0, 1);
+  params.Ixz = physical(0, 2);
+  params.Iyz = physical(1, 2);
+  return params;
+}
+
+/// The walker as a ParticleModel (see particle/concepts.hpp). A particle whose parameters give no
+/// walking cycle starts from the nominal cycle's state instead, so the trace shows how such a
+/// toy fails.
+struct WalkerModel {
+  using Params = walker::Params;
+
+  /// The toy and its ramp.
+  static World build_world(const Params& params) { return walker::build_world(with_physical_inertia(params)); }
+
+  /// The post-heel-strike state of this particle's own walking cycle (left leg in stance).
+  static State initial_state(const Params& params, const World&) {
+    const Params physical = with_physical_inertia(params);
+    const FixedPoint cycle = find_fixed_point(physical);
+    return make_state(physical, cycle.converged ? cycle.state : reference_fixed_point, Leg::left);
+  }
+
+  /// Telemetry: roll and yaw of the hinge axis (rad), hip height and foot heights (l).
+  static std::vector<std::string> channel_names() { return {"roll", "yaw", "hip_height", "left_foot_height", "right_foot_height"}; }
+
+  static void record(const Params& params, const World&, const State& state, double, std::span<double> channels) {
+    const Posture pose = posture(params, state);  // geometry only: r, w, l
+    channels[0] = pose.roll;
+    channels[1] = pose.yaw;
+    channels[2] = pose.hip_height;
+    channels[3] = pose.left_foot.z();
+    channels[4] = pose.right_foot.z();
+  }
+
+  /// A fall: roll beyond pi/2 or the hip below 0.8 l (FallCriteria).
+  static std::optional<std::string> failure(const Params& params, const World&, const State& state, double) {
+    const Posture pose = posture(params, state);  // geometry only: r, w, l
+    if (!has_fallen(pose)) return std::nullopt;
+    return std::abs(pose.roll) > FallCriteria{}.max_roll ? "fell: roll beyond pi/2" : "fell: hip below 0.8 l";
+  }
+
+  /// Distance walked down the ramp (l) and the final hip height (l).
+  static std::vector<NamedValue> metrics(const Params& params, const World&, const State& state, double) {
+    const Posture pose = posture(params, state);  // geometry only: r, w, l
+    return {{"distance_down_ramp", 0.5 * (pose.left_foot.x() + pose.right_foot.x())}, {"final_hip_height", pose.hip_height}};
+  }
+};
+
+}  // namespace partrace::robots::walker

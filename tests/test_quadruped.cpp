@@ -1,0 +1,137 @@
+// The Links quadruped: its mass and size, the nominal leg kinematics against the engine's, the
+// nominal robot standing and stepping at the curb under its gait controller, and traces that are
+// bit-identical across thread counts.
+
+#include <partrace/particle.hpp>
+#include <partrace/robots/quadruped/quadruped.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cstring>
+
+using namespace partrace;
+using namespace partrace::robots::quadruped;
+
+namespace {
+
+constexpr auto no_uncertainty = distributions();
+using NominalParticle = Particle<Links, decltype(no_uncertainty), GaitController>;
+
+Trace nominal_trace(const Params& params, double duration) {
+  ParticleOptions options;
+  options.duration = duration;
+  options.telemetry_period = 0.05;
+  return NominalParticle(no_uncertainty, params, options).run(1, 0);
+}
+
+bool strikes_obstacle(const Trace& trace) {
+  for (const TraceEvent& event : trace.events) {
+    if (event.kind == contact::ContactEventKind::begin && (event.shape_a == "obstacle" || event.shape_b == "obstacle")) return true;
+  }
+  return false;
+}
+
+Params curb_params(double step_height) {
+  Params params;
+  params.curb = true;
+  params.yaw_rate = -0.75;
+  params.step_height = step_height;
+  return params;
+}
+
+}  // namespace
+
+TEST_CASE("the Links model has 18 dofs and weighs 3.8 kg") {
+  const Params params;
+  const World world = Links::build_world(params);
+  CHECK(world.model().nq == 19);
+  CHECK(world.model().nv == 18);
+  double mass = 0.0;
+  for (const Body& body : world.model().bodies) mass += body.inertia.mass();
+  CHECK(mass == doctest::Approx(3.8).epsilon(0.02));
+  CHECK(mass == doctest::Approx(total_mass(params)));
+  // The start pose: feet under the hips, the base about 0.16 m up.
+  const State start = Links::initial_state(params, world);
+  CHECK(start.q(2) == doctest::Approx(0.16).epsilon(0.03));
+}
+
+TEST_CASE("the controller's leg kinematics match the model's, and the inverse undoes them") {
+  const Params params;
+  const World world = Links::build_world(params);
+  Data data(world.model());
+  State state = State::neutral(world.model());
+  for (int j = 0; j < joint_count; ++j) state.q(7 + j) = params.initial_joint_angles[j] + 0.1 * std::sin(1.7 * j);
+  update_poses(world.model(), data, state.q);
+  for (int leg = 0; leg < leg_count; ++leg) {
+    const LegGeometry geometry = params.leg_geometry(leg);
+    const Vector3 angles = state.q.segment<3>(7 + 3 * leg);
+    const Vector3 engine = point_position(world.model(), data, 3 + 3 * leg, Vector3(0.0, 0.0, -params.shin_length[leg]));
+    CHECK((foot_position(geometry, angles) - engine).norm() < 1e-12);
+    CHECK((leg_inverse_kinematics(geometry, engine) - angles).norm() < 1e-9);
+    Matrix3 numeric;
+    for (int k = 0; k < 3; ++k) {
+      const Vector3 delta = 1e-6 * Vector3::Unit(k);
+      numeric.col(k) = (foot_position(geometry, angles + delta) - foot_position(geometry, angles - delta)) / 2e-6;
+    }
+    CHECK((foot_jacobian(geometry, angles) - numeric).norm() < 1e-8);
+  }
+}
+
+TEST_CASE("the actuators saturate in torque and speed") {
+  const World world = Links::build_world({});
+  State state = State::neutral(world.model());
+  Eigen::VectorXd command = Eigen::VectorXd::Constant(18, 100.0);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(18);
+  state.v(first_joint_dof + 1) = 7.5;   // half the no-load speed: half the torque in that direction
+  state.v(first_joint_dof + 2) = -7.5;  // braking is not limited by the speed
+  Links::apply_command(world, state, command, tau);
+  CHECK(tau.head<6>().isZero());
+  CHECK(tau(first_joint_dof) == doctest::Approx(actuator_torque_limit));
+  CHECK(tau(first_joint_dof + 1) == doctest::Approx(0.5 * actuator_torque_limit));
+  CHECK(tau(first_joint_dof + 2) == doctest::Approx(actuator_torque_limit));
+}
+
+TEST_CASE("the nominal robot stands for 5 s without drifting more than 1 cm") {
+  Params params;
+  params.gait = Gait::stand;
+  const Trace trace = nominal_trace(params, 5.0);
+  REQUIRE(trace.outcome == Outcome::success);
+  const std::size_t last = trace.telemetry.sample_count() - 1;
+  const double dx = trace.telemetry.at(last, 3) - trace.telemetry.at(0, 3);
+  const double dy = trace.telemetry.at(last, 4) - trace.telemetry.at(0, 4);
+  const double dz = trace.telemetry.at(last, 5) - trace.telemetry.at(0, 5);
+  CHECK(std::sqrt(dx * dx + dy * dy + dz * dz) < 0.01);
+}
+
+TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s without falling") {
+  Params params;
+  params.forward_speed = 0.05;
+  params.yaw_rate = 0.05 / (0.5 * 0.3048);
+  const Trace trace = nominal_trace(params, 5.0);
+  CHECK(trace.outcome == Outcome::success);
+}
+
+TEST_CASE("with a 0.02 m step height the nominal robot strikes the 0.03 m curb") {
+  CHECK(strikes_obstacle(nominal_trace(curb_params(0.02), 2.0)));
+}
+
+TEST_CASE("a short Links ensemble is bit-identical on 1 and 2 threads") {
+  ParticleOptions options;
+  options.duration = 1.0;
+  options.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2, .orientation = 1e-3};
+  options.control_lag = {0.002, 0.0005};
+  const Ensemble<LinksParticle> ensemble(LinksParticle(links_uncertainty, Params{}, options), 3, 17);
+  const std::vector<Trace> serial = ensemble.run({.threads = 1});
+  const std::vector<Trace> parallel = ensemble.run({.threads = 2});
+  REQUIRE(serial.size() == 3);
+  REQUIRE(parallel.size() == 3);
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    CHECK(serial[i].outcome == parallel[i].outcome);
+    REQUIRE(serial[i].final_state.size() == parallel[i].final_state.size());
+    CHECK(std::memcmp(serial[i].final_state.data(), parallel[i].final_state.data(), serial[i].final_state.size() * sizeof(double)) == 0);
+    REQUIRE(serial[i].telemetry.values.size() == parallel[i].telemetry.values.size());
+    CHECK(std::memcmp(serial[i].telemetry.values.data(), parallel[i].telemetry.values.data(),
+                      serial[i].telemetry.values.size() * sizeof(double)) == 0);
+    CHECK(serial[i].events.size() == parallel[i].events.size());
+  }
+}
