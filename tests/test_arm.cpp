@@ -1,6 +1,7 @@
-// The 11-DoF arm picking a ball: the model's sizes, both plans picking the ball on the nominal
-// robot, a wrong ball estimate making a plan fail, a grasp that holds without creep, and traces
-// that are the same bits on 1 and 2 threads.
+// The 11-DoF arm picking a ball: the model's sizes, the plan's duration without kinematics equal to
+// the planned trajectory's, the pick judged from the plan's end on, both plans picking the ball on
+// the nominal robot, a wrong ball estimate making a plan fail at its end, a grasp that holds
+// without creep, and traces that are the same bits on 1 and 2 threads.
 
 #include <partrace/particle.hpp>
 #include <partrace/robots/arm/arm.hpp>
@@ -20,7 +21,7 @@ using NominalPick = Particle<Arm, decltype(no_uncertainty), PickController>;
 // Traces the nominal robot of `params` (no sampling) for the plan plus `hold` seconds.
 Trace trace_nominal(const Params& params, double hold = 1.0) {
   ParticleOptions options;
-  options.duration = JointTrajectory(robot_model(params), params).end_time() + hold;
+  options.duration = plan_duration(robot_model(params), params) + hold;
   return NominalPick(no_uncertainty, params, options).run(1, 0);
 }
 
@@ -39,27 +40,55 @@ TEST_CASE("the arm has 11 robot dofs plus the ball's free joint") {
   CHECK_THROWS_AS(build_world(bad), std::invalid_argument);
 }
 
+TEST_CASE("a plan lasts as long as its trajectory, on the robot alone and in its World") {
+  for (const Plan plan : {Plan::path_a, Plan::path_b}) {
+    CAPTURE(to_string(plan));
+    const Params params = nominal(plan);
+    const double trajectory_end = JointTrajectory(robot_model(params), params).end_time();
+    CHECK(plan_duration(robot_model(params), params) == doctest::Approx(trajectory_end).epsilon(1e-12));
+    CHECK(plan_duration(build_world(params).model(), params) == doctest::Approx(trajectory_end).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("the pick is judged from the plan's end on; a ball on the ground fails at any time") {
+  const Params params = nominal(Plan::path_a);
+  const World world = build_world(params);
+  State state = Arm::initial_state(params, world);
+  const double plan_end = plan_duration(world.model(), params);
+  CHECK_FALSE(Arm::failure(params, world, state, 0.0).has_value());
+  CHECK_FALSE(Arm::failure(params, world, state, 0.99 * plan_end).has_value());
+  CHECK(Arm::failure(params, world, state, plan_end) == "ball left on the table");
+  state.q(ball_q_index + 2) = params.ball_radius;  // resting on the ground
+  CHECK(Arm::failure(params, world, state, 0.0) == "ball on the ground");
+}
+
 TEST_CASE("both plans pick and lift the ball on the nominal robot") {
   for (const Plan plan : {Plan::path_a, Plan::path_b}) {
     CAPTURE(to_string(plan));
     const Params params = nominal(plan);
     const Trace trace = trace_nominal(params);
+    CAPTURE(trace.outcome_detail);
     CHECK(trace.outcome == Outcome::success);
-    const PickVerdict verdict = judge_pick(trace, params);
-    CHECK(verdict.held);
-    CHECK(verdict.miss < success_tolerance);
+    CHECK(*trace.metric("held") == 1.0);
+    CHECK(*trace.metric("miss") < success_tolerance);
     CHECK(*trace.metric("ball_z") > resting_ball_height(params) + 0.8 * params.lift_height);
   }
 }
 
-TEST_CASE("a ball estimate 5 cm off along the pinch axis makes the pick fail") {
+TEST_CASE("a ball estimate 5 cm off along the pinch axis makes the pick fail when the plan ends") {
   for (const Plan plan : {Plan::path_a, Plan::path_b}) {
     CAPTURE(to_string(plan));
     Params params = nominal(plan);
     params.ball_estimate[1] += 0.05;
-    const PickVerdict verdict = judge_pick(trace_nominal(params), params);
-    CHECK_FALSE(verdict.held);
-    CHECK_FALSE(verdict.success);
+    const Trace trace = trace_nominal(params);
+    CAPTURE(trace.outcome_detail);
+    CHECK(trace.outcome == Outcome::failure);
+    CHECK(trace.outcome_detail == "ball left on the table");
+    CHECK(*trace.metric("held") == 0.0);
+    // Judged when the plan ends, not at the end of the hold.
+    const double plan_end = plan_duration(robot_model(params), params);
+    CHECK(trace.end_time >= plan_end);
+    CHECK(trace.end_time < plan_end + 0.01);
   }
 }
 
@@ -68,9 +97,10 @@ TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
   // Two point contacts let the ball rock about the pinch line by a few millimetres; what must not
   // happen is creep: the mean position over the second second of the hold equals the first's.
   const Params params = nominal(Plan::path_a);
-  const double hold_start = JointTrajectory(robot_model(params), params).end_time() + 0.5;
+  const double hold_start = plan_duration(robot_model(params), params) + 0.5;
   const Trace trace = trace_nominal(params, 2.5);
-  REQUIRE(judge_pick(trace, params).held);
+  CAPTURE(trace.outcome_detail);
+  REQUIRE(trace.outcome == Outcome::success);
   const Telemetry& telemetry = trace.telemetry;
   Vector3 start = Vector3::Zero();
   std::array<Vector3, 2> mean{Vector3::Zero(), Vector3::Zero()};

@@ -1,13 +1,13 @@
 #pragma once
 /// \file
 /// The 11-DoF arm picking a ball (the paper's "Assessing grasping plan robustness"): its
-/// parameters, World and particle model, its pick plans and controller, the uncertainty the
-/// experiment samples, and the verdict on a trace.
+/// parameters, World and particle model, its pick plans and controller, and the uncertainty the
+/// experiment samples.
 
-#include <partrace/particle/trace.hpp>
 #include <partrace/robots/arm/arm_controller.hpp>
 #include <partrace/robots/arm/arm_model.hpp>
 #include <partrace/robots/arm/arm_params.hpp>
+#include <partrace/robots/arm/arm_particle.hpp>
 #include <partrace/robots/arm/arm_plan.hpp>
 #include <partrace/sampling.hpp>
 
@@ -22,28 +22,5 @@ inline constexpr auto pick_uncertainty = distributions(
     field<&Params::ball_radius>("ball_radius", normal_relative(0.02)), field<&Params::ball_mass>("ball_mass", normal_relative(0.1)),
     field<&Params::finger_friction>("finger_friction", normal_relative(0.1)),
     field<&Params::ball_friction>("ball_friction", normal_relative(0.1)), field<&Params::ball_position>("ball_position", offset_normal(0.01)));
-
-/// The verdict on one pick.
-struct PickVerdict {
-  bool held = false;       ///< the ball ended between the fingers, off the table
-  double miss = 0.0;       ///< distance (m) from the ball's final centre to where the plan put it
-  bool success = false;    ///< held and miss <= success_tolerance
-};
-
-/// Judges `trace` (of a particle whose nominal Params are `nominal`) from its metrics: success is
-/// the ball held and within success_tolerance of planned_ball_position(nominal). A trace without
-/// the metrics (a numerical failure) is not a success.
-inline PickVerdict judge_pick(const Trace& trace, const Params& nominal) {
-  PickVerdict verdict;
-  const auto x = trace.metric("ball_x");
-  const auto y = trace.metric("ball_y");
-  const auto z = trace.metric("ball_z");
-  const auto held = trace.metric("held");
-  if (!x || !y || !z || !held || trace.outcome == Outcome::numerical_failure) return verdict;
-  verdict.held = *held > 0.5;
-  verdict.miss = (Vector3(*x, *y, *z) - planned_ball_position(nominal)).norm();
-  verdict.success = verdict.held && verdict.miss <= success_tolerance;
-  return verdict;
-}
 
 }  // namespace partrace::robots::arm

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The arm, its ball and its table as a World, and `Arm`: the traits class a Particle simulates
-/// (see particle/concepts.hpp). Units and frames as in arm_params.hpp.
+/// The arm, its ball and its table as a World, and what the pick is judged by (the ball held, its
+/// centre). Units and frames as in arm_params.hpp; the particle model is in arm_particle.hpp.
 ///
 /// The Model's bodies, in order: `base` (welded), `link1` .. `link7` (link 7 is the hand),
 /// `left_proximal`, `left_distal`, `right_proximal`, `right_distal`, then `ball` on a free joint.
@@ -13,15 +13,11 @@
 #include <partrace/geometry/collision_model.hpp>
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/robots/arm/arm_params.hpp>
-#include <partrace/sampling/named_value.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/world.hpp>
 
-#include <optional>
-#include <span>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace partrace::robots::arm {
 
@@ -40,7 +36,8 @@ inline constexpr int ball_v_index = robot_dof;  ///< index of the ball's angular
 inline constexpr double held_contact_slack = 2e-3;
 /// How far (m) the ball must be above its resting height to count as held off the table.
 inline constexpr double held_clearance = 0.01;
-/// Success tolerance (m): a pick succeeds when the held ball ends within this of its planned position.
+/// Success tolerance (m): a pick succeeds when, from the end of the plan on, the ball is held within
+/// this of its planned position.
 inline constexpr double success_tolerance = 0.02;
 
 namespace detail {
@@ -205,52 +202,5 @@ inline bool ball_held(const World& world, const State& x) {
   }
   return ball.z() > detail::table_top(world) + ball_radius + held_clearance;
 }
-
-/// The arm picking a ball, as a particle model.
-struct Arm {
-  using Params = arm::Params;  ///< the parameters the uncertainty perturbs
-
-  /// The World of `params` (see arm::build_world).
-  static World build_world(const Params& params) { return arm::build_world(params); }
-
-  /// At rest: the arm at `start_arm_angles` (encoder angles), the gripper open, the ball resting
-  /// on the table at its true position.
-  static State initial_state(const Params& params, const World& world) {
-    State state = State::neutral(world.model());
-    for (int j = 0; j < arm_joint_count; ++j) state.q(j) = params.start_arm_angles[j];
-    for (int finger = 0; finger < 2; ++finger) {
-      state.q(arm_joint_count + 2 * finger) = params.open_angle;
-      state.q(arm_joint_count + 2 * finger + 1) = -params.open_angle;
-    }
-    state.q.segment<3>(ball_q_index) = Vector3(params.ball_position[0], params.ball_position[1], resting_ball_height(params));
-    return state;
-  }
-
-  /// Telemetry: the ball's centre (m, world) and the gripper's opening (m).
-  static std::vector<std::string> channel_names() { return {"ball_x", "ball_y", "ball_z", "gripper_opening"}; }
-
-  /// Writes the channels of channel_names() for state `x`.
-  static void record(const World& world, const State& x, double, std::span<double> channels) {
-    const Vector3 ball = ball_centre(x);
-    channels[0] = ball.x();
-    channels[1] = ball.y();
-    channels[2] = ball.z();
-    channels[3] = gripper_opening(world, x);
-  }
-
-  /// The pick is judged at the end (see pick_succeeded); the only failure during the run is the
-  /// ball falling off the table: its centre within a radius and 5 mm of the ground.
-  static std::optional<std::string> failure(const World& world, const State& x, double) {
-    if (ball_centre(x).z() < detail::sphere_radius(world, ball_name) + 5e-3) return "the ball fell off the table";
-    return std::nullopt;
-  }
-
-  /// At the end: the ball's centre (`ball_x`, `ball_y`, `ball_z`, m, world) and `held` (1 when
-  /// ball_held, else 0).
-  static std::vector<NamedValue> metrics(const World& world, const State& x, double) {
-    const Vector3 ball = ball_centre(x);
-    return {{"ball_x", ball.x()}, {"ball_y", ball.y()}, {"ball_z", ball.z()}, {"held", ball_held(world, x) ? 1.0 : 0.0}};
-  }
-};
 
 }  // namespace partrace::robots::arm

@@ -101,6 +101,23 @@ inline std::vector<Move> plan_moves(const Params& params, const GraspPose& start
   return moves;
 }
 
+/// The grasp frame of `model` (the robot alone, or its World's model: the robot's bodies come
+/// first in both) with the arm at `params.start_arm_angles`: where every plan starts.
+inline GraspPose start_grasp_pose(const Model& model, const Params& params) {
+  Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
+  for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.start_arm_angles[j];
+  const Transform X_WH = detail::pose_in_ancestor(model, angles, model.body_index(hand_name), world_index);
+  return {X_WH.apply(Vector3(grasp_depth(params), 0.0, 0.0)), X_WH.rotation.col(2)};
+}
+
+/// How long the plan of `params` on `model` (as in start_grasp_pose) lasts (s): the sum of its
+/// moves' durations, which is JointTrajectory::end_time() without solving any kinematics.
+inline double plan_duration(const Model& model, const Params& params) {
+  double duration = 0.0;
+  for (const Move& move : plan_moves(params, start_grasp_pose(model, params))) duration += move.duration;
+  return duration;
+}
+
 /// The minimum-jerk time law s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 on [0, 1], and its rate ds/dtau.
 inline std::pair<double, double> minimum_jerk(double tau) {
   const double t = std::clamp(tau, 0.0, 1.0);
@@ -125,9 +142,7 @@ class JointTrajectory {
     Data data(model);
     Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
     for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.start_arm_angles[j];
-    update_poses(model, data, angles);
-    const Transform& X_WH = data.X_world[model.body_index(hand_name)];
-    GraspPose from{X_WH.apply(Vector3(grasp_depth(params), 0.0, 0.0)), X_WH.rotation.col(2)};
+    GraspPose from = start_grasp_pose(model, params);
     double start_time = 0.0;
     double closure = 0.0;
     for (const Move& move : plan_moves(params, from)) {

@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// `Arm`: the arm picking a ball as the traits class a Particle simulates (see
+/// particle/concepts.hpp). The pick is judged on the particle's true Params: from the end of its
+/// plan on, the ball must be held within `success_tolerance` of the planned position, so a trace's
+/// outcome is the pick's verdict. Units and frames as in arm_params.hpp.
+
+#include <partrace/robots/arm/arm_model.hpp>
+#include <partrace/robots/arm/arm_plan.hpp>
+#include <partrace/sampling/named_value.hpp>
+
+#include <cstdio>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace partrace::robots::arm {
+
+/// How close (m) the ball's lowest point may come to the ground before the ball counts as on it.
+inline constexpr double ground_margin = 5e-3;
+
+/// Distance (m) from the ball's centre in `x` to where the plan of `params` puts it.
+inline double miss_distance(const Params& params, const State& x) { return (ball_centre(x) - planned_ball_position(params)).norm(); }
+
+/// Why the pick of `params` has not succeeded in state `x`, or std::nullopt when the ball is held
+/// within success_tolerance of planned_ball_position(params).
+inline std::optional<std::string> pick_failure(const Params& params, const World& world, const State& x) {
+  if (!ball_held(world, x)) {
+    const double resting_limit = detail::table_top(world) + detail::sphere_radius(world, ball_name) + held_clearance;
+    return ball_centre(x).z() <= resting_limit ? "ball left on the table" : "ball dropped";
+  }
+  const double miss = miss_distance(params, x);
+  if (miss <= success_tolerance) return std::nullopt;
+  char reason[64];
+  std::snprintf(reason, sizeof reason, "ball missed: %.1f cm from the planned position", 100.0 * miss);
+  return reason;
+}
+
+/// The arm picking a ball, as a particle model.
+struct Arm {
+  using Params = arm::Params;  ///< the parameters the uncertainty perturbs
+
+  /// The World of `params` (see arm::build_world).
+  static World build_world(const Params& params) { return arm::build_world(params); }
+
+  /// At rest: the arm at `start_arm_angles` (encoder angles), the gripper open, the ball resting
+  /// on the table at its true position.
+  static State initial_state(const Params& params, const World& world) {
+    State state = State::neutral(world.model());
+    for (int j = 0; j < arm_joint_count; ++j) state.q(j) = params.start_arm_angles[j];
+    for (int finger = 0; finger < 2; ++finger) {
+      state.q(arm_joint_count + 2 * finger) = params.open_angle;
+      state.q(arm_joint_count + 2 * finger + 1) = -params.open_angle;
+    }
+    state.q.segment<3>(ball_q_index) = Vector3(params.ball_position[0], params.ball_position[1], resting_ball_height(params));
+    return state;
+  }
+
+  /// Telemetry: the ball's centre (m, world) and the gripper's opening (m).
+  static std::vector<std::string> channel_names() { return {"ball_x", "ball_y", "ball_z", "gripper_opening"}; }
+
+  /// Writes the channels of channel_names() for state `x`.
+  static void record(const World& world, const State& x, double, std::span<double> channels) {
+    const Vector3 ball = ball_centre(x);
+    channels[0] = ball.x();
+    channels[1] = ball.y();
+    channels[2] = ball.z();
+    channels[3] = gripper_opening(world, x);
+  }
+
+  /// "ball on the ground" at any time (its lowest point within ground_margin of z = 0); from
+  /// the end of the plan of `params` (plan_duration, s) on, pick_failure's reason. A particle
+  /// whose duration ends before its plan does is never judged: run it for the plan plus a hold.
+  static std::optional<std::string> failure(const Params& params, const World& world, const State& x, double time) {
+    if (ball_centre(x).z() < detail::sphere_radius(world, ball_name) + ground_margin) return "ball on the ground";
+    if (time < plan_duration(world.model(), params)) return std::nullopt;
+    return pick_failure(params, world, x);
+  }
+
+  /// At the end: the ball's centre (`ball_x`, `ball_y`, `ball_z`, m, world), `held` (1 when
+  /// ball_held, else 0) and `miss` (m, miss_distance from the planned position).
+  static std::vector<NamedValue> metrics(const Params& params, const World& world, const State& x, double) {
+    const Vector3 ball = ball_centre(x);
+    return {{"ball_x", ball.x()},
+            {"ball_y", ball.y()},
+            {"ball_z", ball.z()},
+            {"held", ball_held(world, x) ? 1.0 : 0.0},
+            {"miss", miss_distance(params, x)}};
+  }
+};
+
+}  // namespace partrace::robots::arm
