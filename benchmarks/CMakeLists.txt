@@ -5,3 +5,20 @@ foreach(source ${partrace_benchmark_sources})
   target_link_libraries(${name} PRIVATE partrace::partrace partrace_project_options)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
+
+# rtf runs every scene in MuJoCo too (benchmarks/mujoco/*.xml) when it is installed.
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r among its include directories, which
+  # only libqhull-dev provides and <mujoco/mujoco.h> does not need; keep the directories that exist.
+  get_target_property(mujoco_include_dirs mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(mujoco_existing_include_dirs "")
+  foreach(dir IN LISTS mujoco_include_dirs)
+    if(EXISTS "${dir}")
+      list(APPEND mujoco_existing_include_dirs "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_include_dirs}")
+  target_link_libraries(rtf PRIVATE mujoco::mujoco)
+  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MUJOCO PARTRACE_MUJOCO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/mujoco")
+endif()

@@ -6,9 +6,10 @@ foreach(source ${partrace_example_sources})
 endforeach()
 
 if(PARTRACE_BUILD_TESTS)
-  add_test(NAME custom_particle_interrupt_and_resume
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
-  set_tests_properties(custom_particle_interrupt_and_resume PROPERTIES TIMEOUT 300)
+  add_test(NAME custom_particle_interrupt_resume_and_merge
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> $<TARGET_FILE:partrace_merge>
+            ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
+  set_tests_properties(custom_particle_interrupt_resume_and_merge PROPERTIES TIMEOUT 300)
 endif()
 
 # Distributed runs: the tutorial built against MPI, and a test that 2 ranks give the same bits as

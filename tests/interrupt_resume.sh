@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # An experiment binary interrupted by SIGINT keeps its finished particles, exits 130, and a run
-# resumed with --resume ends with exactly the records of an uninterrupted run. Bad options exit 2.
-# Usage: interrupt_resume.sh BINARY WORK_DIR
+# resumed with --resume ends with exactly the records of an uninterrupted run; two shards merged
+# by partrace_merge give the same records too. Bad options exit 2.
+# Usage: interrupt_resume.sh BINARY MERGE_BINARY WORK_DIR
 set -euo pipefail
 binary=$1
-work=$2
+merge=$2
+work=$3
 rm -rf "$work"
 mkdir -p "$work"
 run=("$binary" --particles 600 --threads 2 --seed 3 --duration 10 --quiet)
@@ -32,6 +34,16 @@ if ! cmp -s <(sort "$work/full/traces.csv") <(sort "$work/cut/traces.csv"); then
   echo "the resumed run's telemetry differs from the uninterrupted run's"; exit 1
 fi
 
+shard=("$binary" --particles 600 --threads 1 --seed 3 --duration 10 --quiet)
+"${shard[@]}" --shard 0/2 --out "$work/shard0"
+"${shard[@]}" --shard 1/2 --out "$work/shard1"
+"$merge" "$work/merged" "$work/shard0" "$work/shard1" 2> /dev/null
+for file in traces.jsonl traces.csv; do
+  if ! cmp -s <(sort "$work/full/$file") <(sort "$work/merged/$file"); then
+    echo "two merged shards wrote a different $file than the whole run"; exit 1
+  fi
+done
+
 for bad in "--particles 0" "--bogus" "--shard 3/2" "--duration -1"; do
   set +e
   # shellcheck disable=SC2086
@@ -40,4 +52,4 @@ for bad in "--particles 0" "--bogus" "--shard 3/2" "--duration -1"; do
   set -e
   if [ "$status" -ne 2 ]; then echo "'$bad' should exit 2, got $status"; exit 1; fi
 done
-echo "interrupt_resume: kept $kept of 600 at SIGINT; the resumed run matches the uninterrupted one"
+echo "interrupt_resume: kept $kept of 600 at SIGINT; the resumed run and two merged shards match the whole run"
