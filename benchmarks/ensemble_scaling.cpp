@@ -1,6 +1,6 @@
 // Ensemble throughput on 1 and 2 threads, parallel efficiency, and peak memory per particle in
-// flight, for the cart-pole of the tutorial (examples/custom_particle.cpp, copied here so the
-// benchmark does not change when the tutorial does). Prints one JSON object per line:
+// flight, for passive-walker particles (each searches its own walking cycle, then walks). Prints
+// one JSON object per line:
 //
 //   {"threads", "particles", "duration", "wall_s", "particles_per_second", "mean_simulated_s", "steps_per_second"}   (per thread count)
 //   {"parallel_efficiency"}                                   rate(2 threads) / (2 rate(1 thread))
@@ -10,9 +10,10 @@
 // size before an ensemble of exactly two particles on two threads, divided by those two particles;
 // it includes their traces, whose size is printed beside it.
 //
-//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration SECONDS]
+//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration UNITS]
 
 #include <partrace/partrace.hpp>
+#include <partrace/robots/walker/walker.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -27,70 +28,20 @@ namespace {
 
 using namespace partrace;
 
-/// The tutorial's cart-pole: a cart on a rail (prismatic, x) carrying a hinged pole (about y).
-struct CartPole {
-  struct Params {
-    double cart_mass = 1.0;      ///< kg
-    double pole_mass = 0.2;      ///< kg
-    double pole_length = 0.6;    ///< m
-    double initial_angle = 0.0;  ///< rad from upright
-  };
-  static World build_world(const Params& p) {
-    ModelBuilder builder;
-    builder.add_body("cart", "world", JointSpec::prismatic("rail", Vector3::UnitX(), Transform::from_translation({0, 0, 0.1})),
-                     point_mass(p.cart_mass, Vector3::Zero(), 0.05));
-    const double rod = p.pole_mass * p.pole_length * p.pole_length / 12.0;  // thin rod about its centre
-    builder.add_body("pole", "cart", JointSpec::revolute("hinge", Vector3::UnitY()),
-                     SpatialInertia(p.pole_mass, {0, 0, p.pole_length / 2}, Vector3(rod, rod, 1e-6).asDiagonal()));
-    Model model = builder.build();
-    geometry::CollisionModel collision(model);
-    collision.add({"pole", model.body_index("pole"), Transform::from_translation({0, 0, p.pole_length / 2}),
-                   geometry::Capsule::make(0.02, p.pole_length / 2), {0.5, 0.0}});
-    collision.add({"ground", world_index, {}, geometry::HalfSpace{}, {0.5, 0.0}});
-    return World(std::move(model), std::move(collision));
-  }
-  static State initial_state(const Params& p, const World& world) {
-    State x = State::neutral(world.model());
-    x.q(1) = p.initial_angle;
-    return x;
-  }
-  static std::vector<std::string> channel_names() { return {"angle", "cart_position"}; }
-  static void record(const World&, const State& x, double, std::span<double> channels) {
-    channels[0] = x.q(1);
-    channels[1] = x.q(0);
-  }
-  static std::optional<std::string> failure(const World&, const State& x, double) {
-    if (std::abs(x.q(1)) > 1.4) return "the pole fell";
-    return std::nullopt;
-  }
-};
+// Passive walkers with their mass and slope perturbed: each particle searches its own walking
+// cycle (a few hundred stride simulations) and then walks, a realistic per-particle load.
+using robots::walker::WalkerModel;
+using WalkerParams = robots::walker::Params;
+constexpr auto uncertainty = distributions(field<&WalkerParams::m1>("m1", normal_relative(0.02)),
+                                           field<&WalkerParams::alpha>("alpha", normal_relative(0.02)));
+using WalkerParticle = Particle<WalkerModel, decltype(uncertainty), PassiveController>;
 
-/// The tutorial's PD balancer on noisy sensors, every 10 ms.
-struct Balancer {
-  explicit Balancer(const CartPole::Params&) {}
-  double period() const { return 0.01; }  // s
-  void control(const SensorReadings& sensors, Eigen::Ref<Eigen::VectorXd> force) {
-    const auto& q = sensors.joint_position;
-    const auto& v = sensors.joint_velocity;
-    force(0) = 40.0 * q(1) + 8.0 * v(1) + 1.0 * q(0) + 2.0 * v(0);  // N on the cart
-  }
-};
-
-constexpr auto uncertainty = distributions(field<&CartPole::Params::pole_length>("pole_length", normal_relative(0.15)),
-                                           field<&CartPole::Params::pole_mass>("pole_mass", normal_relative(0.2)),
-                                           field<&CartPole::Params::initial_angle>("initial_angle", uniform(-0.2, 0.2)));
-
-using CartPoleParticle = Particle<CartPole, decltype(uncertainty), Balancer>;
-
-/// An ensemble of `particles` cart-poles traced for `duration` seconds, as the tutorial sets them up.
-Ensemble<CartPoleParticle> make_ensemble(std::size_t particles, double duration) {
+/// An ensemble of `particles` walkers traced for `duration` time units (sqrt(l/g)).
+Ensemble<WalkerParticle> make_ensemble(std::size_t particles, double duration) {
   ParticleOptions options;
   options.duration = duration;
-  options.sensor_noise.joint_position = 0.005;  // rad (and m)
-  options.sensor_noise.joint_velocity = 0.05;   // rad/s (and m/s)
-  options.control_lag = {0.06, 0.03};           // s
-  options.nominal_first = true;
-  return Ensemble<CartPoleParticle>(CartPoleParticle(uncertainty, {}, options), particles, 1);
+  options.telemetry_period = 0.05;
+  return Ensemble<WalkerParticle>(WalkerParticle(uncertainty, WalkerParams{}, options), particles, 1);
 }
 
 /// A field of /proc/self/status in bytes ("VmRSS", "VmHWM"; the file gives kB).
@@ -110,13 +61,13 @@ double trace_bytes(const Trace& trace) {
 }
 
 /// Particles per second of `ensemble` on `threads` threads; prints its JSON line.
-double measure_rate(const Ensemble<CartPoleParticle>& ensemble, int threads, double duration, double time_step) {
+double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, double duration, double time_step) {
   Execution execution;
   execution.threads = threads;
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Trace> traces = ensemble.run(execution);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  double simulated = 0.0;  // s, over all particles: a particle whose pole fell ends early
+  double simulated = 0.0;  // time units, over all particles: a walker that falls ends early
   for (const Trace& trace : traces) simulated += trace.end_time;
   const double rate = static_cast<double>(traces.size()) / wall;
   std::printf(
@@ -130,15 +81,15 @@ double measure_rate(const Ensemble<CartPoleParticle>& ensemble, int threads, dou
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::size_t particles = 2000;
-  double duration = 5.0;  // s of simulated time per particle
+  std::size_t particles = 40;
+  double duration = 10.0;  // time units (sqrt(l/g)) per particle
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--particles") == 0 && i + 1 < argc) {
       particles = static_cast<std::size_t>(std::atol(argv[++i]));
     } else if (std::strcmp(argv[i], "--duration") == 0 && i + 1 < argc) {
       duration = std::atof(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: %s [--particles N (default 2000)] [--duration SECONDS (default 5)]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--particles N (default 40)] [--duration UNITS (default 10)]\n", argv[0]);
       return 2;
     }
   }
@@ -149,7 +100,7 @@ int main(int argc, char** argv) {
   try {
     // Memory first, while the high-water mark is still near the resident size.
     const int in_flight = 2;
-    const Ensemble<CartPoleParticle> pair = make_ensemble(in_flight, duration);
+    const Ensemble<WalkerParticle> pair = make_ensemble(in_flight, duration);
     const double resident_before = status_bytes("VmRSS");
     Execution both;
     both.threads = in_flight;
@@ -157,7 +108,7 @@ int main(int argc, char** argv) {
     const double peak = status_bytes("VmHWM");
     const double kept = (trace_bytes(pair_traces[0]) + trace_bytes(pair_traces[1])) / in_flight;
 
-    const Ensemble<CartPoleParticle> ensemble = make_ensemble(particles, duration);
+    const Ensemble<WalkerParticle> ensemble = make_ensemble(particles, duration);
     const double time_step = ensemble.groups().front().particle.options().time_step;
     const double one_thread = measure_rate(ensemble, 1, duration, time_step);
     const double two_threads = measure_rate(ensemble, 2, duration, time_step);
