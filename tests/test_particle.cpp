@@ -142,6 +142,8 @@ TEST_CASE("sensor noise has the configured spread and a lagged, noisy PD still h
   const P particle(slider_uncertainty, Slider::Params{}, options);
   const Trace trace = particle.run(3, 5);
   CHECK(trace.outcome == Outcome::success);
+  CHECK(trace.wall_time > 0.0);
+  CHECK(trace.wall_time < 60.0);
   CHECK(std::abs(*trace.metric("final_position")) < 0.01);
   // The encoder noise: read the same state many times.
   const World world = Slider::build_world({});

@@ -129,7 +129,8 @@ inline Json trace_summary_json(const Trace& trace) {
               {"outcome_detail", trace.outcome_detail},
               {"end_time", number_or_null(trace.end_time)},
               {"event_count", trace.events.size()},
-              {"metrics", named_numbers(trace.metrics)}};
+              {"metrics", named_numbers(trace.metrics)},
+              {"wall_time", trace.wall_time}};
 }
 
 }  // namespace detail

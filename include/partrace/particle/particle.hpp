@@ -91,6 +91,7 @@ class Particle {
   /// Traces particle `index`. Never throws for a numerical problem: a failed initial state, a
   /// non-finite state or a contact-solver failure ends the trace as Outcome::numerical_failure.
   Trace run(std::uint64_t seed, std::size_t index) const {
+    const auto start = std::chrono::steady_clock::now();
     Trace trace;
     trace.index = index;
     const params_type truth = true_parameters(seed, index);
@@ -104,6 +105,7 @@ class Particle {
       trace.outcome = Outcome::numerical_failure;
       trace.outcome_detail = error.what();
     }
+    trace.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return trace;
   }
 

@@ -82,6 +82,10 @@ struct Trace {
   Outcome outcome = Outcome::success;   ///< how it ended
   std::string outcome_detail;           ///< why ("roll beyond pi/2", "contact_solver_failure: ..."), empty on success
   double end_time = 0.0;                ///< s: when it ended (the duration unless terminated early)
+  /// Wall-clock seconds the particle took. The one field that differs between identical runs, so
+  /// traces.jsonl does not record it (its records stay bit-identical; 0 for traces read back);
+  /// summary.json reports it.
+  double wall_time = 0.0;
 
   /// The value of the parameter or metric called `name`, if present.
   std::optional<double> parameter(std::string_view name) const { return find(parameters, name); }
