@@ -8,7 +8,7 @@ endforeach()
 if(PARTRACE_BUILD_TESTS)
   add_test(NAME custom_particle_interrupt_resume_and_merge
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> $<TARGET_FILE:partrace_merge>
-            ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
+            $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
   set_tests_properties(custom_particle_interrupt_resume_and_merge PROPERTIES TIMEOUT 300)
 endif()
 

@@ -2,20 +2,32 @@
 # An experiment binary interrupted by SIGINT keeps its finished particles, exits 130, and a run
 # resumed with --resume ends with exactly the records of an uninterrupted run; two shards merged
 # by partrace_merge give the same records too. Bad options exit 2.
-# Usage: interrupt_resume.sh BINARY MERGE_BINARY WORK_DIR
+# The report tool re-analyses the finished folder into a summary with every key of the schema.
+# Usage: interrupt_resume.sh BINARY MERGE_BINARY REPORT_BINARY WORK_DIR
 set -euo pipefail
 binary=$1
 merge=$2
-work=$3
+report=$3
+work=$4
 rm -rf "$work"
 mkdir -p "$work"
 run=("$binary" --particles 600 --threads 2 --seed 3 --duration 10 --quiet)
 
 "${run[@]}" --out "$work/full"
+"$report" "$work/full" > /dev/null 2>&1
+for key in partrace_version experiment configuration seed groups particles outcomes success numerical_failure success_rate \
+           success_ci95 time_to_failure mean median sequence_clusters signature count novel_events outliers sensitivity \
+           traces index group params outcome end_time event_count; do
+  if ! grep -q "\"$key\":" "$work/full/summary.json"; then echo "the report's summary.json lacks \"$key\""; exit 1; fi
+done
 
 "${run[@]}" --out "$work/cut" &
 pid=$!
-sleep 2
+# Interrupt once some particles are on disk, whatever the machine's speed.
+for _ in $(seq 1 400); do
+  if [ -f "$work/cut/traces.jsonl" ] && [ "$(wc -l < "$work/cut/traces.jsonl")" -gt 10 ]; then break; fi
+  sleep 0.02
+done
 kill -INT "$pid"
 set +e
 wait "$pid"

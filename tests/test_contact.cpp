@@ -118,6 +118,37 @@ TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impul
   CHECK(normal_impulse(pgs) == doctest::Approx(weight_impulse).epsilon(1e-5));
 }
 
+namespace {
+// A contact solver whose answers never pass their check, to exercise the fallback and failure paths.
+struct RejectingSolver {
+  explicit RejectingSolver(const contact::ContactProblem&) {}
+  contact::ContactSolveReport solve(contact::ContactProblem&) { return {false, 1.0, 1, false}; }
+};
+}  // namespace
+
+TEST_CASE("a rejected contact solve falls back and is counted, and with no fallback the step fails") {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.15, 0.1);
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  const World world = scene.build();
+  Unactuated passive;
+  TimeStepper<contact::FallbackContactSolver<RejectingSolver, contact::LemkeContactSolver>> falling_back(world);
+  State x = State::neutral(world.model());
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05));
+  for (int i = 0; i < 100; ++i) REQUIRE(falling_back.step(passive, x, i * 1e-3, 1e-3) == StepStatus::ok);
+  CHECK(falling_back.statistics().solver_fallbacks == falling_back.statistics().contact_solves);
+  CHECK(falling_back.statistics().contact_solves >= 100);
+  CHECK(std::abs(x.q(2) - 0.05) < 1e-4);
+  TimeStepper<RejectingSolver> failing(world);
+  State y = State::neutral(world.model());
+  place_free_body(world.model(), y, 0, Vector3(0, 0, 0.05));
+  const State before = y;
+  CHECK(failing.step(passive, y, 0.0, 1e-3) == StepStatus::contact_solver_failure);
+  CHECK(failing.statistics().solver_failures == 1);
+  CHECK(y.q == before.q);
+}
+
 TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with names") {
   SceneBuilder scene;
   const Vector3 size(0.1, 0.1, 0.05);
