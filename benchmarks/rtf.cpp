@@ -1,4 +1,4 @@
-// Real-time factor (simulated time per wall-clock second, one thread) of partrace on three scenes,
+// Real-time factor (simulated time per wall-clock second, one thread) of partrace on six scenes,
 // each followed in the same process by the same scene in MuJoCo when built with it
 // (PARTRACE_WITH_MUJOCO; the MJCF files are in benchmarks/mujoco/). Prints one JSON object per line:
 //
@@ -6,16 +6,35 @@
 //    "mujoco_rtf", "mujoco_us_per_step", "mujoco_contacts_per_step", "mujoco_check", "ratio"}
 //
 // with ratio = rtf / mujoco_rtf; without MuJoCo its fields are null. "check" says whether the
-// scene behaved (the sphere rolled, the stack stood, the walker walked) in that engine. The walker
-// is nondimensional: its dt, rtf and durations are in units of sqrt(l / g) (time_unit says which).
+// scene behaved in that engine: the sphere rolled, the stack stood, the walker walked, the
+// quadruped stood or walked without falling, the arm lifted the ball.
+//
+// The scenes: rolling_sphere and box_stack as in tests/fixtures/contact_scenes.hpp; the passive
+// walker from its fixed point, nondimensional (its dt, rtf and durations are in units of
+// sqrt(l / g); time_unit says which); the nominal Links quadruped standing (quadruped_standing)
+// and walking its 0.6 s gait around the one-foot circle of examples/quadruped_gait.cpp
+// (quadruped_walking), 5 s each; the nominal 11-DoF arm executing Path A and holding the ball for
+// 1 s (arm_path_a). The robots run their partrace controllers closed-loop in both engines, as the
+// particle layer runs them but without noise or lag: every control period the SensorSuite reads
+// the true state (MuJoCo's, carried over by benchmarks/mujoco_mirror.hpp, which first checks that
+// the MJCF model is partrace's), the controller sets the command, and at every step the robot's
+// actuator model turns it into joint torques. Only the stepping and control loop is timed.
 //
 //   build/release/benchmarks/rtf
 
 #include "fixtures/contact_scenes.hpp"
 
+#include <partrace/particle/particle.hpp>
+#include <partrace/particle/sensors.hpp>
+#include <partrace/robots/arm/arm_controller.hpp>
+#include <partrace/robots/arm/arm_particle.hpp>
+#include <partrace/robots/quadruped/gait_controller.hpp>
+#include <partrace/robots/quadruped/links_model.hpp>
 #include <partrace/robots/walker/walker.hpp>
 
 #ifdef PARTRACE_WITH_MUJOCO
+#include "mujoco_mirror.hpp"
+
 #include <mujoco/mujoco.h>
 #endif
 
@@ -23,10 +42,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -34,7 +56,7 @@ using namespace partrace;
 
 /// What one engine measured on one scene.
 struct Measurement {
-  double wall_seconds = 0.0;       ///< wall-clock time of the stepping loop (s)
+  double wall_seconds = 0.0;       ///< wall-clock time of the stepping (and control) loop (s)
   double contacts_per_step = 0.0;  ///< contact points per step, averaged over the run
   std::string check;               ///< how the scene behaved, e.g. "top box drift 1.2e-04 m"
 };
@@ -136,13 +158,157 @@ Measurement partrace_walker(const robots::walker::Params& params, const State& s
           walker_check(lowest_hip)};
 }
 
+/// A partrace controller closed around a robot as the particle layer closes it
+/// (partrace/particle/particle.hpp), without sensor noise or control lag: every control period it
+/// reads the SensorSuite from the true state and runs the controller; the command is held in
+/// between, and at every step the robot's actuators (`Robot::apply_command`, when it has one) turn
+/// it into generalised forces. Both engines drive it with a partrace State.
+template <class Robot, class Controller>
+class ClosedLoop {
+ public:
+  /// The controller of `params` for `world`, stepped every `dt` seconds; throws
+  /// std::runtime_error unless its control period is a whole number of steps.
+  ClosedLoop(const World& world, const typename Robot::Params& params, double dt)
+      : world_(world),
+        controller_(params),
+        sensors_(world, SensorNoise{}),
+        noise_stream_(0, 0, sampling::StreamId::sensor_noise),
+        command_(Eigen::VectorXd::Zero(world.model().nv)),
+        geom_impulse_(world.collision().geom_count(), 0.0),
+        steps_per_control_(std::lround(controller_.period() / dt)) {
+    if (steps_per_control_ < 1 || std::abs(static_cast<double>(steps_per_control_) * dt - controller_.period()) > 1e-12) {
+      throw std::runtime_error("rtf: the control period " + std::to_string(controller_.period()) + " s is not a multiple of the step " +
+                               std::to_string(dt) + " s");
+    }
+  }
+
+  /// Whether a control iteration starts at step `step` (counted from 0).
+  bool control_due(long step) const { return step % steps_per_control_ == 0; }
+
+  /// Each geom's normal impulse over the last step (N s), for the contact-force sensors; the
+  /// engine writes it before control().
+  std::span<double> geom_impulses() { return geom_impulse_; }
+
+  /// One control iteration at `time` (s) on the true state `x`, reached by a step of `last_step`
+  /// seconds (0 at the start).
+  void control(const State& x, double time, double last_step) {
+    const SensorReadings& readings =
+        sensors_.read(world_, x, time, last_step, [this](int geom) { return geom_impulse_[geom]; }, noise_stream_);
+    command_.setZero();
+    controller_.control(readings, command_);
+  }
+
+  /// The generalised forces (N m or N per dof) the held command produces at state `x`.
+  void actuate(const State& x, Eigen::Ref<Eigen::VectorXd> tau) const {
+    if constexpr (requires { Robot::apply_command(world_, x, command_, tau); }) {
+      Robot::apply_command(world_, x, command_, tau);
+    } else {
+      tau = command_;
+    }
+  }
+
+ private:
+  const World& world_;
+  Controller controller_;
+  SensorSuite sensors_;
+  sampling::RandomStream noise_stream_;  // drawn from by the sensors, each draw scaled by a zero sigma
+  Eigen::VectorXd command_;              // (nv) the controller's last command
+  std::vector<double> geom_impulse_;     // (geoms) N s
+  long steps_per_control_;
+};
+
+/// `Robot` under `Controller` in partrace for `steps` steps of `dt` from its initial state.
+/// `watch.observe(world, state, time)` sees the start and every step; `watch.verdict(world,
+/// state)` at the end gives the check.
+template <class Robot, class Controller, class Watch>
+Measurement partrace_closed_loop(const typename Robot::Params& params, double dt, long steps, Watch watch) {
+  const World world = Robot::build_world(params);
+  State x = Robot::initial_state(params, world);
+  ClosedLoop<Robot, Controller> loop(world, params, dt);
+  TimeStepper<> stepper(world);
+  auto actuation = [&loop](const State& state, double, Eigen::Ref<Eigen::VectorXd> tau) { loop.actuate(state, tau); };
+  watch.observe(world, x, 0.0);
+  long contacts = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) {
+    const double time = static_cast<double>(i) * dt;
+    if (loop.control_due(i)) {
+      stepper.normal_impulse_per_geom(loop.geom_impulses());
+      loop.control(x, time, i > 0 ? dt : 0.0);
+    }
+    stepper.do_step(std::ref(actuation), x, time, dt);
+    contacts += stepper.contact_problem().contact_count();
+    watch.observe(world, x, static_cast<double>(i + 1) * dt);
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {elapsed, static_cast<double>(contacts) / static_cast<double>(steps), watch.verdict(world, x)};
+}
+
+/// quadruped_standing and quadruped_walking: where the base went, how low it got and whether the
+/// robot fell (Links::failure), against what the gait of `commanded` asks for.
+struct QuadrupedWatch {
+  robots::quadruped::Params commanded;
+  std::optional<Vector3> start;                                  ///< base position at the start (m)
+  double lowest_base = std::numeric_limits<double>::infinity();  ///< lowest base height (m)
+  bool fell = false;
+  double last_time = 0.0;  ///< of the last observation (s)
+
+  void observe(const World& world, const State& x, double now) {
+    if (!start) start = x.q.head<3>();
+    lowest_base = std::min(lowest_base, x.q(2));
+    fell = fell || robots::quadruped::Links::failure(world, x, now).has_value();
+    last_time = now;
+  }
+
+  /// Standing: "base drift D m, lowest base height H m (standing|fell)". Walking: "base moved D m
+  /// and turned Y rad (commanded arc: D0 m, Y0 rad), lowest base height H m (walking|fell)", D the
+  /// straight distance from the start, Y the base's yaw.
+  std::string verdict(const World&, const State& x) const {
+    char text[192];
+    if (commanded.gait == robots::quadruped::Gait::stand) {
+      std::snprintf(text, sizeof text, "base drift %.2e m, lowest base height %.4f m (%s)", (x.q.head<3>() - *start).norm(), lowest_base,
+                    fell ? "fell" : "standing");
+      return text;
+    }
+    const double turn = commanded.yaw_rate * last_time;
+    const double arc = commanded.forward_speed * last_time;
+    const double chord = turn != 0.0 ? arc * std::sin(0.5 * turn) / (0.5 * turn) : arc;
+    const Quaternion attitude(x.q(3), x.q(4), x.q(5), x.q(6));
+    const double yaw = robots::quadruped::roll_pitch_yaw(attitude.normalized().toRotationMatrix())(2);
+    std::snprintf(text, sizeof text, "base moved %.3f m and turned %.2f rad (commanded arc: %.3f m, %.2f rad), lowest base height %.3f m (%s)",
+                  (x.q.head<2>() - start->head<2>()).norm(), yaw, chord, turn, lowest_base, fell ? "fell" : "walking");
+    return text;
+  }
+};
+
+/// arm_path_a: how high the ball got above its resting height, where it ended and whether the
+/// pick succeeded (arm::pick_failure: the ball held within 2 cm of where the plan puts it).
+struct ArmWatch {
+  robots::arm::Params params;
+  double highest_lift = -std::numeric_limits<double>::infinity();  ///< m above the resting height
+
+  void observe(const World&, const State& x, double) {
+    highest_lift = std::max(highest_lift, robots::arm::ball_centre(x).z() - robots::arm::resting_ball_height(params));
+  }
+
+  /// "ball lifted L m at most (plan: P m), ends M mm from its planned position (picked|why not)".
+  std::string verdict(const World& world, const State& x) const {
+    const std::optional<std::string> failure = robots::arm::pick_failure(params, world, x);
+    char text[192];
+    std::snprintf(text, sizeof text, "ball lifted %.4f m at most (plan: %.3f m), ends %.1f mm from its planned position (%s)", highest_lift,
+                  params.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
+    return text;
+  }
+};
+
 #ifdef PARTRACE_WITH_MUJOCO
 
 // MuJoCo runs: each loads benchmarks/mujoco/<scene>.xml (its time step must be `dt`), lets
-// `setup` set the initial state, then times `steps` calls of mj_step, calling `observe(model,
-// data, time)` after each as the partrace runs do.
-template <typename Setup, typename Observe>
-Measurement run_mujoco(const std::string& scene, double dt, long steps, Setup&& setup, Observe&& observe) {
+// `setup` set the initial state, then times `steps` calls of mj_step, calling `before_step(model,
+// data, step)` before each (step counted from 0) and `observe(model, data, time)` after each as
+// the partrace runs do.
+template <typename Setup, typename BeforeStep, typename Observe>
+Measurement run_mujoco(const std::string& scene, double dt, long steps, Setup&& setup, BeforeStep&& before_step, Observe&& observe) {
   const std::string path = std::string(PARTRACE_MUJOCO_SCENES) + "/" + scene + ".xml";
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
@@ -157,6 +323,7 @@ Measurement run_mujoco(const std::string& scene, double dt, long steps, Setup&& 
   long contacts = 0;
   const auto start = std::chrono::steady_clock::now();
   for (long i = 0; i < steps; ++i) {
+    before_step(model, data, i);
     mj_step(model, data);
     contacts += data->ncon;
     observe(model, data, static_cast<double>(i + 1) * dt);
@@ -166,6 +333,9 @@ Measurement run_mujoco(const std::string& scene, double dt, long steps, Setup&& 
   mj_deleteModel(model);
   return {elapsed, static_cast<double>(contacts) / static_cast<double>(steps), ""};
 }
+
+/// The before_step of a passive scene: nothing.
+void no_action(const mjModel*, mjData*, long) {}
 
 /// The id of body `name` in `model`; throws if the MJCF has none.
 int mujoco_body(const mjModel* model, const char* name) {
@@ -178,7 +348,7 @@ std::optional<Measurement> mujoco_rolling_sphere(double dt, double duration) {
   double speed_at_start = 0.0;
   double speed_now = 0.0;
   auto downhill_speed = [](const mjData* data) { return Vector3(data->qvel[0], data->qvel[1], data->qvel[2]).dot(downhill()); };
-  Measurement measured = run_mujoco("rolling_sphere", dt, step_count(duration, dt), [](const mjModel*, mjData*) {},
+  Measurement measured = run_mujoco("rolling_sphere", dt, step_count(duration, dt), [](const mjModel*, mjData*) {}, no_action,
                                     [&](const mjModel*, const mjData* data, double t) {
                                       speed_now = downhill_speed(data);
                                       if (std::abs(t - speed_start_time) < 0.5 * dt) speed_at_start = speed_now;
@@ -189,7 +359,7 @@ std::optional<Measurement> mujoco_rolling_sphere(double dt, double duration) {
 
 std::optional<Measurement> mujoco_box_stack(double dt, double duration) {
   Vector3 top = Vector3::Zero();
-  Measurement measured = run_mujoco("box_stack", dt, step_count(duration, dt), [](const mjModel*, mjData*) {},
+  Measurement measured = run_mujoco("box_stack", dt, step_count(duration, dt), [](const mjModel*, mjData*) {}, no_action,
                                     [&](const mjModel*, const mjData* data, double) {
                                       // qpos of the fourth free joint: the top box's position.
                                       top = Vector3(data->qpos[21], data->qpos[22], data->qpos[23]);
@@ -216,6 +386,7 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
         }
         data->qvel[robots::walker::hip_rate_index] = start.v(robots::walker::hip_rate_index);
       },
+      no_action,
       [&](const mjModel*, const mjData* data, double) {
         // mj_step leaves xpos and xmat at the step's start state. The left hip is l up the left
         // leg's z axis from its disk centre; the right leg's body frame sits on the hinge.
@@ -228,12 +399,50 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
   return measured;
 }
 
+/// `Robot` under `Controller` in MuJoCo, benchmarks/mujoco/<scene>.xml, as partrace_closed_loop
+/// runs it in partrace: the same controller, sensors and actuator model on MuJoCo's state, which
+/// MujocoMirror carries into a partrace State (after checking the MJCF against the partrace World)
+/// and whose motors take the torques.
+template <class Robot, class Controller, class Watch>
+std::optional<Measurement> mujoco_closed_loop(const std::string& scene, const typename Robot::Params& params, double dt, long steps, Watch watch) {
+  const World world = Robot::build_world(params);
+  State x = Robot::initial_state(params, world);
+  ClosedLoop<Robot, Controller> loop(world, params, dt);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(world.model().nv);
+  std::optional<benchmarks::MujocoMirror> mirror;
+  Measurement measured = run_mujoco(
+      scene, dt, steps,
+      [&](const mjModel* model, mjData* data) {
+        mirror.emplace(world, x, model, data);
+        watch.observe(world, x, 0.0);
+      },
+      [&](const mjModel*, mjData* data, long step) {
+        if (loop.control_due(step)) {
+          const double last_step = step > 0 ? dt : 0.0;
+          mirror->geom_impulses(data, last_step, loop.geom_impulses());
+          loop.control(x, static_cast<double>(step) * dt, last_step);
+        }
+        loop.actuate(x, tau);
+        mirror->actuate(tau, data);
+      },
+      [&](const mjModel*, const mjData* data, double time) {
+        mirror->read_state(data, x);
+        watch.observe(world, x, time);
+      });
+  measured.check = watch.verdict(world, x);
+  return measured;
+}
+
 #else
 
 // Without MuJoCo there is nothing to compare with.
 std::optional<Measurement> mujoco_rolling_sphere(double, double) { return std::nullopt; }
 std::optional<Measurement> mujoco_box_stack(double, double) { return std::nullopt; }
 std::optional<Measurement> mujoco_walker(const robots::walker::Params&, const State&, double) { return std::nullopt; }
+template <class Robot, class Controller, class Watch>
+std::optional<Measurement> mujoco_closed_loop(const std::string&, const typename Robot::Params&, double, long, Watch) {
+  return std::nullopt;
+}
 
 #endif
 
@@ -271,6 +480,47 @@ void print(const SceneReport& report) {
   std::fflush(stdout);
 }
 
+/// The particle layer's default physics step (s), the robots' step in both engines.
+const double robot_step = ParticleOptions{}.time_step;
+
+/// quadruped_standing and quadruped_walking.
+void print_quadruped_scenes() {
+  using robots::quadruped::GaitController;
+  using robots::quadruped::Links;
+  const double quadruped_duration = 5.0;  // s
+  const long quadruped_steps = step_count(quadruped_duration, robot_step);
+  robots::quadruped::Params standing_params;
+  standing_params.gait = robots::quadruped::Gait::stand;
+  SceneReport standing{"quadruped_standing", robot_step, quadruped_steps, "s",
+                       partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
+                       mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
+                                                                 QuadrupedWatch{standing_params})};
+  print(standing);
+
+  // examples/quadruped_gait.cpp's shortest gait period: the one-foot circle at 0.05 m/s.
+  robots::quadruped::Params walking_params;
+  walking_params.gait_period = 0.6;                 // s
+  walking_params.forward_speed = 0.05;              // m/s
+  walking_params.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
+  SceneReport walking{"quadruped_walking", robot_step, quadruped_steps, "s",
+                      partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
+                      mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,
+                                                                QuadrupedWatch{walking_params})};
+  print(walking);
+}
+
+/// arm_path_a.
+void print_arm_scene() {
+  using robots::arm::Arm;
+  using robots::arm::PickController;
+  const robots::arm::Params arm_params = robots::arm::nominal(robots::arm::Plan::path_a);
+  const double hold = 1.0;  // s after the plan, as tests/test_arm.cpp holds the ball
+  const long arm_steps = step_count(robots::arm::plan_duration(robots::arm::robot_model(arm_params), arm_params) + hold, robot_step);
+  SceneReport arm{"arm_path_a", robot_step, arm_steps, "s", partrace_closed_loop<Arm, PickController>(arm_params, robot_step, arm_steps, ArmWatch{arm_params}),
+                  mujoco_closed_loop<Arm, PickController>("arm", arm_params, robot_step, arm_steps, ArmWatch{arm_params})};
+  print(arm);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -298,6 +548,9 @@ int main(int argc, char** argv) {
     SceneReport walker{"walker", params.time_step, step_count(walker_duration, params.time_step), "sqrt(l/g)",
                        partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
     print(walker);
+
+    print_quadruped_scenes();
+    print_arm_scene();
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rtf: %s\n", error.what());
     return 1;

@@ -1,8 +1,10 @@
 // The paper's passive dynamic walker experiment: 400 particles of Coleman and Ruina's 3D toy,
 // every one of its 15 parameters drawn from N(mu, 0.05 mu) cut at 3 sigma, each started from its
-// own walking cycle (a fixed-point search on its stride map) and traced for 30 time units down
-// the ramp. Falls (hip below 0.8 l, or roll beyond pi/2) are circled on the roll fan; the
-// sensitivity ranking says which parameters drive them.
+// own walking cycle (a fixed-point search on its cycle map: two strides, since m1 != m2 makes the
+// legs differ) and traced for 30 time units down the ramp. Each trace's metrics say whether its
+// cycle was found and is linearly stable (cycle_found, cycle_spectral_radius, cycle_stable).
+// Falls (hip below 0.8 l, or roll beyond pi/2) are circled on the roll fan and binned in the
+// fall-time histogram; the sensitivity ranking says which parameters drive them.
 //
 // Units are nondimensional (g = 1, leg length l = 1): time in sqrt(l / g), so 30 units are about
 // 29 steps (9.6 s for a 1 m leg).

@@ -259,6 +259,25 @@ TEST_CASE("failures end the step with a status the caller sees") {
   }
 }
 
+TEST_CASE("the contact capacity is the most points the geometry can produce") {
+  // A ball touches anything at one point; a box on the ground or on another box at up to
+  // ContactManifold::capacity (8); two half-spaces never collide.
+  SceneBuilder scene;
+  const Vector3 size(0.1, 0.1, 0.1);
+  scene.free_body("ball", solid_sphere(1000.0, 0.05), geometry::Sphere{0.05}, material(0.5));
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  scene.fixed_shape("wall", ground_pose(0.5), geometry::HalfSpace{}, material(0.5));
+  const World world = scene.build();
+  // Pairs: ball-box 1, ball-ground 1, ball-wall 1, box-ground 8, box-wall 8.
+  CHECK(world.collision().contact_point_bound() == 19);
+  const contact::ContactProblem problem(world.model(), world.settings(), world.collision().contact_point_bound());
+  CHECK(problem.contact_capacity() == 19);
+  CHECK(problem.row_capacity() == 3 * 19);
+  CHECK_THROWS_WITH_AS(contact::ContactProblem(world.model(), world.settings(), 0), doctest::Contains("contact_capacity"),
+                       std::invalid_argument);
+}
+
 TEST_CASE("bad contact settings and materials throw naming the field") {
   contact::ContactSettings settings;
   settings.friction_edges = 3;

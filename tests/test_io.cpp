@@ -418,7 +418,15 @@ TEST_CASE("plots: scripts and data are written, and render when gnuplot is here"
   options.telemetry_channel = "pitch, deg";
   options.heat_map = io::HeatMapPlot{"grid_x", "grid_y", "upright time (s)", {}};
   const io::PlotReport report = io::write_plots(scratch.path(), traces, analysis::analyse(traces), options);
-  CHECK(report.scripts.size() == 6);
+  CHECK(report.scripts.size() == 7);
+  // Particles 0, 3, 6 and 9 failed their task: the histogram holds four failures.
+  std::ifstream histogram(scratch.path() / "failure_times.dat");
+  int failures = 0;
+  for (std::string line; std::getline(histogram, line);) {
+    if (line.empty() || line.front() == '#') continue;
+    failures += std::stoi(line.substr(line.find(' ') + 1));
+  }
+  CHECK(failures == 4);
   for (const std::string& name : report.scripts) {
     CHECK_MESSAGE(fs::exists(scratch.path() / (name + ".gp")), name);
     CHECK_MESSAGE(fs::exists(scratch.path() / (name + ".dat")), name);

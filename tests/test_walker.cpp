@@ -346,3 +346,40 @@ TEST_CASE("walker particles: perturbed inertias are moved onto physical tensors"
   CHECK(already.Ixx == nominal().Ixx);
   CHECK(already.Iyz == nominal().Iyz);
 }
+
+TEST_CASE("walker: legs of unequal mass walk from their two-stride cycle, not from a mirrored one-stride one") {
+  // With m1 != m2 the walker is not mirror-symmetric: its gait repeats every two steps. Legs
+  // 1 % apart in mass still have a stable cycle (measured: moduli up to 0.82 per cycle, periods
+  // 1.031 and 1.010); a few percent apart they have none.
+  Params params = nominal();
+  params.m1 = 1.005;
+  params.m2 = 0.995;
+  const World world = build_world(params);
+  WalkOptions options;
+  options.duration = 30.0;
+  options.max_heel_strikes = 20;
+
+  const FixedPoint cycle = find_fixed_point(params);
+  CAPTURE(cycle.failure);
+  CHECK(cycle.strides_per_cycle == 2);
+  REQUIRE(cycle.converged);
+  CHECK(cycle.residual < 1e-8);
+  CHECK(cycle.stable);
+  REQUIRE(cycle.second_stride.completed());
+  // The two steps differ: the heavier left leg swings differently from the lighter right one.
+  CHECK(std::abs(cycle.stride.period - cycle.second_stride.period) > 1e-4);
+  const WalkResult walked = walk(world, params, make_state(params, cycle.state, Leg::left), Leg::left, options);
+  CHECK(walked.outcome == WalkOutcome::walking);
+  CHECK(walked.heel_strikes.size() == 20);
+
+  // The fixed point of the mirrored one-stride map is no gait of this walker (it falls after
+  // about five steps).
+  FixedPointOptions one_stride;
+  one_stride.strides_per_cycle = 1;
+  const FixedPoint mirrored = find_fixed_point(params, reference_fixed_point, one_stride);
+  if (mirrored.converged) {
+    const WalkResult fell = walk(world, params, make_state(params, mirrored.state, Leg::left), Leg::left, options);
+    CHECK(fell.outcome == WalkOutcome::fell);
+  }
+  CHECK_THROWS_WITH_AS(CycleMap(params, 3), doctest::Contains("strides must be 1 or 2"), std::invalid_argument);
+}

@@ -18,6 +18,8 @@
 #include <partrace/multibody/mass_matrix.hpp>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace partrace::contact {
@@ -43,13 +45,21 @@ struct LimitConstraint {
   double distance = 0.0;  ///< sign * (q - bound) at the start of the step (rad or m)
 };
 
-/// The assembled problem for one mini-step; sized for `max_contacts` contacts and every limited
-/// dof of the model when it is made, so assembling and solving never allocate.
+/// The assembled problem for one mini-step; sized for `contact_capacity` contacts (by default
+/// ContactSettings::max_contacts) and every limited dof of the model when it is made, so
+/// assembling and solving never allocate.
 class ContactProblem {
  public:
-  ContactProblem(const Model& model, const ContactSettings& settings)
-      : settings_(settings), nv_(model.nv), limit_capacity_(2 * limited_dof_count(model)) {
-    contacts_.reserve(settings.max_contacts);
+  ContactProblem(const Model& model, const ContactSettings& settings) : ContactProblem(model, settings, settings.max_contacts) {}
+
+  /// A problem holding at most `contact_capacity` (>= 1) contacts, e.g. the most a world's
+  /// geometry can produce when that is fewer than max_contacts.
+  ContactProblem(const Model& model, const ContactSettings& settings, int contact_capacity)
+      : settings_(settings),
+        nv_(model.nv),
+        contact_capacity_(checked_contact_capacity(contact_capacity)),
+        limit_capacity_(2 * limited_dof_count(model)) {
+    contacts_.reserve(contact_capacity_);
     limits_.reserve(limit_capacity_);
     const int rows = row_capacity();
     jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
@@ -62,7 +72,9 @@ class ContactProblem {
   }
 
   /// Most rows the problem can hold: 3 per contact plus two per limited dof.
-  int row_capacity() const { return 3 * settings_.max_contacts + limit_capacity_; }
+  int row_capacity() const { return 3 * contact_capacity_ + limit_capacity_; }
+  /// Most contacts the problem can hold.
+  int contact_capacity() const { return contact_capacity_; }
   /// Removes every constraint.
   void clear() {
     contacts_.clear();
@@ -71,7 +83,7 @@ class ContactProblem {
   }
   /// Adds a contact; returns false (and adds nothing) when the capacity is used up.
   bool add_contact(const ContactConstraint& contact) {
-    if (static_cast<int>(contacts_.size()) >= settings_.max_contacts) return false;
+    if (static_cast<int>(contacts_.size()) >= contact_capacity_) return false;
     contacts_.push_back(contact);
     return true;
   }
@@ -176,6 +188,11 @@ class ContactProblem {
   }
 
  private:
+  static int checked_contact_capacity(int capacity) {
+    if (capacity < 1) throw std::invalid_argument("ContactProblem: contact_capacity must be at least 1, got " + std::to_string(capacity));
+    return capacity;
+  }
+
   static int limited_dof_count(const Model& model) {
     int count = 0;
     for (int k = 0; k < model.nv; ++k) {
@@ -199,6 +216,7 @@ class ContactProblem {
   ContactSettings settings_;
   int nv_;
   int active_contacts_ = 0;
+  int contact_capacity_;
   int limit_capacity_;
   std::vector<ContactConstraint> contacts_;
   std::vector<LimitConstraint> limits_;

@@ -51,7 +51,7 @@ class LemkeContactSolver {
   explicit LemkeContactSolver(const ContactProblem& problem, double tolerance = 1e-6)
       : edges_(problem.settings().friction_edges),
         tolerance_(tolerance),
-        capacity_(lcp_size(problem.settings().max_contacts, problem.row_capacity() - 3 * problem.settings().max_contacts, edges_)),
+        capacity_(lcp_size(problem.contact_capacity(), problem.row_capacity() - 3 * problem.contact_capacity(), edges_)),
         lemke_(capacity_),
         matrix_(Eigen::MatrixXd::Zero(capacity_, capacity_)),
         offset_(Eigen::VectorXd::Zero(capacity_)),

@@ -4,6 +4,7 @@
 /// static environment, and the pairs of geoms that may ever touch. Constant once finalized;
 /// shared read-only by every particle.
 
+#include <partrace/geometry/contact_point.hpp>
 #include <partrace/geometry/shapes.hpp>
 #include <partrace/math/transform.hpp>
 #include <partrace/multibody/model.hpp>
@@ -126,6 +127,20 @@ class CollisionModel {
   const std::vector<GeomPair>& candidate_pairs() const {
     if (!finalized_) throw std::logic_error("CollisionModel: call finalize() after adding geoms or exclusions");
     return candidate_pairs_;
+  }
+
+  /// The most contact points the candidate pairs can produce at once: one for a pair with a
+  /// sphere, none for two half-spaces, ContactManifold::capacity for any other pair. Throws
+  /// std::logic_error if the model is not finalized.
+  int contact_point_bound() const {
+    int bound = 0;
+    for (const GeomPair& pair : candidate_pairs()) {
+      const Shape& a = geoms_[pair.a].shape;
+      const Shape& b = geoms_[pair.b].shape;
+      if (std::holds_alternative<HalfSpace>(a) && std::holds_alternative<HalfSpace>(b)) continue;
+      bound += std::holds_alternative<Sphere>(a) || std::holds_alternative<Sphere>(b) ? 1 : ContactManifold::capacity;
+    }
+    return bound;
   }
 
   /// Index of the geom called `name`; throws std::invalid_argument naming it if there is none.

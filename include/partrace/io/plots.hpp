@@ -6,6 +6,7 @@
 /// - `telemetry_fan`: one chosen channel over time, one line per particle, a colour per group,
 ///   failures circled (and numerical failures crossed) at their last sample;
 /// - `survival`: the Kaplan-Meier time-to-failure curve of each group;
+/// - `failure_times`: a histogram of the times of task failures (falls...), one bar set per group;
 /// - `event_raster`: every `begin` event, time against trace, a colour per shape pair;
 /// - `sequence_clusters`: the size of each contact-sequence cluster, novel ones highlighted;
 /// - `sensitivity`: the rank-biserial correlation of each parameter with failure;
@@ -135,6 +136,50 @@ inline void write_survival(const std::filesystem::path& directory, const std::ve
   }
   replace_file(directory / "survival.dat", [&](std::ostream& output) { output << data; });
   write_script(directory, "survival", script + "\n");
+}
+
+/// The histogram of the end times of failed traces, `bins` equal bins from 0 to the latest
+/// end time of any trace, a bar set per group; false when no trace failed its task.
+inline bool write_failure_times(const std::filesystem::path& directory, const std::vector<Trace>& traces,
+                                const std::vector<analysis::GroupReport>& reports, int bins = 30) {
+  double horizon = 0.0;
+  bool any_failure = false;
+  for (const Trace& trace : traces) {
+    horizon = std::max(horizon, trace.end_time);
+    any_failure = any_failure || trace.outcome == Outcome::failure;
+  }
+  if (!any_failure || !(horizon > 0.0)) return false;
+  const double width = horizon / bins;
+  std::map<int, std::vector<int>> counts;  // group -> failures per bin
+  for (const analysis::GroupReport& report : reports) counts[report.group].assign(static_cast<std::size_t>(bins), 0);
+  for (const Trace& trace : traces) {
+    if (trace.outcome != Outcome::failure) continue;
+    std::vector<int>& group = counts[trace.group];
+    if (group.empty()) group.assign(static_cast<std::size_t>(bins), 0);
+    const int bin = std::min(bins - 1, static_cast<int>(trace.end_time / width));
+    ++group[static_cast<std::size_t>(bin)];
+  }
+  std::string data;
+  std::string script = gnuplot_preamble("failure_times", "times of task failures", "time (s)", "failures per bin");
+  const double bar = 0.8 * width / static_cast<double>(counts.size());
+  script += "set style fill solid 0.8\nset boxwidth " + exact_text(bar) + " absolute\nset yrange [0:*]\nplot ";
+  std::size_t block = 0;
+  for (const auto& [group, per_bin] : counts) {
+    std::string name = "group " + std::to_string(group);
+    for (const analysis::GroupReport& report : reports)
+      if (report.group == group && !report.name.empty()) name = report.name;
+    data += "# " + name + ": bin centre, failures\n";
+    const double shift = (static_cast<double>(block) - 0.5 * static_cast<double>(counts.size() - 1)) * bar;
+    for (int k = 0; k < bins; ++k)
+      data += exact_text((k + 0.5) * width + shift) + " " + std::to_string(per_bin[static_cast<std::size_t>(k)]) + "\n";
+    data += "\n\n";
+    script += std::string(block > 0 ? ", \\\n     " : "") + "'failure_times.dat' index " + std::to_string(block) +
+              " using 1:2 with boxes lc " + std::to_string(block + 1) + " title " + gnuplot_quoted(name);
+    ++block;
+  }
+  replace_file(directory / "failure_times.dat", [&](std::ostream& output) { output << data; });
+  write_script(directory, "failure_times", script + "\n");
+  return true;
 }
 
 /// The raster of `begin` events; false when there are none.
@@ -311,6 +356,11 @@ inline PlotReport write_plots(const std::filesystem::path& directory, const std:
     report.scripts.push_back("survival");
     detail::write_cluster_sizes(directory, reports);
     report.scripts.push_back("sequence_clusters");
+  }
+  if (detail::write_failure_times(directory, traces, reports)) {
+    report.scripts.push_back("failure_times");
+  } else {
+    report.skipped.push_back("failure_times: no trace failed its task");
   }
   if (detail::write_event_raster(directory, traces)) {
     report.scripts.push_back("event_raster");

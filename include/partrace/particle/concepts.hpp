@@ -7,7 +7,9 @@
 ///   - `Params`: the parameters the uncertainty perturbs (copyable);
 ///   - `static World build_world(const Params&)`: the robot and its environment;
 ///   - `static State initial_state(const Params&, const World&)`: where the trace starts (may
-///     throw std::exception: the particle then ends as a numerical failure);
+///     throw std::exception: the particle then ends as a numerical failure); it may return a
+///     `TraceStart` instead, the state plus labels found while making it (e.g. whether the
+///     particle has a stable walking cycle), which lead the trace's metrics;
 ///   - `static std::vector<std::string> channel_names()`: the telemetry channels;
 ///   - `static void record(const World&, const State&, double time, std::span<double> channels)`;
 ///   - `static std::optional<std::string> failure(const World&, const State&, double time)`: a
@@ -36,13 +38,24 @@
 
 namespace partrace {
 
+/// A trace's initial state with what was learnt while finding it (a model's initial_state may
+/// return this instead of a State): the labels lead the trace's metrics.
+struct TraceStart {
+  State state;
+  std::vector<NamedValue> labels;
+};
+
+/// True for the types a model's initial_state may return.
+template <class T>
+concept InitialStateResult = std::same_as<T, State> || std::same_as<T, TraceStart>;
+
 /// A model a particle can simulate (see the file comment).
 template <class M>
 concept ParticleModel = requires(const typename M::Params& params, const World& world, const State& state, double time,
                                  std::span<double> channels) {
   requires std::copy_constructible<typename M::Params>;
   { M::build_world(params) } -> std::same_as<World>;
-  { M::initial_state(params, world) } -> std::same_as<State>;
+  { M::initial_state(params, world) } -> InitialStateResult;
   { M::channel_names() } -> std::same_as<std::vector<std::string>>;
   requires requires { M::record(world, state, time, channels); } || requires { M::record(params, world, state, time, channels); };
   requires requires {
@@ -53,6 +66,16 @@ concept ParticleModel = requires(const typename M::Params& params, const World& 
 };
 
 namespace detail {
+
+// The model's initial state and the labels it found on the way (none when it returns a State).
+template <class M>
+TraceStart trace_start(const typename M::Params& params, const World& world) {
+  if constexpr (std::same_as<decltype(M::initial_state(params, world)), TraceStart>) {
+    return M::initial_state(params, world);
+  } else {
+    return {M::initial_state(params, world), {}};
+  }
+}
 
 // Calls the model's record, failure and metrics in whichever form it provides.
 template <class M>
@@ -100,8 +123,9 @@ consteval bool check_particle_model() {
     { M::build_world(p) } -> std::same_as<World>;
   }, "a particle model needs `static World build_world(const Params&)` that builds the robot and its environment");
   static_assert(requires(const typename M::Params& p, const World& w) {
-    { M::initial_state(p, w) } -> std::same_as<State>;
-  }, "a particle model needs `static State initial_state(const Params&, const World&)`: where a trace starts");
+    { M::initial_state(p, w) } -> InitialStateResult;
+  }, "a particle model needs `static State initial_state(const Params&, const World&)` (or one returning a "
+     "TraceStart): where a trace starts");
   static_assert(requires {
     { M::channel_names() } -> std::same_as<std::vector<std::string>>;
   }, "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");

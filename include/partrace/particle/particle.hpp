@@ -99,8 +99,9 @@ class Particle {
     trace.telemetry.channel_names = Model::channel_names();
     try {
       const World world = Model::build_world(truth);
-      State state = Model::initial_state(truth, world);
-      simulate(truth, world, state, seed, index, trace);
+      TraceStart start = detail::trace_start<Model>(truth, world);
+      trace.metrics = std::move(start.labels);
+      simulate(truth, world, start.state, seed, index, trace);
     } catch (const std::exception& error) {
       trace.outcome = Outcome::numerical_failure;
       trace.outcome_detail = error.what();
@@ -169,7 +170,7 @@ class Particle {
       }
       if (time >= duration - resolution) break;
       if (next_control() <= time + resolution) {
-        per_geom_impulse(stepper, world, geom_impulse);
+        stepper.normal_impulse_per_geom(geom_impulse);
         const SensorReadings& readings =
             sensors.read(world, state, time, last_step, [&](int geom) { return geom_impulse[geom]; }, noise_stream);
         command.setZero();
@@ -192,20 +193,8 @@ class Particle {
     trace.end_time = time;
     trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
     trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());
-    trace.metrics = detail::task_metrics<Model>(truth, world, state, time);
-  }
-
-  // Each geom's total normal impulse (N s) in the stepper's last mini-step.
-  static void per_geom_impulse(const TimeStepper<>& stepper, const World& world, std::vector<double>& impulse) {
-    std::fill(impulse.begin(), impulse.end(), 0.0);
-    const contact::ContactProblem& problem = stepper.contact_problem();
-    const auto& pairs = world.collision().candidate_pairs();
-    for (int c = 0; c < problem.contact_count(); ++c) {
-      const double value = problem.impulse()(problem.contact_row(c));
-      const geometry::GeomPair& pair = pairs[problem.contacts()[c].pair];
-      impulse[pair.a] += value;
-      impulse[pair.b] += value;
-    }
+    std::vector<NamedValue> final_metrics = detail::task_metrics<Model>(truth, world, state, time);
+    trace.metrics.insert(trace.metrics.end(), final_metrics.begin(), final_metrics.end());
   }
 
   distributions_type distributions_;

@@ -38,8 +38,11 @@
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
 #include <boost/numeric/odeint/util/unwrap_reference.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -66,8 +69,10 @@ concept Actuation = requires(System& system, const State& x, double t, Eigen::Re
 };
 
 /// The time-stepping complementarity integrator for one World; one per particle in flight.
-/// Every buffer is sized when it is made (contact capacity from ContactSettings::max_contacts), so
-/// a step never allocates. The World must outlive the stepper.
+/// Every buffer is sized when it is made, so a step never allocates: the contact capacity is
+/// ContactSettings::max_contacts, or the most points the world's geometry can produce when that
+/// is fewer (CollisionModel::contact_point_bound; a walker needs a few, not 64). The World must
+/// outlive the stepper.
 template <contact::ContactSolver Solver = contact::DefaultContactSolver>
 class TimeStepper {
  public:
@@ -84,7 +89,8 @@ class TimeStepper {
   explicit TimeStepper(const World& world)
       : world_(world),
         data_(world.model()),
-        problem_(world.model(), world.settings()),
+        problem_(world.model(), world.settings(),
+                 std::max(1, std::min(world.settings().max_contacts, world.collision().contact_point_bound()))),
         solver_(problem_),
         broad_phase_(world.collision()),
         time_of_impact_(world.model()),
@@ -140,6 +146,24 @@ class TimeStepper {
   const World& world() const { return world_; }                                 ///< the simulated world
   const Data& data() const { return data_; }                                    ///< kinematics of the last mini-step's start
   const contact::ContactProblem& contact_problem() const { return problem_; }   ///< the last mini-step's contacts and impulses
+
+  /// Writes into `impulse` (one entry per geom of the world) each geom's total normal impulse
+  /// (N s) in the last mini-step, what the contact-force sensors read. Throws
+  /// std::invalid_argument if `impulse` has the wrong size.
+  void normal_impulse_per_geom(std::span<double> impulse) const {
+    if (static_cast<int>(impulse.size()) != world_.collision().geom_count()) {
+      throw std::invalid_argument("TimeStepper::normal_impulse_per_geom: " + std::to_string(impulse.size()) + " entries for " +
+                                  std::to_string(world_.collision().geom_count()) + " geoms");
+    }
+    std::fill(impulse.begin(), impulse.end(), 0.0);
+    const auto& pairs = world_.collision().candidate_pairs();
+    for (int c = 0; c < problem_.contact_count(); ++c) {
+      const double normal_impulse = problem_.impulse()(problem_.contact_row(c));
+      const geometry::GeomPair& pair = pairs[problem_.contacts()[c].pair];
+      impulse[pair.a] += normal_impulse;
+      impulse[pair.b] += normal_impulse;
+    }
+  }
   const StepperStatistics& statistics() const { return statistics_; }           ///< counters
   const std::string& failure_detail() const { return failure_detail_; }         ///< what the last failure was about
   /// The contact mode of candidate pair `pair` after the last mini-step.
@@ -239,7 +263,7 @@ class TimeStepper {
         constraint.restitution = material.restitution;
         if (!problem_.add_contact(constraint)) {
           return fail(StepStatus::contact_capacity_exceeded,
-                      "more than " + std::to_string(settings.max_contacts) + " contact points; raise ContactSettings::max_contacts");
+                      "more than " + std::to_string(problem_.contact_capacity()) + " contact points; raise ContactSettings::max_contacts");
         }
         closest = std::min(closest, point.distance);
       }

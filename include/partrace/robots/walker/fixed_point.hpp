@@ -20,6 +20,11 @@
 /// output is the state one step (params.time_step) after the touchdown, taken by one step of the
 /// real world, which holds the plastic impact. Both steps are the TimeStepper's own.
 ///
+/// A walker with legs of different masses (m1 != m2) is not mirror-symmetric, and a fixed point of
+/// the one-step map is then no gait at all (a trace from it falls within a few steps). Its gait is
+/// a two-step cycle: the search then uses the *cycle map*, a left-stance stride followed by a
+/// right-stance stride, whose output is again a left-stance state (FixedPoint::strides_per_cycle).
+///
 /// The discrete walker is mirror-symmetric only up to O(time_step): the Model's root is the left
 /// leg, so semi-implicit Euler treats left and right stance slightly differently (with a 1e-3 step
 /// a right-stance step from the same gait state lands 5e-4 later, with 2.5e-4 about 1.2e-4
@@ -32,8 +37,11 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <complex>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace partrace::robots::walker {
@@ -81,8 +89,8 @@ struct Stride {
   bool completed() const { return outcome == StrideOutcome::heel_strike; }
 };
 
-/// The stride map of one walker: owns the walker's World and the copy without the right foot's
-/// contact that finds the touchdown.
+/// The stride map of one walker: owns the walker's World and the copies without one foot's
+/// contact that find the touchdown.
 class StrideMap {
  public:
   /// The stride map of the walker of `params` (validated; throws std::invalid_argument naming a bad field).
@@ -90,22 +98,24 @@ class StrideMap {
       : params_(params),
         options_(options),
         world_(build_world(params)),
-        coasting_world_(detail::assemble_world(params, Leg::right)) {}
+        coasting_worlds_{detail::assemble_world(params, Leg::left), detail::assemble_world(params, Leg::right)} {}
 
   const Params& params() const { return params_; }  ///< the walker
   const World& world() const { return world_; }     ///< the World it is simulated in
 
-  /// One stride from `start` (left leg in stance, its foot one step after landing, at the world
-  /// origin) to one step after the right foot's touchdown. The swing clearance is the least
-  /// height of the swing foot, after each step, while the legs are within the least strike angle
-  /// of each other.
-  Stride operator()(const GaitState& start) const {
+  /// One stride from `start` (`stance` in stance, its foot one step after landing, at the world
+  /// origin; a right-stance state is read in the mirror, see GaitState) to one step after the
+  /// other foot's touchdown; the end is read with that leg in stance. The swing clearance is the
+  /// least height of the swing foot, after each step, while the legs are within the least strike
+  /// angle of each other.
+  Stride operator()(const GaitState& start, Leg stance = Leg::left) const {
     const double dt = params_.time_step;
+    const Leg swing = other(stance);
     TimeStepper<> stepper(world_);
-    GaitTracker tracker(world_, params_, Leg::left, options_.min_strike_angle);
-    State state = make_state(params_, start, Leg::left);
+    GaitTracker tracker(world_, params_, stance, options_.min_strike_angle);
+    State state = make_state(params_, start, stance);
     State before_step = state;
-    const Vector3 stance_contact = posture(params_, state).left_foot;
+    const Vector3 stance_contact = posture(params_, state).foot(stance);
     Stride result;
     const long steps = std::lround(options_.max_duration / dt);
     for (long k = 0; k < steps; ++k) {
@@ -117,7 +127,7 @@ class StrideMap {
         break;
       }
       if (tracker.heel_strike_count() > 0) {
-        finish_at_touchdown(before_step, t, stance_contact, result);
+        finish_at_touchdown(before_step, t, swing, stance_contact, result);
         break;
       }
       const Posture now = posture(params_, state);
@@ -126,7 +136,7 @@ class StrideMap {
         break;
       }
       if (std::abs(state.q(hip_angle_index)) < options_.min_strike_angle) {
-        result.swing_clearance = std::min(result.swing_clearance, now.right_foot.z());
+        result.swing_clearance = std::min(result.swing_clearance, now.foot(swing).z());
       }
     }
     result.scuffs = tracker.scuff_count();
@@ -138,21 +148,21 @@ class StrideMap {
   static constexpr int touchdown_iterations = 30;
   static constexpr double touchdown_tolerance = 1e-14;
 
-  // `state` after one step of `duration` from time `t` in the world without the right foot's contact.
-  bool coast(State& state, double t, double duration) const {
-    TimeStepper<> stepper(coasting_world_);
+  // `state` after one step of `duration` from time `t` in the world without `swing`'s foot contact.
+  bool coast(Leg swing, State& state, double t, double duration) const {
+    TimeStepper<> stepper(coasting_worlds_[swing == Leg::left ? 0 : 1]);
     Unactuated passive;
     return stepper.step(passive, state, t, duration) == StepStatus::ok;
   }
 
-  // From `before` (time `t`, the right foot above the ramp, landing within about a step), finds
+  // From `before` (time `t`, the `swing` foot above the ramp, landing within about a step), finds
   // the touchdown, takes the impact step, and fills `result`.
-  void finish_at_touchdown(const State& before, double t, const Vector3& stance_contact, Stride& result) const {
+  void finish_at_touchdown(const State& before, double t, Leg swing, const Vector3& stance_contact, Stride& result) const {
     const double dt = params_.time_step;
     auto height_after = [&](double duration, State& reached) {
       reached = before;
-      if (duration > 0.0 && !coast(reached, t, duration)) return std::numeric_limits<double>::quiet_NaN();
-      return posture(params_, reached).right_foot.z();
+      if (duration > 0.0 && !coast(swing, reached, t, duration)) return std::numeric_limits<double>::quiet_NaN();
+      return posture(params_, reached).foot(swing).z();
     };
     State touchdown = before;
     double earlier = 0.0;
@@ -180,28 +190,91 @@ class StrideMap {
       return;
     }
     result.outcome = StrideOutcome::heel_strike;
-    result.end = gait_state(params_, after, Leg::right);
+    result.end = gait_state(params_, after, swing);
     // The start is one step after the previous touchdown, the end one step after this one.
     result.period = t + later + dt;
-    result.step_length = landing.right_foot.x() - stance_contact.x();
-    result.foot_spacing = std::abs(landing.right_foot.y() - stance_contact.y());
+    result.step_length = landing.foot(swing).x() - stance_contact.x();
+    result.foot_spacing = std::abs(landing.foot(swing).y() - stance_contact.y());
     result.hip_height = landing.hip_height;
   }
 
   Params params_;
   StrideOptions options_;
   World world_;
-  World coasting_world_;  // world_ without the right foot's contact with the ramp
+  std::array<World, 2> coasting_worlds_;  // world_ without the left, and without the right, foot's contact with the ramp
+};
+
+/// How many strides make one cycle of the gait of `params`: 1 for a mirror-symmetric walker
+/// (m1 == m2), whose gait repeats every step in the mirror, 2 otherwise.
+inline int strides_per_cycle(const Params& params) { return params.m1 == params.m2 ? 1 : 2; }
+
+/// The strides of one gait cycle.
+struct Cycle {
+  std::array<Stride, 2> strides{};  ///< left stance first, then (two-stride cycles) right stance
+  int count = 1;                    ///< strides in the cycle, 1 or 2
+
+  /// True when every stride ended in a heel strike.
+  bool completed() const { return strides[0].completed() && (count == 1 || strides[1].completed()); }
+  /// The cycle map's output: a left-stance state (mirrored for a one-stride cycle).
+  const GaitState& end() const { return strides[static_cast<std::size_t>(count - 1)].end; }
+};
+
+/// The cycle map of one walker: `strides` (1 or 2) strides from a left-stance GaitState.
+class CycleMap {
+ public:
+  /// The cycle map of the walker of `params` with `strides` strides per cycle (validated;
+  /// throws std::invalid_argument naming a bad field or a stride count other than 1 or 2).
+  CycleMap(const Params& params, int strides, const StrideOptions& options = {}) : stride_(params, options), strides_(strides) {
+    if (strides != 1 && strides != 2) throw std::invalid_argument("CycleMap: strides must be 1 or 2, got " + std::to_string(strides));
+  }
+
+  /// One cycle from the left-stance state `start`; stops at the first stride that does not complete.
+  Cycle operator()(const GaitState& start) const {
+    Cycle cycle;
+    cycle.count = strides_;
+    cycle.strides[0] = stride_(start, Leg::left);
+    ++strides_simulated_;
+    if (strides_ == 2 && cycle.strides[0].completed()) {
+      cycle.strides[1] = stride_(cycle.strides[0].end, Leg::right);
+      ++strides_simulated_;
+    }
+    return cycle;
+  }
+
+  const StrideMap& stride_map() const { return stride_; }        ///< the strides' map
+  long strides_simulated() const { return strides_simulated_; }  ///< strides simulated so far, the search's unit of cost
+
+ private:
+  StrideMap stride_;
+  int strides_;
+  mutable long strides_simulated_ = 0;
 };
 
 /// What the fixed-point search is asked to do.
 struct FixedPointOptions {
-  int max_iterations = 10;        ///< Newton iterations
+  int max_iterations = 15;        ///< Newton iterations (2 to 10 is typical)
   double tolerance = 1e-9;        ///< accept when max |S(x) - x| is below this (rad, rad per sqrt(l / g))
-  /// Central-difference step for the Jacobian (rad, rad per sqrt(l / g)). The map is smooth
-  /// enough that steps from 1e-7 to 1e-4 give the same nominal Jacobian to 1e-4.
+  /// Forward-difference step of the Newton iterations' Jacobian (rad, rad per sqrt(l / g)). An
+  /// iteration that reduces no residual retries with steps 10 times smaller and larger.
   double difference_step = 1e-6;
+  /// Central-difference step of the Jacobian whose eigenvalues label the fixed point (rad, rad
+  /// per sqrt(l / g)). The map of a symmetric walker is smooth (steps from 1e-7 to 1e-4 give the
+  /// same Jacobian to 1e-4), but the two-stride map of an asymmetric one is only piecewise
+  /// smooth: its derivative changes by O(1) every few 1e-6 (the second stride's impact), so
+  /// finer steps give eigenvalues that jump between pieces (moduli up to 2 for walkers that walk
+  /// 28 steps). A step of 1e-4 spans many pieces and measures the slope that governs the walk.
+  double eigenvalue_difference_step = 1e-4;
   int max_halvings = 6;           ///< step halvings when a Newton step does not reduce the residual
+  /// Strides per cycle of the map whose fixed point is sought (1 or 2); 0 chooses
+  /// strides_per_cycle(params): 1 for a symmetric walker, 2 when m1 != m2.
+  int strides_per_cycle = 0;
+  /// When the guess does not complete a two-stride cycle, the search first finds the cycle of the
+  /// walker with half the mass difference m1 - m2 and starts from it, nesting up to this deep.
+  int continuation_depth = 2;
+  /// The search (Newton iterations and continuation together) gives up after simulating this
+  /// many strides (about 1000 time steps each). A search that converges needs 10 to 80; one that
+  /// would fail can otherwise spend thousands, which dominates an ensemble of walkers.
+  long max_search_strides = 120;
   StrideOptions stride{};         ///< options of every stride-map evaluation
 };
 
@@ -210,14 +283,19 @@ struct FixedPoint {
   bool converged = false;    ///< the residual fell below the tolerance
   int iterations = 0;        ///< Newton iterations taken
   double residual = 0.0;     ///< max |S(x) - x| at `state`
-  GaitState state{};         ///< the (approximate) fixed point
-  Stride stride{};           ///< the stride from `state`, with the gait's period, step length, ...
-  Eigen::Matrix<double, 8, 8> jacobian = Eigen::Matrix<double, 8, 8>::Zero();  ///< dS/dx at `state` (central differences)
-  /// Eigenvalues of the Jacobian, largest modulus first. One is about 0: after a heel strike both
-  /// feet touch, so the map's image is seven-dimensional.
+  GaitState state{};         ///< the (approximate) fixed point: a left-stance state just after a heel strike
+  int strides_per_cycle = 1;  ///< strides of the cycle map (1: symmetric walker; 2: m1 != m2)
+  Stride stride{};           ///< the (left-stance) stride from `state`, with the gait's period, step length, ...
+  Stride second_stride{};    ///< the right-stance stride that closes a two-stride cycle (not run for one-stride cycles)
+  /// dC/dx of the cycle map at `state` (central differences, FixedPointOptions::eigenvalue_difference_step)
+  Eigen::Matrix<double, 8, 8> jacobian = Eigen::Matrix<double, 8, 8>::Zero();
+  /// Eigenvalues of the cycle map's Jacobian, largest modulus first (for a two-stride cycle, the
+  /// products of both strides' linearisations). One is about 0: after a heel strike both feet
+  /// touch, so the map's image is seven-dimensional.
   Eigen::Matrix<std::complex<double>, 8, 1> eigenvalues = Eigen::Matrix<std::complex<double>, 8, 1>::Zero();
   bool stable = false;       ///< converged and every eigenvalue inside the unit circle
   std::string_view failure;  ///< why the search stopped early ("" if it did not)
+  long strides_simulated = 0;  ///< strides the search and the labelling simulated (cost)
 
   /// Moduli of the eigenvalues, largest first.
   Eigen::Matrix<double, 8, 1> eigenvalue_moduli() const { return eigenvalues.cwiseAbs(); }
@@ -225,18 +303,34 @@ struct FixedPoint {
 
 namespace detail {
 
-/// The central-difference Jacobian of the stride map at `x`; false if a perturbed stride failed.
-inline bool stride_jacobian(const StrideMap& stride, const Eigen::Matrix<double, 8, 1>& x, double difference_step,
-                            Eigen::Matrix<double, 8, 8>& jacobian) {
+using GaitVector = Eigen::Matrix<double, 8, 1>;
+using GaitMatrix = Eigen::Matrix<double, 8, 8>;
+
+/// The forward-difference Jacobian of the cycle map at `x`, whose image is `image`; false if a
+/// perturbed cycle failed.
+inline bool cycle_jacobian(const CycleMap& cycle, const GaitVector& x, const GaitVector& image, double difference_step,
+                           GaitMatrix& jacobian) {
   for (int j = 0; j < 8; ++j) {
-    Eigen::Matrix<double, 8, 1> ahead = x;
-    Eigen::Matrix<double, 8, 1> behind = x;
+    GaitVector ahead = x;
+    ahead(j) += difference_step;
+    const Cycle perturbed = cycle(GaitState::from_vector(ahead));
+    if (!perturbed.completed()) return false;
+    jacobian.col(j) = (perturbed.end().vector() - image) / difference_step;
+  }
+  return true;
+}
+
+/// The central-difference Jacobian of the cycle map at `x`; false if a perturbed cycle failed.
+inline bool central_cycle_jacobian(const CycleMap& cycle, const GaitVector& x, double difference_step, GaitMatrix& jacobian) {
+  for (int j = 0; j < 8; ++j) {
+    GaitVector ahead = x;
+    GaitVector behind = x;
     ahead(j) += difference_step;
     behind(j) -= difference_step;
-    const Stride plus = stride(GaitState::from_vector(ahead));
-    const Stride minus = stride(GaitState::from_vector(behind));
+    const Cycle plus = cycle(GaitState::from_vector(ahead));
+    const Cycle minus = cycle(GaitState::from_vector(behind));
     if (!plus.completed() || !minus.completed()) return false;
-    jacobian.col(j) = (plus.end.vector() - minus.end.vector()) / (2.0 * difference_step);
+    jacobian.col(j) = (plus.end().vector() - minus.end().vector()) / (2.0 * difference_step);
   }
   return true;
 }
@@ -250,56 +344,127 @@ inline Eigen::Matrix<std::complex<double>, 8, 1> sorted_eigenvalues(const Eigen:
 
 }  // namespace detail
 
-/// Searches for the fixed point of the stride map of the walker of `params` by Newton's method on
-/// S(x) - x = 0 from `guess`, with a central-difference Jacobian and step halving, then labels it
-/// stable or unstable by the Jacobian's eigenvalues there. Throws std::invalid_argument if the
-/// params are invalid.
-inline FixedPoint find_fixed_point(const Params& params, const GaitState& guess = reference_fixed_point,
-                                   const FixedPointOptions& options = {}) {
-  const StrideMap stride(params, options.stride);
-  FixedPoint result;
-  Eigen::Matrix<double, 8, 1> x = guess.vector();
-  Stride current = stride(guess);
+namespace detail {
+
+/// Newton's method on C(x) - x = 0 for `cycle` from `guess`, filling `result` (state, strides,
+/// residual, convergence, failure, iterations; the Jacobian is the last one used).
+inline void newton_search(const CycleMap& cycle, const GaitState& guess, const FixedPointOptions& options, FixedPoint& result) {
+  result.iterations = 0;
+  result.failure = {};
+  const long spent_before = result.strides_simulated - cycle.strides_simulated();
+  auto over_budget = [&] { return spent_before + cycle.strides_simulated() >= options.max_search_strides; };
+  auto keep = [&result](const Cycle& reached) {
+    result.stride = reached.strides[0];
+    result.second_stride = reached.strides[1];
+  };
+  GaitVector x = guess.vector();
+  Cycle current = cycle(guess);
+  result.state = guess;
+  keep(current);
   if (!current.completed()) {
-    result.state = guess;
-    result.stride = current;
-    result.failure = "the first guess does not complete a stride";
-    return result;
+    result.converged = false;
+    result.strides_simulated = spent_before + cycle.strides_simulated();
+    result.failure = "the first guess does not complete a cycle";
+    return;
   }
-  Eigen::Matrix<double, 8, 1> residual = current.end.vector() - x;
-  const Eigen::Matrix<double, 8, 8> identity = Eigen::Matrix<double, 8, 8>::Identity();
-  while (residual.cwiseAbs().maxCoeff() >= options.tolerance && result.iterations < options.max_iterations) {
-    ++result.iterations;
-    if (!detail::stride_jacobian(stride, x, options.difference_step, result.jacobian)) {
-      result.failure = "a perturbed stride did not complete";
-      break;
-    }
-    const Eigen::Matrix<double, 8, 1> newton_step = (result.jacobian - identity).fullPivLu().solve(-residual);
-    bool improved = false;
-    for (int halving = 0; halving <= options.max_halvings && !improved; ++halving) {
-      const Eigen::Matrix<double, 8, 1> trial = x + std::ldexp(1.0, -halving) * newton_step;
-      const Stride attempt = stride(GaitState::from_vector(trial));
+  GaitVector residual = current.end().vector() - x;
+  const GaitMatrix identity = GaitMatrix::Identity();
+  // Newton's method on F(x) = C(x) - x with F's Jacobian G from forward differences, refreshed
+  // only when a step fails: after each successful step G takes Broyden's rank-one update.
+  GaitMatrix residual_jacobian = GaitMatrix::Zero();
+  bool have_jacobian = false;
+  auto fresh_jacobian = [&](double step) {
+    if (!cycle_jacobian(cycle, x, current.end().vector(), step, result.jacobian)) return false;
+    residual_jacobian = result.jacobian - identity;
+    have_jacobian = true;
+    return true;
+  };
+  // A step -G^-1 F(x), halved until it reduces the residual; false when no step did.
+  auto reduce_residual = [&]() {
+    const GaitVector newton_step = residual_jacobian.fullPivLu().solve(-residual);
+    for (int halving = 0; halving <= options.max_halvings; ++halving) {
+      const GaitVector trial = x + std::ldexp(1.0, -halving) * newton_step;
+      const Cycle attempt = cycle(GaitState::from_vector(trial));
       if (!attempt.completed()) continue;
-      const Eigen::Matrix<double, 8, 1> trial_residual = attempt.end.vector() - trial;
+      const GaitVector trial_residual = attempt.end().vector() - trial;
       if (trial_residual.cwiseAbs().maxCoeff() < residual.cwiseAbs().maxCoeff()) {
+        const GaitVector moved = trial - x;
+        residual_jacobian += (trial_residual - residual - residual_jacobian * moved) * moved.transpose() / moved.squaredNorm();
         x = trial;
         current = attempt;
         residual = trial_residual;
-        improved = true;
+        return true;
       }
     }
-    if (!improved) {
-      result.failure = "no Newton step reduced the residual";
+    return false;
+  };
+  const double h = options.difference_step;
+  while (residual.cwiseAbs().maxCoeff() >= options.tolerance && result.iterations < options.max_iterations) {
+    ++result.iterations;
+    bool reduced = have_jacobian && reduce_residual();
+    for (const double step : {h, 0.1 * h}) {
+      if (reduced || over_budget()) break;
+      reduced = fresh_jacobian(step) && reduce_residual();
+    }
+    if (!reduced) {
+      result.failure = over_budget() ? "the search used up max_search_strides" : "no Newton step reduced the residual";
       break;
     }
   }
   result.state = GaitState::from_vector(x);
-  result.stride = current;
+  keep(current);
+  result.strides_simulated = spent_before + cycle.strides_simulated();
   result.residual = residual.cwiseAbs().maxCoeff();
   result.converged = result.residual < options.tolerance;
   if (!result.converged && result.failure.empty()) result.failure = "the residual did not fall below the tolerance";
-  if (!detail::stride_jacobian(stride, x, options.difference_step, result.jacobian)) {
-    if (result.failure.empty()) result.failure = "a perturbed stride did not complete";
+}
+
+}  // namespace detail
+
+namespace detail {
+
+/// newton_search for the walker of `params`, retried for a two-stride cycle from the cycle of
+/// the walker with half the mass difference when it fails (nesting continuation_depth deep).
+inline void search_with_continuation(const Params& params, const GaitState& guess, const FixedPointOptions& options,
+                                     FixedPoint& result) {
+  result.strides_per_cycle = options.strides_per_cycle == 0 ? strides_per_cycle(params) : options.strides_per_cycle;
+  const CycleMap cycle(params, result.strides_per_cycle, options.stride);
+  newton_search(cycle, guess, options, result);
+  if (result.converged || result.strides_per_cycle != 2 || options.continuation_depth <= 0 || params.m1 == params.m2) return;
+  const double mean_mass = 0.5 * (params.m1 + params.m2);
+  Params halfway = params;
+  halfway.m1 = 0.5 * (params.m1 + mean_mass);
+  halfway.m2 = 0.5 * (params.m2 + mean_mass);
+  FixedPointOptions nested = options;
+  nested.strides_per_cycle = 2;
+  nested.continuation_depth = options.continuation_depth - 1;
+  nested.max_search_strides = options.max_search_strides - result.strides_simulated;
+  FixedPoint closer;
+  search_with_continuation(halfway, guess, nested, closer);
+  result.strides_simulated += closer.strides_simulated;
+  if (closer.converged) newton_search(cycle, closer.state, options, result);
+}
+
+}  // namespace detail
+
+/// Searches for the fixed point of the cycle map of the walker of `params` (one stride for a
+/// symmetric walker, two when m1 != m2; FixedPointOptions::strides_per_cycle) by Newton's method
+/// on C(x) - x = 0 from `guess` (a forward-difference Jacobian with Broyden updates, step
+/// halving), then labels a converged one stable or unstable by the Jacobian's eigenvalues there
+/// (they stay zero when the search fails). A two-stride
+/// search that fails is retried from the cycle of the walker with half the mass difference
+/// (FixedPointOptions::continuation_depth). Throws std::invalid_argument if the params or
+/// options are invalid.
+inline FixedPoint find_fixed_point(const Params& params, const GaitState& guess = reference_fixed_point,
+                                   const FixedPointOptions& options = {}) {
+  FixedPoint result;
+  detail::search_with_continuation(params, guess, options, result);
+  if (!result.converged) return result;  // no fixed point to label
+  const CycleMap cycle(params, result.strides_per_cycle, options.stride);
+  const bool labelled = detail::central_cycle_jacobian(cycle, result.state.vector(), options.eigenvalue_difference_step, result.jacobian);
+  result.strides_simulated += cycle.strides_simulated();
+  if (!labelled) {
+    if (result.failure.empty()) result.failure = "a perturbed cycle did not complete";
     return result;
   }
   result.eigenvalues = detail::sorted_eigenvalues(result.jacobian);

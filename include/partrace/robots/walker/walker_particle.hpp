@@ -12,6 +12,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -62,11 +64,21 @@ struct WalkerModel {
   /// The toy and its ramp.
   static World build_world(const Params& params) { return walker::build_world(with_physical_inertia(params)); }
 
-  /// The post-heel-strike state of this particle's own walking cycle (left leg in stance).
-  static State initial_state(const Params& params, const World&) {
+  /// The post-heel-strike state of this particle's own walking cycle (left leg in stance),
+  /// labelled before the trace by its fixed-point search: `cycle_found` (1 or 0),
+  /// `cycle_spectral_radius` (the largest eigenvalue modulus of the linearised cycle map per
+  /// stride, i.e. to the power 1 / strides_per_cycle, so that one- and two-stride cycles compare;
+  /// nan when the search failed) and `cycle_stable` (1 when found with every eigenvalue inside
+  /// the unit circle, else 0).
+  static TraceStart initial_state(const Params& params, const World&) {
     const Params physical = with_physical_inertia(params);
     const FixedPoint cycle = find_fixed_point(physical);
-    return make_state(physical, cycle.converged ? cycle.state : reference_fixed_point, Leg::left);
+    const double spectral_radius = cycle.converged ? std::pow(cycle.eigenvalue_moduli().maxCoeff(), 1.0 / cycle.strides_per_cycle)
+                                                   : std::numeric_limits<double>::quiet_NaN();
+    return {make_state(physical, cycle.converged ? cycle.state : reference_fixed_point, Leg::left),
+            {{"cycle_found", cycle.converged ? 1.0 : 0.0},
+             {"cycle_spectral_radius", spectral_radius},
+             {"cycle_stable", cycle.stable ? 1.0 : 0.0}}};
   }
 
   /// Telemetry: roll and yaw of the hinge axis (rad), hip height and foot heights (l).
