@@ -1,7 +1,41 @@
-// The paper's grazing-bifurcation experiment: Links, trotting with a 0.6 s gait period, turns into
-// a 0.03 m curb at -0.75 rad/s with foot step heights of 0.02, 0.03 and 0.04 m, 24 particles per
-// step height for 2 s. A foot that grazes the curb starts a contact sequence of its own, so the
-// summary's clusters separate the curb strikes from the clean steps; the yaw fan shows the turn.
+// The paper's grazing-bifurcation experiment ("Detecting grazing bifurcation for a quadruped"):
+// Links walks (gait period 0.6 s) and turns at -0.75 rad/s into a 0.03 m curb with foot step heights
+// of 0.02, 0.03 and 0.04 m, 24 particles per step height for 2 s. A strike is any contact of the
+// robot with the curb.
+//
+// The scene. The paper's figure shows the robot stepping *over* the obstacle or *into* it, and the
+// contact sequence of its clearing traces has no obstacle contact at all ({RH/ground, LH/ground,
+// RF/ground, LF/ground}) while a striking trace adds one (RF/obstacle, then RF/ground): a cleared
+// foot lands on the ground beyond the curb, never on top of it. So the curb is a sill the feet
+// step across (a strip 3 mm thick, 0.03 m tall, 0.3 m long), not a platform to climb. It runs from
+// beside the robot's right flank, between its right feet, out to the right (Params' curb
+// defaults), so that the first step of the right front foot crosses it mid-swing at about 0.38 s;
+// while the robot turns, no other part of it comes near the sill.
+//
+// The command. Turning clockwise in place, the right front foot steps only 5 cm: too little to lift
+// off and land clear of a sill when the start pose is uncertain by +-1 cm. So the base also backs
+// up at 0.06 m/s, pivoting about a point 8 cm to its left, and the right front foot, on the outside
+// of the turn, steps 8 cm. Two settings of the walk make the swing foot's height the step height:
+// the swing feet are levelled (Params::level_swing_feet; without it the foot dips with the base as
+// it tips toward the lifted corner, and a 0.03 m step lifts it only about 0.027 m), and the base
+// sways 3 mm away from the lifted foot (Params::sway), which lessens its tipping onto that corner
+// and the creep of the stance feet back toward the sill.
+//
+// The uncertainty. The policies differ in step height "with parameters otherwise fixed", and the
+// paper counts the search as one over the quadruped's 36-dimensional state: the particles sample
+// the initial state (links_initial_state_uncertainty: base pose +-0.01 m and rad, joint angles
+// N(0, 0.01) rad, velocities +-0.01), with noisy encoders and IMU and a jittered control lag. The
+// physics steps at the paper's 0.5 ms.
+//
+// What happens. At 0.04 m every foot, shin and stance position keeps at least 4 mm from the sill
+// and the robot keeps turning; at 0.02 m the foot, then the shin, runs into the sill, the foot is
+// caught behind it step after step and the turn stops; at 0.03 m the foot's lowest point passes within half a
+// millimetre of the sill's top edge, so whether it grazes it is decided by the sampled start.
+//
+// After the run the strike rate of each step height is printed with its Wilson 95 % interval,
+// with the contact-sequence clusters of the whole traces (as in summary.json) and of the crossing
+// step alone (0.25 to 0.7 s, the paper's sequences), each with how many of its traces struck; every
+// particle's first strike is written to curb_strikes.csv in the output folder.
 //
 //   quadruped_curb [--particles N (per step height) --threads T --seed S --duration SECONDS --out DIR
 //                   --quiet --resume --help]
@@ -10,34 +44,142 @@
 #include <partrace/robots/quadruped/quadruped.hpp>
 
 #include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace partrace;
 using namespace partrace::robots::quadruped;
+
+namespace {
+
+/// s: the step that crosses the curb. The right front foot swings from 0.3 to 0.45 s (a quarter of
+/// the 0.6 s period); the window adds the touchdowns either side of that swing (the right hind
+/// foot's before, the left feet's after), so that its contact sequence is the one the paper lists.
+constexpr double crossing_step_begin = 0.25;
+constexpr double crossing_step_end = 0.7;
+
+/// The first contact of the robot with the curb in `trace`, if any.
+std::optional<TraceEvent> first_strike(const Trace& trace) {
+  std::optional<TraceEvent> first;
+  for (const TraceEvent& event : trace.events) {
+    const bool with_curb = event.shape_a == "obstacle" || event.shape_b == "obstacle";
+    if (event.kind == contact::ContactEventKind::begin && with_curb && (!first || event.time < first->time)) first = event;
+  }
+  return first;
+}
+
+/// `trace` with only the events of the crossing step.
+Trace crossing_step(const Trace& trace) {
+  Trace step;
+  step.index = trace.index;
+  step.group = trace.group;
+  step.group_name = trace.group_name;
+  for (const TraceEvent& event : trace.events) {
+    if (event.time >= crossing_step_begin && event.time <= crossing_step_end) step.events.push_back(event);
+  }
+  return step;
+}
+
+/// Prints `clusters` with how many of their traces struck the curb.
+void print_clusters(const std::vector<analysis::SequenceCluster>& clusters, const std::set<std::size_t>& struck, bool with_signature) {
+  for (const analysis::SequenceCluster& cluster : clusters) {
+    std::size_t strikes = 0;
+    for (std::size_t index : cluster.particles) strikes += struck.contains(index) ? 1 : 0;
+    std::printf("    %2zu traces, %2zu striking%s%s%s\n", cluster.size(), strikes, cluster.novel ? " (novel)" : "", with_signature ? ": " : "",
+                with_signature ? cluster.signature.c_str() : "");
+  }
+}
+
+/// Prints one step height's strike rate and contact-sequence clusters (of whole traces, and of
+/// their crossing steps) to stdout, and writes one line per particle to `table`.
+void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOptions& options, std::ostream& table) {
+  std::set<std::size_t> struck;
+  std::vector<Trace> steps;
+  for (const Trace* trace : group.traces) {
+    const std::optional<TraceEvent> strike = first_strike(*trace);
+    if (strike) struck.insert(trace->index);
+    steps.push_back(crossing_step(*trace));
+    char line[160];
+    std::snprintf(line, sizeof line, "%zu,%s,%d,%.4f,%s\n", trace->index, group.name.c_str(), strike ? 1 : 0, strike ? strike->time : 0.0,
+                  strike ? strike->pair().c_str() : "");
+    table << line;
+  }
+  const std::size_t count = group.traces.size();
+  const analysis::ProportionInterval interval = analysis::wilson_interval(struck.size(), count);
+  std::printf("%s: %zu of %zu strike the curb: %.1f %% (95 %% CI %.1f-%.1f %%)\n", group.name.c_str(), struck.size(), count,
+              count > 0 ? 100.0 * static_cast<double>(struck.size()) / static_cast<double>(count) : 0.0, 100.0 * interval.low,
+              100.0 * interval.high);
+  const std::vector<analysis::SequenceCluster> whole = analysis::cluster_sequences(group.traces, options);
+  std::printf("  %zu clusters of whole-trace contact sequences (summary.json)\n", whole.size());
+  print_clusters(whole, struck, false);
+  const std::vector<analysis::SequenceCluster> crossing = analysis::cluster_sequences(analysis::all_traces(steps), options);
+  std::printf("  %zu clusters of the crossing step's contact sequences (%.2f to %.2f s)\n", crossing.size(), crossing_step_begin, crossing_step_end);
+  print_clusters(crossing, struck, true);
+}
+
+/// Reports the strikes of the run in `folder` (see the file comment); returns the exit status (1
+/// when the folder cannot be read or written).
+int report_strikes(const std::filesystem::path& folder, const analysis::AnalysisOptions& options) {
+  try {
+    const std::vector<Trace> traces = io::load_traces(folder);
+    const std::filesystem::path path = folder / "curb_strikes.csv";
+    std::ofstream table(path);
+    table << "index,group,strike,first_strike_time,first_strike_pair\n";
+    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) report_group(group, options, table);
+    if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "quadruped_curb: " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   io::Experiment experiment{"quadruped_curb", "Turns the Links quadruped into a curb with three foot step heights and finds which steps strike it."};
   experiment.defaults.particles = 24;
   experiment.defaults.duration = 2.0;
   experiment.defaults.out = "results/quadruped_curb";
-  experiment.configuration["curb"] = "0.03 m curb; gait period 0.6 s; yaw rate -0.75 rad/s";
+  experiment.configuration["curb"] = "0.03 m tall, 3 mm thick sill across the right front foot's first step";
+  experiment.configuration["command"] = "walk, gait period 0.6 s, yaw rate -0.75 rad/s, forward speed -0.06 m/s (pivot 0.08 m to the left)";
+  experiment.configuration["uncertainty"] = "initial state only (the model nominal), noisy sensors, jittered control lag";
+  experiment.configuration["strike"] = "any contact of the robot with the curb";
   experiment.plots.telemetry_channel = "yaw";
-  return io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [](const io::CommonOptions& options) {
+  // A foot off the ground for less than 0.1 s has not taken a step (a swing lasts 0.15 s): it
+  // bounced, or lifted while the base rocked.
+  experiment.analysis.chatter_window = 0.1;
+  std::filesystem::path folder;
+  const int status = io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [&folder](const io::CommonOptions& options) {
+    folder = options.out;
     ParticleOptions particle;
     particle.duration = options.duration;
+    particle.time_step = 5e-4;  // s: the paper's step
     particle.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2, .orientation = 1e-3, .angular_velocity = 1e-2};
     particle.control_lag = {0.002, 0.0005};  // s: 2 ms +- 0.5 ms
-    Ensemble<LinksParticle> ensemble(options.seed);
+    Ensemble<LinksInitialStateParticle> ensemble(options.seed);
     const std::array<double, 3> step_heights{0.02, 0.03, 0.04};  // m
     for (const double step_height : step_heights) {
       Params nominal;
       nominal.curb = true;
-      nominal.yaw_rate = -0.75;
-      nominal.gait_period = 0.6;
+      nominal.gait_period = 0.6;       // s
+      nominal.yaw_rate = -0.75;        // rad/s
+      nominal.forward_speed = -0.06;   // m/s
+      nominal.level_swing_feet = true;
+      nominal.sway = 0.003;            // m
       nominal.step_height = step_height;
       ensemble.add_group("step_height=" + std::to_string(step_height).substr(0, 4), options.particles,
-                         LinksParticle(links_uncertainty, nominal, particle));
+                         LinksInitialStateParticle(links_initial_state_uncertainty, nominal, particle));
     }
     return ensemble;
   });
+  if (status != 0 || folder.empty() || !std::filesystem::exists(folder / io::summary_file_name)) return status;
+  return report_strikes(folder, experiment.analysis);
 }

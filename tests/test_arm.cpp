@@ -1,13 +1,16 @@
 // The 11-DoF arm picking a ball: the model's sizes, the plan's duration without kinematics equal to
-// the planned trajectory's, the pick judged from the plan's end on, both plans picking the ball on
-// the nominal robot, a wrong ball estimate making a plan fail at its end, a grasp that holds
-// without creep, and traces that are the same bits on 1 and 2 threads.
+// the planned trajectory's, the grasps the two plans make, the pick judged at the end of the
+// hold, both plans picking the ball on the nominal robot, a ball estimate 5 cm off making each
+// plan fail in the way its geometry predicts (and classified so), the classification of the
+// other failure classes, a grasp that holds without creep, and traces that are the same bits on
+// 1 and 2 threads.
 
 #include <partrace/particle.hpp>
 #include <partrace/robots/arm/arm.hpp>
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
 
 using namespace partrace;
@@ -18,14 +21,49 @@ namespace {
 constexpr auto no_uncertainty = distributions();
 using NominalPick = Particle<Arm, decltype(no_uncertainty), PickController>;
 
-// Traces the nominal robot of `params` (no sampling) for the plan plus `hold` seconds.
-Trace trace_nominal(const Params& params, double hold = 1.0) {
+// Traces the nominal robot of `params` (no sampling) until it is judged.
+Trace trace_nominal(const Params& params) {
   ParticleOptions options;
-  options.duration = plan_duration(robot_model(params), params) + hold;
+  options.duration = trace_duration(params);
   return NominalPick(no_uncertainty, params, options).run(1, 0);
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// The nominal hand's grasp frame at time `time` (s) of the plan of `params`.
+Transform planned_hand(const Params& params, double time) {
+  const Model model = robot_model(params);
+  const JointTrajectory trajectory(model, params);
+  Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
+  angles.head<arm_joint_count>() = trajectory.at(time).arm_angles;
+  const Transform X_WH = partrace::robots::arm::detail::pose_in_ancestor(model, angles, model.body_index(hand_name), world_index);
+  return X_WH * Transform::from_translation(Vector3(grasp_depth(params), 0.0, 0.0));
+}
+
+// A failed arm trace with telemetry samples (time s, ball centre m) and contact events, for the
+// classification's cases that need no simulation.
+Trace synthetic_failure(const std::vector<std::pair<double, Vector3>>& ball, std::vector<TraceEvent> events, bool held) {
+  Trace trace;
+  trace.outcome = Outcome::failure;
+  trace.telemetry.channel_names = Arm::channel_names();
+  for (const auto& [time, centre] : ball) {
+    trace.telemetry.times.push_back(time);
+    trace.telemetry.values.insert(trace.telemetry.values.end(), {centre.x(), centre.y(), centre.z(), 0.05});
+  }
+  trace.events = std::move(events);
+  const Vector3 last = ball.back().second;
+  trace.metrics = {{"ball_x", last.x()}, {"ball_y", last.y()}, {"ball_z", last.z()}, {"held", held ? 1.0 : 0.0}, {"miss", 0.03}};
+  return trace;
+}
+
+TraceEvent touch(double time, std::string geom) {
+  TraceEvent event;
+  event.time = time;
+  event.kind = contact::ContactEventKind::begin;
+  event.shape_a = std::move(geom);
+  event.shape_b = std::string(ball_name);
+  return event;
+}
 
 }  // namespace
 
@@ -38,6 +76,9 @@ TEST_CASE("the arm has 11 robot dofs plus the ball's free joint") {
   Params bad = nominal();
   bad.ball_radius = -1.0;
   CHECK_THROWS_AS(build_world(bad), std::invalid_argument);
+  bad = nominal();
+  bad.hold_duration = 0.0;
+  CHECK_THROWS_AS(bad.validate(), std::invalid_argument);
 }
 
 TEST_CASE("a plan lasts as long as its trajectory, on the robot alone and in its World") {
@@ -47,17 +88,61 @@ TEST_CASE("a plan lasts as long as its trajectory, on the robot alone and in its
     const double trajectory_end = JointTrajectory(robot_model(params), params).end_time();
     CHECK(plan_duration(robot_model(params), params) == doctest::Approx(trajectory_end).epsilon(1e-12));
     CHECK(plan_duration(build_world(params).model(), params) == doctest::Approx(trajectory_end).epsilon(1e-12));
+    const PlanPhases phases = plan_phases(robot_model(params), params);
+    CHECK(0.0 < phases.closing);
+    CHECK(phases.closing + params.gains.close_duration + params.gains.settle_duration == doctest::Approx(phases.lifting).epsilon(1e-12));
   }
 }
 
-TEST_CASE("the pick is judged from the plan's end on; a ball on the ground fails at any time") {
+TEST_CASE("every sampled arm's own plan ends within judgement_margin of the nominal plan") {
+  // Each particle judges its pick at its own plan's end plus the hold; trace_duration must cover it.
+  using P = Particle<Arm, decltype(pick_uncertainty), PickController>;
+  for (const Plan plan : {Plan::path_a, Plan::path_b}) {
+    const P particle(pick_uncertainty, nominal(plan), ParticleOptions{});
+    const double nominal_end = plan_duration(robot_model(nominal(plan)), nominal(plan));
+    double largest = 0.0;
+    for (std::size_t index = 0; index < 200; ++index) {
+      const Params truth = particle.true_parameters(5, index);
+      largest = std::max(largest, std::abs(plan_duration(robot_model(truth), truth) - nominal_end));
+    }
+    CAPTURE(to_string(plan));
+    CHECK(largest < judgement_margin);
+  }
+}
+
+TEST_CASE("path A comes down onto the ball with the fingers pointing down; path B slides in sideways at the ball's height") {
+  const double ball_height = resting_ball_height(nominal());
+  const Vector3 ball(nominal().ball_estimate[0], nominal().ball_estimate[1], ball_height);
+  for (const Plan plan : {Plan::path_a, Plan::path_b}) {
+    CAPTURE(to_string(plan));
+    const Params params = nominal(plan);
+    const PlanPhases phases = plan_phases(robot_model(params), params);
+    const Transform grasp = planned_hand(params, phases.closing);
+    CHECK((grasp.translation - ball).norm() < 1e-6);
+    CHECK((grasp.rotation.col(0) + Vector3::UnitZ()).norm() < 1e-6);  // the fingers point down
+    const Vector3 pinch = plan == Plan::path_a ? Vector3::UnitY() : Vector3::UnitX();
+    CHECK((grasp.rotation.col(2) - pinch).norm() < 1e-6);
+    const Transform lifted = planned_hand(params, phases.end);
+    CHECK((lifted.translation - ball - params.lift_height * Vector3::UnitZ()).norm() < 1e-6);
+  }
+  // Path B's last move before closing: the grasp point at the ball's height, half-way along -y.
+  const Params side = nominal(Plan::path_b);
+  const double slide_time = std::max(side.gains.shortest_move, side.side_offset / side.gains.cruise_speed);
+  const Transform halfway = planned_hand(side, plan_phases(robot_model(side), side).closing - 0.5 * slide_time);
+  CHECK(halfway.translation.z() == doctest::Approx(ball_height).epsilon(1e-4));
+  CHECK(halfway.translation.x() == doctest::Approx(ball.x()).epsilon(1e-4));
+  CHECK(halfway.translation.y() == doctest::Approx(ball.y() + 0.5 * side.side_offset).epsilon(1e-3));
+}
+
+TEST_CASE("the pick is judged at the end of the hold; a ball on the ground fails at any time") {
   const Params params = nominal(Plan::path_a);
   const World world = build_world(params);
   State state = Arm::initial_state(params, world);
-  const double plan_end = plan_duration(world.model(), params);
+  const double judged = judgement_time(world.model(), params);
+  CHECK(judged == doctest::Approx(plan_duration(world.model(), params) + params.hold_duration).epsilon(1e-12));
   CHECK_FALSE(Arm::failure(params, world, state, 0.0).has_value());
-  CHECK_FALSE(Arm::failure(params, world, state, 0.99 * plan_end).has_value());
-  CHECK(Arm::failure(params, world, state, plan_end) == "ball left on the table");
+  CHECK_FALSE(Arm::failure(params, world, state, 0.99 * judged).has_value());
+  CHECK(Arm::failure(params, world, state, judged) == "ball left on the table");
   state.q(ball_q_index + 2) = params.ball_radius;  // resting on the ground
   CHECK(Arm::failure(params, world, state, 0.0) == "ball on the ground");
 }
@@ -70,59 +155,107 @@ TEST_CASE("both plans pick and lift the ball on the nominal robot") {
     CAPTURE(trace.outcome_detail);
     CHECK(trace.outcome == Outcome::success);
     CHECK(*trace.metric("held") == 1.0);
-    CHECK(*trace.metric("miss") < success_tolerance);
-    CHECK(*trace.metric("ball_z") > resting_ball_height(params) + 0.8 * params.lift_height);
+    // The nominal arm puts the grasp point where it plans to, and the pads hold the ball there.
+    CHECK(*trace.metric("miss") < 5e-3);
+    CHECK_FALSE(classify_pick(params, trace).has_value());
   }
 }
 
-TEST_CASE("a ball estimate 5 cm off along the pinch axis makes the pick fail when the plan ends") {
-  for (const Plan plan : {Plan::path_a, Plan::path_b}) {
-    CAPTURE(to_string(plan));
-    Params params = nominal(plan);
-    params.ball_estimate[1] += 0.05;
+TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its fingers meet the ball") {
+  // Off along a plan's pinch axis, the open fingers (1.8 cm of clearance either side) come down
+  // on the ball (path A) or sweep into its side (path B) before closing: a finger taps the ball,
+  // which rolls away. Off across the fingers, they close beside it on nothing: missed.
+  struct Case {
+    Plan plan;
+    int axis;  // 0: x, 1: y
+    PickFailure failure;
+  };
+  REQUIRE(open_clearance(nominal()) + 0.02 < 0.05);
+  for (const Case& test : {Case{Plan::path_a, 1, PickFailure::finger_tap}, Case{Plan::path_a, 0, PickFailure::missed},
+                           Case{Plan::path_b, 0, PickFailure::finger_tap}, Case{Plan::path_b, 1, PickFailure::missed}}) {
+    Params params = nominal(test.plan);
+    params.ball_estimate[test.axis] += 0.05;
     const Trace trace = trace_nominal(params);
+    CAPTURE(to_string(test.plan));
+    CAPTURE(test.axis);
     CAPTURE(trace.outcome_detail);
-    CHECK(trace.outcome == Outcome::failure);
-    CHECK(trace.outcome_detail == "ball left on the table");
+    REQUIRE(trace.outcome == Outcome::failure);
     CHECK(*trace.metric("held") == 0.0);
-    // Judged when the plan ends, not at the end of the hold.
-    const double plan_end = plan_duration(robot_model(params), params);
-    CHECK(trace.end_time >= plan_end);
-    CHECK(trace.end_time < plan_end + 0.01);
+    const std::optional<PickFailureReport> report = classify_pick(params, trace);
+    REQUIRE(report.has_value());
+    CHECK(report->failure == test.failure);
+    const PlanPhases phases = plan_phases(robot_model(params), params);
+    const double moved = std::hypot(*trace.metric("ball_x") - params.ball_position[0], *trace.metric("ball_y") - params.ball_position[1]);
+    if (test.failure == PickFailure::finger_tap) {
+      CHECK(report->first_touch_time < phases.closing);
+      CHECK(report->first_touch != palm_name);
+      CHECK(moved > 0.1);  // it rolled away: to the table's edge, or over it
+    } else {
+      CHECK(report->first_touch.empty());
+      CHECK(trace.outcome_detail == "ball left on the table");
+      CHECK(moved < 1e-6);  // untouched, the ball still lies where it was
+      // Judged at the end of the hold.
+      CHECK(trace.end_time == doctest::Approx(judgement_time(robot_model(params), params)).epsilon(1e-3));
+    }
   }
+}
+
+TEST_CASE("the failure classes that need no simulation: off target, dropped, squeezed out, palm push") {
+  const Params params = nominal(Plan::path_a);
+  const PlanPhases phases = plan_phases(robot_model(params), params);
+  const double rest = resting_ball_height(params);
+  const Vector3 start(0.25, 0.0, rest);
+  const auto during_close = [&](double fraction) { return phases.closing + fraction * (phases.lifting - phases.closing); };
+
+  const Trace held_off = synthetic_failure({{0.0, start}, {phases.end, start + Vector3(0.03, 0.0, 0.1)}}, {}, true);
+  CHECK(classify_pick(params, held_off)->failure == PickFailure::off_target);
+
+  const Trace dropped = synthetic_failure({{0.0, start}, {phases.lifting + 0.3, start + Vector3(0.0, 0.0, 0.05)}, {phases.end, start}},
+                                          {touch(during_close(0.2), "left_pad"), touch(during_close(0.3), "right_pad")}, false);
+  CHECK(classify_pick(params, dropped)->failure == PickFailure::dropped);
+
+  const Trace squeezed = synthetic_failure({{0.0, start}, {phases.end, start + Vector3(0.1, 0.0, 0.0)}},
+                                           {touch(during_close(0.2), "left_pad"), touch(during_close(0.3), "right_pad")}, false);
+  CHECK(classify_pick(params, squeezed)->failure == PickFailure::squeezed_out);
+
+  const Trace pushed = synthetic_failure({{0.0, start}, {0.5 * phases.closing, start + Vector3(0.02, 0.0, 0.0)}, {phases.end, start + Vector3(0.2, 0.0, 0.0)}},
+                                         {touch(0.4 * phases.closing, std::string(palm_name))}, false);
+  const std::optional<PickFailureReport> push = classify_pick(params, pushed);
+  CHECK(push->failure == PickFailure::palm_push);
+  CHECK(push->first_touch == palm_name);
+
+  // An early touch that leaves the ball where it lay is no knock: the closing fingers decide.
+  const Trace brushed = synthetic_failure({{0.0, start}, {phases.end, start}},
+                                          {touch(0.9 * phases.closing, "left_tip"), touch(during_close(0.2), "left_pad")}, false);
+  CHECK(classify_pick(params, brushed)->failure == PickFailure::missed);
 }
 
 TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
   // The hand stands still while it holds, so the ball's world telemetry is its motion in the grip.
-  // Two point contacts let the ball rock about the pinch line by a few millimetres; what must not
-  // happen is creep: the mean position over the second second of the hold equals the first's.
-  const Params params = nominal(Plan::path_a);
-  const double hold_start = plan_duration(robot_model(params), params) + 0.5;
-  const Trace trace = trace_nominal(params, 2.5);
+  // Pinched between flat pads the ball neither swings nor creeps: over the two seconds it stays
+  // within 0.5 mm of where it was when the hold began.
+  Params params = nominal(Plan::path_a);
+  params.hold_duration = 2.0;
+  const double hold_start = plan_duration(robot_model(params), params) + 0.05;  // the lift's last motion has settled
+  const Trace trace = trace_nominal(params);
   CAPTURE(trace.outcome_detail);
   REQUIRE(trace.outcome == Outcome::success);
   const Telemetry& telemetry = trace.telemetry;
-  Vector3 start = Vector3::Zero();
-  std::array<Vector3, 2> mean{Vector3::Zero(), Vector3::Zero()};
-  std::array<int, 2> samples{0, 0};
+  std::optional<Vector3> start;
   double largest_excursion = 0.0;
+  int samples = 0;
   for (std::size_t i = 0; i < telemetry.sample_count(); ++i) {
-    const double since = telemetry.times[i] - hold_start;
-    if (since < -1e-9) continue;
+    if (telemetry.times[i] < hold_start || telemetry.times[i] > hold_start + params.hold_duration) continue;
     const Vector3 ball(telemetry.at(i, 0), telemetry.at(i, 1), telemetry.at(i, 2));
-    if (samples[0] == 0) start = ball;
-    largest_excursion = std::max(largest_excursion, (ball - start).norm());
-    const int second = since < 1.0 ? 0 : 1;
-    mean[second] += ball;
-    ++samples[second];
+    if (!start) start = ball;
+    largest_excursion = std::max(largest_excursion, (ball - *start).norm());
+    ++samples;
   }
-  REQUIRE(samples[0] > 50);
-  REQUIRE(samples[1] > 50);
-  CHECK(largest_excursion < 0.008);
-  CHECK((mean[0] / samples[0] - mean[1] / samples[1]).norm() < 1e-3);
+  CHECK(samples > 150);
+  CHECK(largest_excursion < 5e-4);
 }
 
-TEST_CASE("a short two-particle run is the same bits on 1 and 2 threads") {
+TEST_CASE("a short two-particle run of the arm is the same bits on 1 and 2 threads") {
   using P = Particle<Arm, decltype(pick_uncertainty), PickController>;
   ParticleOptions options;
   options.duration = 1.0;

@@ -1,6 +1,6 @@
 // The Links quadruped: its mass and size, the nominal leg kinematics against the engine's, the
-// nominal robot standing and stepping at the curb under its gait controller, and traces that are
-// bit-identical across thread counts.
+// nominal robot standing, walking and stepping at the curb under its gait controller, levelled
+// swing feet, and traces that are bit-identical across thread counts.
 
 #include <partrace/particle.hpp>
 #include <partrace/robots/quadruped/quadruped.hpp>
@@ -17,9 +17,10 @@ namespace {
 constexpr auto no_uncertainty = distributions();
 using NominalParticle = Particle<Links, decltype(no_uncertainty), GaitController>;
 
-Trace nominal_trace(const Params& params, double duration) {
+Trace nominal_trace(const Params& params, double duration, double time_step = 1e-3) {
   ParticleOptions options;
   options.duration = duration;
+  options.time_step = time_step;
   options.telemetry_period = 0.05;
   return NominalParticle(no_uncertainty, params, options).run(1, 0);
 }
@@ -31,12 +32,27 @@ bool strikes_obstacle(const Trace& trace) {
   return false;
 }
 
+// The curb experiment's nominal robot (examples/quadruped_curb.cpp) with the step height `step_height` (m).
 Params curb_params(double step_height) {
   Params params;
   params.curb = true;
   params.yaw_rate = -0.75;
+  params.forward_speed = -0.06;
+  params.level_swing_feet = true;
+  params.sway = 0.003;
   params.step_height = step_height;
   return params;
+}
+
+// Base yaw (rad) at the end of `trace`.
+double final_yaw(const Trace& trace) { return trace.telemetry.at(trace.telemetry.sample_count() - 1, 2); }
+
+// The joint angles (rad) a controller's joint PD drives leg `leg` to, read back from its first
+// command with the encoders at zero and at rest: the torque is then the stiffness times them.
+Vector3 commanded_angles(GaitController& controller, const Params& params, const SensorReadings& readings, int leg) {
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(18);
+  controller.control(readings, command);
+  return command.segment<3>(first_joint_dof + 3 * leg) / params.joint_stiffness;
 }
 
 }  // namespace
@@ -111,8 +127,36 @@ TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s without fall
   CHECK(trace.outcome == Outcome::success);
 }
 
-TEST_CASE("with a 0.02 m step height the nominal robot strikes the 0.03 m curb") {
-  CHECK(strikes_obstacle(nominal_trace(curb_params(0.02), 2.0)));
+TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns; with 0.02 m it strikes it and stops turning") {
+  // The experiment's 2 s at its 0.5 ms step; the commanded turn is -1.5 rad.
+  const Trace high = nominal_trace(curb_params(0.04), 2.0, 5e-4);
+  const Trace low = nominal_trace(curb_params(0.02), 2.0, 5e-4);
+  REQUIRE(high.outcome == Outcome::success);
+  REQUIRE(low.outcome == Outcome::success);
+  CHECK_FALSE(strikes_obstacle(high));
+  CHECK(strikes_obstacle(low));
+  CHECK(final_yaw(high) < -1.2);
+  CHECK(final_yaw(low) > -0.5);
+}
+
+TEST_CASE("levelled swing feet follow their targets in the heading frame; otherwise in the base frame") {
+  Params params;
+  params.step_height = 0.04;
+  const int swinging = static_cast<int>(Leg::left_front);  // the walk lifts LF over the first quarter period
+  SensorReadings readings;
+  readings.time = 0.075;  // LF halfway through its swing, its target 0.04 m up
+  readings.joint_position = Eigen::VectorXd::Zero(joint_count);
+  readings.joint_velocity = Eigen::VectorXd::Zero(joint_count);
+  const Matrix3 tilt = rotation_y(-0.05) * rotation_x(0.1);  // pitch and roll (rad), no heading
+  readings.orientation = Quaternion(tilt);
+  for (const bool levelled : {false, true}) {
+    params.level_swing_feet = levelled;
+    GaitController controller(params);
+    const Vector3 angles = commanded_angles(controller, params, readings, swinging);
+    const Vector3 target = controller.foot_targets()[swinging];
+    const Vector3 expected = levelled ? Vector3(tilt.transpose() * target) : target;
+    CHECK((foot_position(params.leg_geometry(swinging), angles) - expected).norm() < 1e-9);
+  }
 }
 
 TEST_CASE("a short Links ensemble is bit-identical on 1 and 2 threads") {

@@ -16,7 +16,7 @@
      nothing here; the palm, finger links, fingertip spheres, ball, table and ground touch each other
      except a body and its parent and, as partrace excludes them, the palm and the distal finger
      links (palm contype = conaffinity = 1, distal links 2, every other colliding geom 3; the tip
-     spheres, on the distal bodies, still touch the palm). Friction 1 on the palm and fingers, 0.5
+     spheres and the flat pads, on the distal bodies, still touch the palm). Friction 1 on the palm and fingers, 0.5
      on the ball, table and ground, the larger of a pair counting in both engines; gravity
      9.80665 m/s^2, step 1 ms, MuJoCo's default solver and contact settings.
 
@@ -85,6 +85,7 @@
                         <inertial pos="0.02 0 0" mass="0.050000000000000003" diaginertia="8.3333333333333439e-07 7.0833333333333338e-06 7.0833333333333338e-06"/>
                         <geom name="left_distal" contype="2" conaffinity="2"/>
                         <geom name="left_tip" class="tip"/>
+                        <geom name="left_pad" type="box" size="0.015 0.015 0.0025" pos="0.025 0 -0.0075" friction="1"/>
                       </body>
                     </body>
                     <body name="right_proximal" pos="0.1 0 -0.035" childclass="finger">
@@ -96,6 +97,7 @@
                         <inertial pos="0.02 0 0" mass="0.050000000000000003" diaginertia="8.3333333333333439e-07 7.0833333333333338e-06 7.0833333333333338e-06"/>
                         <geom name="right_distal" contype="2" conaffinity="2"/>
                         <geom name="right_tip" class="tip"/>
+                        <geom name="right_pad" type="box" size="0.015 0.015 0.0025" pos="0.025 0 0.0075" friction="1"/>
                       </body>
                     </body>
                   </body>

@@ -45,7 +45,7 @@
           <body name="LF_shin" pos="0 0 -0.077">
             <joint name="LF_knee" axis="0 -1 0"/>
             <inertial pos="0 0 -0.05454545454545455" mass="0.10999999999999999" diaginertia="0.00010896060606060607 0.00010896060606060607 5.4000000000000228e-06"/>
-            <geom name="LF_shin" class="link" size="0.01 0.05" pos="0 0 -0.05"/>
+            <geom name="LF_shin" class="link" size="0.01 0.045" pos="0 0 -0.045"/>
             <geom name="LF" class="foot" pos="0 0 -0.1"/>
           </body>
         </body>
@@ -61,7 +61,7 @@
           <body name="RF_shin" pos="0 0 -0.077">
             <joint name="RF_knee" axis="0 1 0"/>
             <inertial pos="0 0 -0.05454545454545455" mass="0.10999999999999999" diaginertia="0.00010896060606060607 0.00010896060606060607 5.4000000000000228e-06"/>
-            <geom name="RF_shin" class="link" size="0.01 0.05" pos="0 0 -0.05"/>
+            <geom name="RF_shin" class="link" size="0.01 0.045" pos="0 0 -0.045"/>
             <geom name="RF" class="foot" pos="0 0 -0.1"/>
           </body>
         </body>
@@ -77,7 +77,7 @@
           <body name="LH_shin" pos="0 0 -0.077">
             <joint name="LH_knee" axis="0 -1 0"/>
             <inertial pos="0 0 -0.05454545454545455" mass="0.10999999999999999" diaginertia="0.00010896060606060607 0.00010896060606060607 5.4000000000000228e-06"/>
-            <geom name="LH_shin" class="link" size="0.01 0.05" pos="0 0 -0.05"/>
+            <geom name="LH_shin" class="link" size="0.01 0.045" pos="0 0 -0.045"/>
             <geom name="LH" class="foot" pos="0 0 -0.1"/>
           </body>
         </body>
@@ -93,7 +93,7 @@
           <body name="RH_shin" pos="0 0 -0.077">
             <joint name="RH_knee" axis="0 1 0"/>
             <inertial pos="0 0 -0.05454545454545455" mass="0.10999999999999999" diaginertia="0.00010896060606060607 0.00010896060606060607 5.4000000000000228e-06"/>
-            <geom name="RH_shin" class="link" size="0.01 0.05" pos="0 0 -0.05"/>
+            <geom name="RH_shin" class="link" size="0.01 0.045" pos="0 0 -0.045"/>
             <geom name="RH" class="foot" pos="0 0 -0.1"/>
           </body>
         </body>

@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// The 11-DoF arm picking a ball (the paper's "Assessing grasping plan robustness"): its
-/// parameters, World and particle model, its pick plans and controller, and the uncertainty the
-/// experiment samples.
+/// parameters, World and particle model, its pick plans and controller, the classification of
+/// failed picks, and the uncertainty the experiment samples.
 
 #include <partrace/robots/arm/arm_controller.hpp>
+#include <partrace/robots/arm/arm_failures.hpp>
 #include <partrace/robots/arm/arm_model.hpp>
 #include <partrace/robots/arm/arm_params.hpp>
 #include <partrace/robots/arm/arm_particle.hpp>

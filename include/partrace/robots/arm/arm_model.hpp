@@ -8,7 +8,12 @@
 /// So q = [7 arm angles; 4 finger angles; ball centre (3); ball orientation w x y z (4)] (nq = 18)
 /// and v = [7 arm rates; 4 finger rates; ball angular velocity, ball frame (3); ball centre
 /// velocity, world (3)] (nv = 17). The left finger sits on the hand's +z side and turns about +y,
-/// the right finger on the -z side about -y: on both, a negative angle opens.
+/// the right finger on the -z side about -y: on both, a negative angle opens, and the inner side
+/// of a finger (the one facing the other) is -z of the left finger's frames and +z of the right's.
+///
+/// Geoms: `palm` (a plate on the hand), the four finger link boxes named after their bodies,
+/// `left_tip` and `right_tip` (spheres at the ends of the distal links), `left_pad` and
+/// `right_pad` (flat pads on the distal links' inner sides), `ball`, `table` and `ground`.
 
 #include <partrace/geometry/collision_model.hpp>
 #include <partrace/multibody/model_builder.hpp>
@@ -16,8 +21,10 @@
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/world.hpp>
 
+#include <algorithm>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace partrace::robots::arm {
 
@@ -26,6 +33,8 @@ inline constexpr std::string_view ball_name = "ball";         ///< body and geom
 inline constexpr std::string_view palm_name = "palm";         ///< geom: the hand's palm plate
 inline constexpr std::string_view left_tip_name = "left_tip";    ///< geom: the left fingertip sphere
 inline constexpr std::string_view right_tip_name = "right_tip";  ///< geom: the right fingertip sphere
+inline constexpr std::string_view left_pad_name = "left_pad";    ///< geom: the flat pad on the left distal link's inner side
+inline constexpr std::string_view right_pad_name = "right_pad";  ///< geom: the flat pad on the right distal link's inner side
 inline constexpr std::string_view table_name = "table";       ///< geom: the table, a box
 inline constexpr std::string_view ground_name = "ground";     ///< geom: the ground, the half-space below z = 0
 
@@ -121,6 +130,25 @@ inline Transform pose_in_ancestor(const Model& model, const Eigen::VectorXd& q, 
   return pose;
 }
 
+/// Where the pad of the finger on the hand's `side` (+1 left, -1 right) sits on its distal link,
+/// whose inner side is -`side` z: its face flush with the tip sphere's innermost point, its far
+/// end at the sphere's centre.
+inline Transform pad_placement(const Params& params, double side) {
+  return Transform::from_translation(
+      Vector3(params.distal_length - 0.5 * params.pad_size.x(), 0.0, -side * (params.tip_radius - 0.5 * params.pad_size.z())));
+}
+
+/// Distance (m) from the world point `point` to the sphere or box geom called `name` (0 inside it)
+/// for configuration q.
+inline double distance_to_geom(const World& world, const Eigen::VectorXd& q, std::string_view name, const Vector3& point) {
+  const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(name)];
+  const Transform X_WG = pose_in_ancestor(world.model(), q, geom.body, world_index) * geom.X_BG;
+  const Vector3 local = X_WG.apply_inverse(point);
+  if (const auto* sphere = std::get_if<geometry::Sphere>(&geom.shape)) return std::max(0.0, local.norm() - sphere->radius);
+  const Vector3& half = std::get<geometry::Box>(geom.shape).half_extents;
+  return (local.cwiseAbs() - half).cwiseMax(0.0).norm();
+}
+
 /// Centre (m) of the fingertip geom `tip` in the hand frame.
 inline Vector3 tip_in_hand(const World& world, const Eigen::VectorXd& q, std::string_view tip) {
   const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(tip)];
@@ -165,6 +193,10 @@ inline World build_world(const Params& params) {
                  geometry::Sphere{params.tip_radius}, finger});
   collision.add({std::string(right_tip_name), model.body_index("right_distal"), Transform::from_translation(Vector3(params.distal_length, 0.0, 0.0)),
                  geometry::Sphere{params.tip_radius}, finger});
+  collision.add({std::string(left_pad_name), model.body_index("left_distal"), detail::pad_placement(params, 1.0),
+                 geometry::Box::from_size(params.pad_size), finger});
+  collision.add({std::string(right_pad_name), model.body_index("right_distal"), detail::pad_placement(params, -1.0),
+                 geometry::Box::from_size(params.pad_size), finger});
   collision.add({std::string(ball_name), model.body_index(ball_name), Transform{}, geometry::Sphere{params.ball_radius},
                  geometry::Material{params.ball_friction, 0.0}});
   const Vector3 table_size(params.table_extent[0], params.table_extent[1], params.table_top_height);
@@ -189,15 +221,14 @@ inline double gripper_opening(const World& world, const State& x) {
   return (left - right).norm() - detail::sphere_radius(world, left_tip_name) - detail::sphere_radius(world, right_tip_name);
 }
 
-/// True when the ball is held: both fingertips within `held_contact_slack` of its surface and
-/// the ball at least `held_clearance` above its resting height on the table.
+/// True when the ball is held: each finger (its pad or its tip sphere) within
+/// `held_contact_slack` of the ball's surface and the ball at least `held_clearance` above its
+/// resting height on the table.
 inline bool ball_held(const World& world, const State& x) {
-  const Model& model = world.model();
-  const Transform hand = detail::pose_in_ancestor(model, x.q, model.body_index(hand_name), world_index);
   const Vector3 ball = ball_centre(x);
   const double ball_radius = detail::sphere_radius(world, ball_name);
-  for (std::string_view tip : {left_tip_name, right_tip_name}) {
-    const double gap = (hand.apply(detail::tip_in_hand(world, x.q, tip)) - ball).norm() - ball_radius - detail::sphere_radius(world, tip);
+  for (const auto& [tip, pad] : {std::pair{left_tip_name, left_pad_name}, std::pair{right_tip_name, right_pad_name}}) {
+    const double gap = std::min(detail::distance_to_geom(world, x.q, tip, ball), detail::distance_to_geom(world, x.q, pad, ball)) - ball_radius;
     if (gap > held_contact_slack) return false;
   }
   return ball.z() > detail::table_top(world) + ball_radius + held_clearance;

@@ -16,10 +16,18 @@
 /// Departures from robots.md, so that the gripper can hold a ball: the finger bases sit
 /// +-`finger_base_offset` along the hand's z (the pinch axis) rather than along its y, so both
 /// fingers close in one plane through the ball's centre; the outer finger joint turns so as to keep
-/// the distal link parallel to the approach axis (a parallel-jaw motion); the base stands on a
-/// 0.4 m pedestal; the start pose is the planar pose `start_arm_angles` above the table rather
-/// than every joint at pi/2; and the arm's links 1-6 carry no collision shapes (only the palm and
-/// the fingers touch the world).
+/// the distal link parallel to the approach axis (a stiff parallel-jaw linkage, see
+/// PickController); each distal link carries a flat pad beside its tip sphere (`pad_size`); the
+/// base stands on a 0.4 m pedestal; the start pose `start_arm_angles` holds the hand above the
+/// table rather than every joint at pi/2 (a singular pose); and the arm's links 1-6 carry no
+/// collision shapes (only the palm and the fingers touch the world).
+///
+/// Why the start pose bends out of the vertical plane through the base: links 1, 4 and 7 only
+/// roll (their joints turn about their own x), so in a pose in that plane the two pitch joints
+/// (2 and 5) cannot set the hand's height, reach and pitch at once; such poses are singular and
+/// the pointing-down grasps are out of their reach. The start pose was found once by inverse
+/// kinematics from random seeds (the grasp point at (0.30, 0, 0.33) m, the fingers 17 degrees
+/// from straight down toward +x, closing along y), keeping the seed whose plans run smoothest.
 
 #include <partrace/contact/contact_settings.hpp>
 #include <partrace/math/frames.hpp>
@@ -38,8 +46,8 @@ inline constexpr int robot_dof = arm_joint_count + finger_joint_count;  ///< the
 
 /// The two pick plans the paper compares.
 enum class Plan {
-  path_a,  ///< straight line from the start to above the ball, descend onto it, close, lift
-  path_b,  ///< from above the ball move back and down beside it, slide in sideways so the fingers straddle it, close, lift
+  path_a,  ///< straight line from the start to above the ball, descend onto it (fingers closing along y), close, lift
+  path_b,  ///< to above the ball, move sideways (+y) and down beside it, slide in along -y so the fingers (closing along x) straddle it, close, lift
 };
 
 /// "path_A" or "path_B", as the example names its groups.
@@ -50,8 +58,10 @@ struct ControlGains {
   double period = 1e-3;                ///< control period (s)
   double arm_stiffness = 80.0;         ///< arm joint PD stiffness (N m/rad)
   double arm_damping = 3.0;            ///< arm joint PD damping (N m s/rad)
-  double finger_stiffness = 2.0;       ///< finger joint PD stiffness (N m/rad)
-  double finger_damping = 0.02;        ///< finger joint PD damping (N m s/rad)
+  double finger_stiffness = 2.0;       ///< inner finger joint PD stiffness (N m/rad)
+  double finger_damping = 0.02;        ///< inner finger joint PD damping (N m s/rad)
+  double distal_stiffness = 10.0;      ///< outer finger joint PD stiffness (N m/rad): stiff, as the parallel-jaw linkage it stands for
+  double distal_damping = 0.03;        ///< outer finger joint PD damping (N m s/rad)
   double finger_torque_limit = 0.25;   ///< the gripper's force limit: the most torque a finger joint applies (N m)
   double cruise_speed = 0.15;          ///< mean hand speed along a straight segment (m/s)
   double turn_rate = 1.0;              ///< mean hand turning rate (rad/s)
@@ -79,7 +89,7 @@ struct Params {
   double arm_armature = 0.01;                 ///< rotor inertia of each arm joint (kg m^2)
   double finger_armature = 1e-4;              ///< rotor inertia of each finger joint (kg m^2)
   double joint_damping = 0.01;                ///< viscous friction of every joint (N m s/rad)
-  std::array<double, arm_joint_count> start_arm_angles{0.0, -1.349, 0.0, 0.0, 2.628, 0.0, -1.571};  ///< arm pose at t = 0 (rad): the grasp point at (0.3, 0, 0.33) m
+  std::array<double, arm_joint_count> start_arm_angles{1.655, 2.581, 2.493, -2.456, 0.985, -2.253, -2.576};  ///< arm pose at t = 0 (rad): the grasp point at (0.3, 0, 0.33) m
 
   // The gripper.
   double finger_base_offset = 0.035;  ///< the finger bases' distance from the hand axis, along the pinch axis (m)
@@ -88,8 +98,15 @@ struct Params {
   double finger_width = 0.01;         ///< square cross-section of the finger links (m)
   double finger_link_mass = 0.05;     ///< each of the four finger links (kg): 0.1 kg a finger
   double tip_radius = 0.01;           ///< fingertip spheres (m)
+  /// The flat pad on the inner side of each distal link, its face flush with the fingertip
+  /// sphere's innermost point and ending at the sphere's centre: length along the link, width
+  /// across the finger and thickness (m). A parallel-jaw gripper pinches between flat pads, so a
+  /// ball held off-centre across the fingers is still squeezed straight along the pinch axis;
+  /// pinched between the two tip spheres alone it would be squeezed out sideways, or swing about
+  /// the line through the two contact points.
+  Vector3 pad_size{0.03, 0.03, 0.005};
   double finger_friction = 1.0;       ///< Coulomb friction of the fingers and palm
-  double open_angle = -1.2;           ///< inner finger joint angle of the open gripper (rad; negative opens)
+  double open_angle = -0.785;         ///< inner finger joint angle of the open gripper (rad; negative opens): robots.md's start pose of the fingers
   double squeeze_angle = 0.35;        ///< how far past the ball's surface the closing gripper aims its inner joints (rad)
 
   // The ball and its table.
@@ -106,8 +123,9 @@ struct Params {
   // The plan.
   Plan plan = Plan::path_a;       ///< which approach
   double approach_height = 0.1;   ///< height of the hover point above the grasp (m)
-  double side_offset = 0.08;      ///< path B: how far beside the ball (toward the base, along -x) the hand descends (m)
+  double side_offset = 0.08;      ///< path B: how far beside the ball (along +y) the hand comes down before it slides in (m)
   double lift_height = 0.1;       ///< how far the ball is lifted (m)
+  double hold_duration = 1.0;     ///< how long the arm holds the lifted ball after its plan before the pick is judged (s)
   ControlGains gains;             ///< controller gains and pace
 
   contact::ContactSettings contact{};  ///< contact-engine settings
@@ -138,11 +156,14 @@ struct Params {
     positive("finger_width", finger_width);
     positive("finger_link_mass", finger_link_mass);
     positive("tip_radius", tip_radius);
+    for (int k = 0; k < 3; ++k) positive("pad_size", pad_size(k));
+    if (pad_size.x() > distal_length) throw std::invalid_argument("arm::Params: pad_size's length must not exceed distal_length");
     positive("ball_radius", ball_radius);
     positive("ball_mass", ball_mass);
     positive("table_top_height", table_top_height);
     for (double extent : table_extent) positive("table_extent", extent);
     positive("lift_height", lift_height);
+    positive("hold_duration", hold_duration);
     positive("approach_height", approach_height);
     positive("side_offset", side_offset);
     positive("gains.period", gains.period);
@@ -167,16 +188,23 @@ inline Params nominal(Plan plan = Plan::path_a) {
   return params;
 }
 
-/// The inner finger joint angle (rad) at which the fingertips just touch a ball centred between
-/// them, the distal links parallel to the approach axis.
+/// The inner finger joint angle (rad) at which the pads just touch a ball centred between them,
+/// the distal links parallel to the approach axis.
 inline double contact_angle(const Params& params) {
   return -std::asin((params.ball_radius + params.tip_radius - params.finger_base_offset) / params.proximal_length);
 }
 
+/// The gap (m) between each open fingertip and a ball centred between the fingers: how far the
+/// ball may lie off the plan's grasp point along the pinch axis before an open finger meets it.
+inline double open_clearance(const Params& params) {
+  return params.finger_base_offset + params.proximal_length * std::sin(-params.open_angle) - params.tip_radius - params.ball_radius;
+}
+
 /// Depth of the grasp point along the hand's approach axis from joint 7 (m): where the ball's
-/// centre sits when the closed fingertips touch its equator.
+/// centre sits when the closed pads touch its equator at their middle.
 inline double grasp_depth(const Params& params) {
-  return params.link_length[arm_joint_count - 1] + params.proximal_length * std::cos(contact_angle(params)) + params.distal_length;
+  return params.link_length[arm_joint_count - 1] + params.proximal_length * std::cos(contact_angle(params)) + params.distal_length -
+         0.5 * params.pad_size.x();
 }
 
 /// Height of the ball's centre resting on the table (m).

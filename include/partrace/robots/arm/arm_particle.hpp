@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// `Arm`: the arm picking a ball as the traits class a Particle simulates (see
-/// particle/concepts.hpp). The pick is judged on the particle's true Params: from the end of its
-/// plan on, the ball must be held within `success_tolerance` of the planned position, so a trace's
-/// outcome is the pick's verdict. Units and frames as in arm_params.hpp.
+/// particle/concepts.hpp). The pick is judged on the particle's true Params when the arm has held
+/// the lifted ball for `hold_duration` after its plan: the ball must then be held within
+/// `success_tolerance` of the planned position, so a trace's outcome is the pick's verdict, and a
+/// ball that got away has had the hold to come to rest (or fall to the ground) where the final
+/// positions show it. Units and frames as in arm_params.hpp.
 
 #include <partrace/robots/arm/arm_model.hpp>
 #include <partrace/robots/arm/arm_plan.hpp>
@@ -19,6 +21,20 @@ namespace partrace::robots::arm {
 
 /// How close (m) the ball's lowest point may come to the ground before the ball counts as on it.
 inline constexpr double ground_margin = 5e-3;
+
+/// How long after the nominal judgement time (s) a particle must still be traced for its own
+/// judgement to fall within the trace: a particle's plan, planned on its perturbed arm, starts from
+/// a slightly different pose, so its first move lasts a little longer or shorter than the nominal
+/// one (at most 0.09 s in 2000 draws of pick_uncertainty; tests/test_arm.cpp checks 0.3 s holds).
+inline constexpr double judgement_margin = 0.3;
+
+/// When the pick of `params` on `model` (the robot alone or its World's model) is judged (s): the
+/// end of its plan plus `hold_duration`.
+inline double judgement_time(const Model& model, const Params& params) { return plan_duration(model, params) + params.hold_duration; }
+
+/// How long to trace a particle of `nominal` (s) so that it is judged: the nominal judgement time
+/// plus judgement_margin.
+inline double trace_duration(const Params& nominal) { return judgement_time(robot_model(nominal), nominal) + judgement_margin; }
 
 /// Distance (m) from the ball's centre in `x` to where the plan of `params` puts it.
 inline double miss_distance(const Params& params, const State& x) { return (ball_centre(x) - planned_ball_position(params)).norm(); }
@@ -70,11 +86,11 @@ struct Arm {
   }
 
   /// "ball on the ground" at any time (its lowest point within ground_margin of z = 0); from
-  /// the end of the plan of `params` (plan_duration, s) on, pick_failure's reason. A particle
-  /// whose duration ends before its plan does is never judged: run it for the plan plus a hold.
+  /// the judgement time of `params` (judgement_time, s) on, pick_failure's reason. A particle
+  /// whose duration ends before its judgement time is never judged: trace it for trace_duration.
   static std::optional<std::string> failure(const Params& params, const World& world, const State& x, double time) {
     if (ball_centre(x).z() < detail::sphere_radius(world, ball_name) + ground_margin) return "ball on the ground";
-    if (time < plan_duration(world.model(), params)) return std::nullopt;
+    if (time < judgement_time(world.model(), params)) return std::nullopt;
     return pick_failure(params, world, x);
   }
 

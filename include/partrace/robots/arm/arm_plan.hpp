@@ -5,10 +5,16 @@
 /// from the nominal Params only. Units and frames as in arm_params.hpp.
 ///
 /// A plan is a list of moves. A move takes the grasp frame (the hand frame moved `grasp_depth`
-/// along the approach axis) in a straight line, and turning at a steady rate, to a target pose,
-/// with a minimum-jerk time law; it also takes the gripper from its previous closure to the move's
-/// closure (0 open, 1 closed). A move that keeps the pose closes or holds the gripper in place.
+/// along the approach axis) in a straight line to a target pose while turning it about one fixed
+/// axis at a steady rate (a slerp), with a minimum-jerk time law; it also takes the gripper from
+/// its previous closure to the move's closure (0 open, 1 closed). A move that keeps the pose
+/// closes or holds the gripper in place.
+///
+/// The two grasps. Both point the fingers straight down (approach -z). Path A closes them along
+/// world y and comes down onto the ball; Path B closes them along world x and comes in sideways,
+/// along -y at the ball's height, so the open fingers pass either side of it.
 
+#include <partrace/math/quaternion.hpp>
 #include <partrace/multibody/jacobian.hpp>
 #include <partrace/multibody/kinematics.hpp>
 #include <partrace/robots/arm/arm_model.hpp>
@@ -22,13 +28,42 @@
 
 namespace partrace::robots::arm {
 
-/// Where the grasp frame should be: its point and the direction of its pinch axis. The hand may
-/// turn freely about the pinch axis (the fingers still close on the ball's centre), which leaves
-/// the seven-joint arm the freedom it needs to keep its motions in a plane.
+/// Where the grasp frame should be: its point and its orientation, given by the approach axis
+/// (the hand's x: the way the fingers point) and the pinch axis (the hand's z: the way they close).
 struct GraspPose {
-  Vector3 position = Vector3::Zero();        ///< grasp point, world (m)
-  Vector3 pinch_axis = Vector3::UnitY();     ///< the hand's z axis in the world (unit)
+  Vector3 position = Vector3::Zero();          ///< grasp point, world (m)
+  Vector3 approach_axis = -Vector3::UnitZ();   ///< the hand's x axis in the world (unit)
+  Vector3 pinch_axis = Vector3::UnitY();       ///< the hand's z axis in the world (unit, normal to approach_axis)
+
+  /// The hand's orientation in the world: columns approach, pinch x approach, pinch.
+  Matrix3 orientation() const {
+    Matrix3 rotation;
+    rotation.col(0) = approach_axis;
+    rotation.col(1) = pinch_axis.cross(approach_axis);
+    rotation.col(2) = pinch_axis;
+    return rotation;
+  }
 };
+
+/// The grasp pose of Path A at `point` (world, m): fingers pointing down, closing along y.
+inline GraspPose grasp_from_above(const Vector3& point) { return {point, -Vector3::UnitZ(), Vector3::UnitY()}; }
+
+/// The grasp pose of Path B at `point` (world, m): fingers pointing down, closing along x, so that
+/// they straddle the ball when the hand moves along y.
+inline GraspPose grasp_from_side(const Vector3& point) { return {point, -Vector3::UnitZ(), Vector3::UnitX()}; }
+
+/// The angle (rad) the hand turns from `from` to `to`.
+inline double turn_angle(const GraspPose& from, const GraspPose& to) {
+  return Eigen::AngleAxisd(to.orientation() * from.orientation().transpose()).angle();
+}
+
+/// The pose a fraction `s` (0 .. 1) of the way from `from` to `to`: the point on the straight line,
+/// the orientation on the slerp.
+inline GraspPose interpolate(const GraspPose& from, const GraspPose& to, double s) {
+  const Quaternion start(from.orientation());
+  const Matrix3 turned = start.slerp(s, Quaternion(to.orientation())).toRotationMatrix();
+  return {from.position + s * (to.position - from.position), turned.col(0), turned.col(2)};
+}
 
 /// One move of a plan: where it ends and how closed the gripper is by then.
 struct Move {
@@ -37,60 +72,94 @@ struct Move {
   double duration = 0.0;   ///< s
 };
 
-/// Solves for the arm angles (rad) that put the grasp frame of `model` (the robot alone) at
-/// `target`, by damped least squares from `seed`; the finger angles are left at the seed's.
-/// Throws std::runtime_error when it does not converge (the pose is out of reach).
-inline Eigen::VectorXd solve_inverse_kinematics(const Model& model, Data& data, const Params& params, const GraspPose& target,
-                                                Eigen::VectorXd seed) {
+namespace detail {
+
+/// Damped-least-squares iterations from `angles` (rad, updated in place) on the grasp point of
+/// `params` and its pinch axis, and, weighted by `approach_weight` (m/rad; 0 leaves it free), its
+/// approach axis, toward `target`; until a step is below 1e-10 rad or `iterations` are done.
+/// Returns the remaining error of the grasp point and pinch axis (m, and unit-vector difference).
+inline double grasp_pose_iterations(const Model& model, Data& data, const Params& params, const GraspPose& target, double approach_weight,
+                                    int iterations, Eigen::VectorXd& angles) {
   const int hand = model.body_index(hand_name);
   const Vector3 grasp_point(grasp_depth(params), 0.0, 0.0);
   Eigen::MatrixXd jacobian(6, model.nv);
   const double damping_squared = params.gains.ik_damping * params.gains.ik_damping;
-  for (int iteration = 0; iteration < 300; ++iteration) {
-    update_poses(model, data, seed);
+  double pose_error = 0.0;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    update_poses(model, data, angles);
     const Transform& X_WH = data.X_world[hand];
     const Vector3 pinch = X_WH.rotation.col(2);
-    Vector6 error;
-    error.head<3>() = target.pinch_axis - pinch;
-    error.tail<3>() = target.position - X_WH.apply(grasp_point);
-    if (error.head<3>().norm() < 1e-8 && error.tail<3>().norm() < 1e-8) return seed;
+    const Vector3 approach = X_WH.rotation.col(0);
+    Eigen::Matrix<double, 9, 1> error;
+    error.segment<3>(0) = target.position - X_WH.apply(grasp_point);
+    error.segment<3>(3) = target.pinch_axis - pinch;
+    error.segment<3>(6) = approach_weight * (target.approach_axis - approach);
+    pose_error = error.head<6>().norm();
     frame_jacobian(model, data, hand, grasp_point, jacobian);
-    Eigen::Matrix<double, 6, arm_joint_count> arm_columns = jacobian.leftCols<arm_joint_count>();
-    // The pinch axis turns as d(pinch)/dt = omega x pinch = -[pinch]x omega.
-    arm_columns.topRows<3>() = -skew(pinch) * arm_columns.topRows<3>();
-    const Eigen::Matrix<double, 6, 6> damped = arm_columns * arm_columns.transpose() + damping_squared * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::Matrix<double, arm_joint_count, 1> step = arm_columns.transpose() * damped.ldlt().solve(error);
+    const Eigen::Matrix<double, 3, arm_joint_count> turning = jacobian.topLeftCorner<3, arm_joint_count>();
+    // An axis a turns as da/dt = omega x a = -[a]x omega.
+    Eigen::Matrix<double, 9, arm_joint_count> rows;
+    rows.topRows<3>() = jacobian.bottomLeftCorner<3, arm_joint_count>();
+    rows.middleRows<3>(3) = -skew(pinch) * turning;
+    rows.bottomRows<3>() = -approach_weight * skew(approach) * turning;
+    const Eigen::Matrix<double, 9, 9> damped = rows * rows.transpose() + damping_squared * Eigen::Matrix<double, 9, 9>::Identity();
+    Eigen::Matrix<double, arm_joint_count, 1> step = rows.transpose() * damped.ldlt().solve(error);
     const double largest = step.cwiseAbs().maxCoeff();
+    if (largest < 1e-10) break;
     if (largest > 0.2) step *= 0.2 / largest;
-    seed.head<arm_joint_count>() += step;
+    angles.head<arm_joint_count>() += step;
   }
+  return pose_error;
+}
+
+}  // namespace detail
+
+/// Solves for the arm angles (rad) that put the grasp point of `model` (the robot alone) at
+/// `target.position` with its pinch axis along `target.pinch_axis`, the approach axis as close to
+/// `target.approach_axis` as the arm allows there (this arm cannot point its fingers every way
+/// at every point), by damped least squares from `seed`; the finger angles are left at the seed's.
+/// First the three are weighed together, then the grasp point and pinch axis are made exact from
+/// that compromise. Throws std::runtime_error when they do not converge (the pose is out of reach).
+inline Eigen::VectorXd solve_inverse_kinematics(const Model& model, Data& data, const Params& params, const GraspPose& target,
+                                                Eigen::VectorXd seed) {
+  constexpr double approach_weight = 0.1;  // m/rad: a turn of 0.1 rad weighs as much as 1 cm
+  detail::grasp_pose_iterations(model, data, params, target, approach_weight, 500, seed);
+  if (detail::grasp_pose_iterations(model, data, params, target, 0.0, 500, seed) < 1e-8) return seed;
   throw std::runtime_error("arm inverse kinematics: no convergence for the grasp point (" + std::to_string(target.position.x()) + ", " +
                            std::to_string(target.position.y()) + ", " + std::to_string(target.position.z()) + ") m");
 }
 
-/// The moves of `params.plan` from the grasp pose `start`, aimed at `params.ball_estimate`. Both
-/// plans pinch along world y; path A descends onto the ball from above, path B descends behind it
-/// (toward the base, by `side_offset`) and slides in along +x so the open fingers pass either side.
+/// The moves of `params.plan` from the grasp pose `start`, aimed at `params.ball_estimate`.
+/// Path A: a straight line to `approach_height` above the ball, turning the fingers down; descend
+/// onto it; close; settle; lift. Path B: a straight line to the same point above the ball, the
+/// fingers turned to close along x; sideways (along +y) and down to `side_offset` beside the
+/// ball at its height; slide in along -y so that the open fingers pass either side of it; close;
+/// settle; lift.
 inline std::vector<Move> plan_moves(const Params& params, const GraspPose& start) {
   const Vector3 grasp(params.ball_estimate[0], params.ball_estimate[1], resting_ball_height(params));
-  const Vector3 up = params.approach_height * Vector3::UnitZ();
-  const Vector3 lifted = grasp + params.lift_height * Vector3::UnitZ();
-  const Vector3 pinch = Vector3::UnitY();
+  const Vector3 above = grasp + params.approach_height * Vector3::UnitZ();
   std::vector<Move> moves;
+  GraspPose held;
   if (params.plan == Plan::path_a) {
-    moves = {{{grasp + up, pinch}, 0.0}, {{grasp, pinch}, 0.0}, {{grasp, pinch}, 1.0}, {{grasp, pinch}, 1.0}, {{lifted, pinch}, 1.0}};
+    held = grasp_from_above(grasp);
+    moves = {{grasp_from_above(above), 0.0}, {held, 0.0}};
   } else {
-    const Vector3 behind = grasp - params.side_offset * Vector3::UnitX();
-    moves = {{{behind + up, pinch}, 0.0}, {{behind, pinch}, 0.0}, {{grasp, pinch}, 0.0}, {{grasp, pinch}, 1.0}, {{grasp, pinch}, 1.0},
-             {{lifted, pinch}, 1.0}};
+    held = grasp_from_side(grasp);
+    moves = {{grasp_from_side(above), 0.0}, {grasp_from_side(grasp + params.side_offset * Vector3::UnitY()), 0.0}, {held, 0.0}};
   }
+  GraspPose lifted = held;
+  lifted.position += params.lift_height * Vector3::UnitZ();
+  moves.push_back({held, 1.0});
+  moves.push_back({held, 1.0});
+  moves.push_back({lifted, 1.0});
+
   const ControlGains& gains = params.gains;
   GraspPose from = start;
   double closure = 0.0;
   for (Move& move : moves) {
     const double travel = (move.target.position - from.position).norm();
-    const double turn = std::acos(std::clamp(move.target.pinch_axis.dot(from.pinch_axis), -1.0, 1.0));
-    if (travel > 0.0 || turn > 0.0) {
+    const double turn = turn_angle(from, move.target);
+    if (travel > 0.0 || turn > 1e-12) {
       move.duration = std::max({gains.shortest_move, travel / gains.cruise_speed, turn / gains.turn_rate});
     } else {
       move.duration = move.closure != closure ? gains.close_duration : gains.settle_duration;
@@ -107,16 +176,33 @@ inline GraspPose start_grasp_pose(const Model& model, const Params& params) {
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
   for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.start_arm_angles[j];
   const Transform X_WH = detail::pose_in_ancestor(model, angles, model.body_index(hand_name), world_index);
-  return {X_WH.apply(Vector3(grasp_depth(params), 0.0, 0.0)), X_WH.rotation.col(2)};
+  return {X_WH.apply(Vector3(grasp_depth(params), 0.0, 0.0)), X_WH.rotation.col(0), X_WH.rotation.col(2)};
+}
+
+/// When the phases of a plan begin (s from its start).
+struct PlanPhases {
+  double closing = 0.0;  ///< the gripper starts to close: the approach is over
+  double lifting = 0.0;  ///< the lift starts: the gripper has closed and settled
+  double end = 0.0;      ///< the lift is done; the arm holds its last pose from then on
+};
+
+/// The phases of the plan of `params` on `model` (as in start_grasp_pose), from its moves'
+/// durations without solving any kinematics.
+inline PlanPhases plan_phases(const Model& model, const Params& params) {
+  PlanPhases phases;
+  double closure = 0.0;
+  for (const Move& move : plan_moves(params, start_grasp_pose(model, params))) {
+    if (move.closure > closure) phases.closing = phases.end;
+    closure = move.closure;
+    phases.lifting = phases.end;  // every plan ends with its lift
+    phases.end += move.duration;
+  }
+  return phases;
 }
 
 /// How long the plan of `params` on `model` (as in start_grasp_pose) lasts (s): the sum of its
 /// moves' durations, which is JointTrajectory::end_time() without solving any kinematics.
-inline double plan_duration(const Model& model, const Params& params) {
-  double duration = 0.0;
-  for (const Move& move : plan_moves(params, start_grasp_pose(model, params))) duration += move.duration;
-  return duration;
-}
+inline double plan_duration(const Model& model, const Params& params) { return plan_phases(model, params).end; }
 
 /// The minimum-jerk time law s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 on [0, 1], and its rate ds/dtau.
 inline std::pair<double, double> minimum_jerk(double tau) {
@@ -147,15 +233,14 @@ class JointTrajectory {
     double closure = 0.0;
     for (const Move& move : plan_moves(params, from)) {
       Segment segment{start_time, move.duration, closure, move.closure, {}};
-      const double travel = (move.target.position - from.position).norm();
-      const int intervals = std::max(1, static_cast<int>(std::ceil(travel / params.gains.ik_sample_spacing)));
+      // Samples as dense along the fingertips' path as along the grasp point's: a turn moves the
+      // fingertips by the grasp depth times the angle.
+      const double path = std::max((move.target.position - from.position).norm(), grasp_depth(params) * turn_angle(from, move.target));
+      const int intervals = std::max(1, static_cast<int>(std::ceil(path / params.gains.ik_sample_spacing)));
       segment.samples.resize(arm_joint_count, intervals + 1);
       segment.samples.col(0) = angles.head<arm_joint_count>();
       for (int k = 1; k <= intervals; ++k) {
-        const double s = static_cast<double>(k) / intervals;
-        const GraspPose along{from.position + s * (move.target.position - from.position),
-                              (from.pinch_axis + s * (move.target.pinch_axis - from.pinch_axis)).normalized()};
-        angles = solve_inverse_kinematics(model, data, params, along, angles);
+        angles = solve_inverse_kinematics(model, data, params, interpolate(from, move.target, static_cast<double>(k) / intervals), angles);
         segment.samples.col(k) = angles.head<arm_joint_count>();
       }
       segments_.push_back(std::move(segment));

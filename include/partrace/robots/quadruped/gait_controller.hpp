@@ -9,9 +9,11 @@
 ///      rate), and each swing foot along a spline from where it lifted off to its goal: up by the
 ///      step height, across at that height, down onto the goal (the foot's nominal position under
 ///      the base pose predicted for the middle of its next stance);
-///   3. turns these targets, planned in the heading frame (base origin, gravity-aligned z, x along
-///      the base heading), into the base frame with the IMU's roll and pitch, so the legs keep the
-///      base level;
+///   3. holds the stance targets, planned in the heading frame (base origin, gravity-aligned z, x
+///      along the base heading), as positions in the base frame, so the legs carry the base however
+///      it tilts (there is no attitude feedback); with `Params::level_swing_feet` it turns the swing
+///      targets into the base frame with the IMU's roll and pitch, so that a swing foot's lift is
+///      its height above level ground even while the base tips toward it;
 ///   4. solves the nominal legs' inverse kinematics and tracks the joint angles by PD on the noisy
 ///      encoders, adding the torques that carry the robot's nominal weight on the stance feet.
 
@@ -78,6 +80,7 @@ class GaitController {
         damping_(nominal.joint_damping_gain),
         weight_(total_mass(nominal) * 9.80665),
         sway_(nominal.sway),
+        level_swing_feet_(nominal.level_swing_feet),
         nominal_gait_(nominal.gait) {
     nominal.validate();
     for (int leg = 0; leg < leg_count; ++leg) {
@@ -118,7 +121,8 @@ class GaitController {
     for (int leg = 0; leg < leg_count; ++leg) feet[leg] = targets_[leg] - sway;
     const std::array<double, leg_count> support = support_forces(stance, feet);
     for (int leg = 0; leg < leg_count; ++leg) {
-      const Vector3 desired = leg_inverse_kinematics(legs_[leg], feet[leg]);
+      const bool levelled = level_swing_feet_ && !stance[leg];
+      const Vector3 desired = leg_inverse_kinematics(legs_[leg], levelled ? Vector3(tilt.transpose() * feet[leg]) : feet[leg]);
       const Vector3 desired_rate = step > 0.0 ? Vector3((desired - previous_desired_[leg]) / step) : Vector3::Zero();
       previous_desired_[leg] = desired;
       const Vector3 angles = readings.joint_position.segment<3>(3 * leg);
@@ -187,6 +191,7 @@ class GaitController {
   double damping_;         // N m s/rad
   double weight_;          // N
   double sway_;            // m
+  bool level_swing_feet_;
   Gait nominal_gait_;
   std::array<LegGeometry, leg_count> legs_;
   std::array<Vector3, leg_count> nominal_feet_;      // heading frame, m

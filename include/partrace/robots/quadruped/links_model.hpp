@@ -77,8 +77,8 @@ struct Links {
                    detail::foot_group | detail::base_group});
     if (params.curb) {
       const Vector3 size(params.curb_length, params.curb_depth, params.curb_height);
-      const Vector3 centre(0.0, params.curb_edge - 0.5 * params.curb_depth, 0.5 * params.curb_height);
-      collision.add({"obstacle", world_index, Transform::from_translation(centre), geometry::Box::from_size(size), ground,
+      const Transform placement{rotation_z(params.curb_heading), Vector3(params.curb_centre.x(), params.curb_centre.y(), 0.5 * params.curb_height)};
+      collision.add({"obstacle", world_index, placement, geometry::Box::from_size(size), ground,
                      detail::obstacle_group, detail::foot_group | detail::shin_group | detail::base_group});
     }
     collision.add({"base", base_body, Transform{}, geometry::Box::from_size(params.base_size), robot, detail::base_group,
@@ -88,8 +88,12 @@ struct Links {
       const double length = params.shin_length[leg];
       collision.add({leg_names[leg], shin, Transform::from_translation(Vector3(0.0, 0.0, -length)),
                      geometry::Sphere{params.foot_radius[leg]}, robot, detail::foot_group, detail::ground_group | detail::obstacle_group});
-      collision.add({std::string(leg_names[leg]) + "_shin", shin, Transform::from_translation(Vector3(0.0, 0.0, -0.5 * length)),
-                     geometry::Cylinder{params.shin_radius[leg], 0.5 * length}, robot, detail::shin_group, detail::obstacle_group});
+      // The shin's cylinder ends where the foot's sphere begins: reaching down to the foot's centre,
+      // its end would touch an edge at the very point the foot does, and the two contacts on one
+      // body would make the contact problem degenerate.
+      const double shin_reach = length - params.foot_radius[leg];
+      collision.add({std::string(leg_names[leg]) + "_shin", shin, Transform::from_translation(Vector3(0.0, 0.0, -0.5 * shin_reach)),
+                     geometry::Cylinder{params.shin_radius[leg], 0.5 * shin_reach}, robot, detail::shin_group, detail::obstacle_group});
     }
     contact::ContactSettings settings;
     settings.max_contacts = 48;

@@ -86,11 +86,16 @@ struct Params {
 
   // --- Environment ---------------------------------------------------------------------------
   double ground_friction = 0.5;     ///< Coulomb friction of feet on the ground and the curb
-  bool curb = false;                ///< place the curb (a box named "obstacle")
-  double curb_height = 0.03;        ///< m
-  double curb_edge = -0.085;        ///< world y of the curb's face (m); the curb fills y below it
-  double curb_length = 0.6;         ///< along world x, centred on the start position (m)
-  double curb_depth = 0.3;          ///< along world y (m)
+  /// Place the curb: a box named "obstacle" standing on the ground, `curb_length` long,
+  /// `curb_depth` thick and `curb_height` tall. The defaults make the curb experiment's sill
+  /// (examples/quadruped_curb.cpp): it runs from beside the robot's right flank, between its right
+  /// feet, out to the right, across the first step of the right front foot in that turn.
+  bool curb = false;
+  double curb_height = 0.03;                  ///< m
+  double curb_depth = 0.003;                  ///< thickness across its long axis, what a foot steps over (m)
+  double curb_length = 0.3;                   ///< along its long axis (m)
+  Eigen::Vector2d curb_centre{0.033, -0.205}; ///< world x, y of the middle of its footprint (m)
+  double curb_heading = 5.0 * M_PI / 9.0;     ///< angle of its long axis from world x, about z (rad): 100 degrees
 
   // --- Initial state -------------------------------------------------------------------------
   std::array<double, joint_count> initial_joint_angles = detail::start_joint_angles();  ///< rad
@@ -107,6 +112,11 @@ struct Params {
   double gait_period = 0.6;         ///< s
   double step_height = 0.03;        ///< swing lift of the foot (m)
   double sway = 0.0;                ///< walk: amplitude of the base's lean away from the swinging foot (m)
+  /// Swing feet follow their spline in the gravity-aligned heading frame (turned into the base
+  /// frame with the IMU's roll and pitch), so the step height is the foot's lift above level
+  /// ground however the base tilts; when false they follow it in the base frame and dip with the
+  /// base as it tips toward them.
+  bool level_swing_feet = false;
   double forward_speed = 0.0;       ///< commanded base speed along its x axis (m/s)
   double yaw_rate = 0.0;            ///< commanded base yaw rate (rad/s)
   double control_period = 0.002;    ///< s
@@ -180,9 +190,10 @@ inline void Params::validate() const {
   if (!(std::isfinite(joint_damping) && joint_damping >= 0.0)) fail("joint_damping", joint_damping, "a finite value >= 0");
   if (!(std::isfinite(ground_friction) && ground_friction >= 0.0)) fail("ground_friction", ground_friction, "a finite value >= 0");
   positive("curb_height", curb_height);
-  finite("curb_edge", curb_edge);
-  positive("curb_length", curb_length);
   positive("curb_depth", curb_depth);
+  positive("curb_length", curb_length);
+  for (int i = 0; i < 2; ++i) finite(indexed("curb_centre", i), curb_centre(i));
+  finite("curb_heading", curb_heading);
   for (int i = 0; i < 3; ++i) {
     finite(indexed("initial_base_offset", i), initial_base_offset(i));
     finite(indexed("initial_base_rotation", i), initial_base_rotation(i));
