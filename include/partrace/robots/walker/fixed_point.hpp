@@ -274,7 +274,7 @@ struct FixedPointOptions {
   /// The search (Newton iterations and continuation together) gives up after simulating this
   /// many strides (about 1000 time steps each). A search that converges needs 10 to 80; one that
   /// would fail can otherwise spend thousands, which dominates an ensemble of walkers.
-  long max_search_strides = 200;
+  long max_search_strides = 150;
   StrideOptions stride{};         ///< options of every stride-map evaluation
 };
 
