@@ -11,7 +11,7 @@
 // off_target). The classes per plan are printed with the success rates and the parameters that
 // most separate failures from successes, and written to failure_classes.csv in the output folder
 // with the final ball position of every particle (the paper's scatter; balls that fell off the
-// table lie at z = ball radius).
+// table lie at z = ball radius), plotted as ball_scatter.png.
 //
 //   arm_pick [--particles N (per plan) --threads T --seed S --duration SECONDS (hold after the plan)
 //             --out DIR --quiet --resume --help]
@@ -113,15 +113,30 @@ void report_group(const analysis::TraceGroup& group, std::ostream& table) {
 }
 
 /// Classifies the failures of the run in `folder`, prints them per plan and writes
-/// failure_classes.csv; returns the exit status (1 when the folder cannot be read or written).
+/// failure_classes.csv and the scatter of final ball positions (ball_scatter.gp, .png); returns the exit status (1 when the folder cannot be read or written).
 int report_failure_classes(const std::filesystem::path& folder) {
   try {
     const std::vector<Trace> traces = io::load_traces(folder);
     const std::filesystem::path path = folder / "failure_classes.csv";
     std::ofstream table(path);
     table << "index,group,outcome,failure_class,first_touch,first_touch_time,ball_x,ball_y,ball_z\n";
-    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) report_group(group, table);
+    std::string script = io::gnuplot_preamble("ball_scatter", "final ball positions (left on the table: z = table top + ball radius; fallen: z = ball radius)",
+                                              "ball x (m)", "ball z (m)");
+    script += "set datafile separator ','\nset key outside\nplot ";
+    int series = 0;
+    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) {
+      report_group(group, table);
+      for (const char* outcome : {"success", "failure"}) {
+        script += std::string(series > 0 ? ", \\\n     " : "") + "'failure_classes.csv' every ::1 using 7:(strcol(2) eq " +
+                  io::gnuplot_quoted(group.name) + " && strcol(3) eq '" + outcome + "' ? $9 : 1/0) with points pt " +
+                  (outcome[0] == 's' ? "7" : "6") + " lc " + std::to_string(series / 2 + 1) + " title " +
+                  io::gnuplot_quoted(group.name + " " + outcome);
+        ++series;
+      }
+    }
     if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+    std::ofstream(folder / "ball_scatter.gp") << script << "\n";
+    for (const std::string& problem : io::render_plots(folder, {"ball_scatter"}).failures) std::cerr << "arm_pick: " << problem << "\n";
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "arm_pick: " << error.what() << "\n";
