@@ -55,8 +55,10 @@ add_library(partrace_project_options INTERFACE)
 # Designated initializers that leave defaulted members out are the intended style, not a slip.
 target_compile_options(partrace_project_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 if(PARTRACE_SANITIZE)
+  # -O1 (after the build type's -O3, so it wins) halves the sanitized compile, whose -O3 builds
+  # took most of CI's time.
   target_compile_options(partrace_project_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(partrace_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -3,6 +3,11 @@ include(doctest)
 
 # One executable for every suite keeps the build short; CTest sees each TEST_CASE on its own.
 file(GLOB partrace_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+if(PARTRACE_SANITIZE)
+  # The sanitized run covers the library's layers (math to io). The robot suites compile for
+  # minutes each under the sanitizers and run the same layers; they run in the Release tree.
+  list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm)\\.cpp$")
+endif()
 add_executable(partrace_tests main.cpp ${partrace_test_sources})
 target_link_libraries(partrace_tests PRIVATE partrace::partrace partrace_project_options doctest::doctest)
 # Makes every Eigen heap allocation countable, in Release too (see eigen_checks.hpp).
@@ -10,11 +15,14 @@ target_compile_options(partrace_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DI
 target_include_directories(partrace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 doctest_discover_tests(partrace_tests)
 
-# Installs partrace into a scratch prefix and builds a small project against it with find_package.
-add_test(NAME consumer_find_package
-  COMMAND ${CMAKE_COMMAND}
-    -DPARTRACE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DPARTRACE_BINARY_DIR=${PROJECT_BINARY_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
-    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+# Installs partrace into a scratch prefix and builds a small project against it with find_package
+# (a packaging check, run in the Release tree only).
+if(NOT PARTRACE_SANITIZE)
+  add_test(NAME consumer_find_package
+    COMMAND ${CMAKE_COMMAND}
+      -DPARTRACE_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DPARTRACE_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()

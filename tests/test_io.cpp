@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -417,8 +418,9 @@ TEST_CASE("plots: scripts and data are written, and render when gnuplot is here"
   io::PlotOptions options;
   options.telemetry_channel = "pitch, deg";
   options.heat_map = io::HeatMapPlot{"grid_x", "grid_y", "upright time (s)", {}};
+  options.group_sweep = io::GroupSweepPlot{"gait period (s)", {0.6, 1.5}};
   const io::PlotReport report = io::write_plots(scratch.path(), traces, analysis::analyse(traces), options);
-  CHECK(report.scripts.size() == 7);
+  CHECK(report.scripts.size() == 8);
   // Particles 0, 3, 6 and 9 failed their task: the histogram holds four failures.
   std::ifstream histogram(scratch.path() / "failure_times.dat");
   int failures = 0;
@@ -427,6 +429,36 @@ TEST_CASE("plots: scripts and data are written, and render when gnuplot is here"
     failures += std::stoi(line.substr(line.find(' ') + 1));
   }
   CHECK(failures == 4);
+  // The sweep's restricted means, by hand from the Kaplan-Meier steps (the numerical failure of
+  // particle 4 is censored). Group 0 ends at 0.040 (fails), 0.042, 0.044, 0.046 (fails), 0.048,
+  // 0.050 s: S = 5/6 from 0.040 and 5/9 from 0.046, mean 0.040 + 0.006 * 5/6 + 0.004 * 5/9.
+  // Group 1 ends at 0.041, 0.043 (fails), 0.045, 0.047, 0.049 (fails), 0.051 s: S = 4/5, then 2/5.
+  std::ifstream sweep(scratch.path() / "time_to_failure_sweep.dat");
+  std::vector<std::pair<double, double>> means;
+  int sweep_failures = 0;
+  bool failure_block = false;  // the means come first, then a blank line and the failures
+  for (std::string line; std::getline(sweep, line);) {
+    if (line.empty()) {
+      failure_block = failure_block || !means.empty();
+      continue;
+    }
+    if (line.front() == '#') continue;
+    std::istringstream fields(line);
+    double setting = 0.0;
+    double time = 0.0;
+    fields >> setting >> time;
+    if (!failure_block) {
+      means.emplace_back(setting, time);
+    } else {
+      ++sweep_failures;
+    }
+  }
+  REQUIRE(means.size() == 2);
+  CHECK(means[0].first == 0.6);
+  CHECK(means[0].second == doctest::Approx(0.040 + 0.006 * 5.0 / 6.0 + 0.004 * 5.0 / 9.0).epsilon(1e-12));
+  CHECK(means[1].first == 1.5);
+  CHECK(means[1].second == doctest::Approx(0.043 + 0.006 * 0.8 + 0.002 * 0.4).epsilon(1e-12));
+  CHECK(sweep_failures == 4);
   for (const std::string& name : report.scripts) {
     CHECK_MESSAGE(fs::exists(scratch.path() / (name + ".gp")), name);
     CHECK_MESSAGE(fs::exists(scratch.path() / (name + ".dat")), name);
@@ -443,6 +475,10 @@ TEST_CASE("plots: scripts and data are written, and render when gnuplot is here"
   options.render = false;
   const io::PlotReport skipped = io::write_plots(scratch.path(), traces, analysis::analyse(traces), options);
   CHECK(skipped.skipped.size() == 1);
+  // A sweep whose values name no group is skipped too.
+  options.telemetry_channel = "roll";
+  options.group_sweep = io::GroupSweepPlot{"gait period (s)", {}};
+  CHECK(io::write_plots(scratch.path(), traces, analysis::analyse(traces), options).skipped.size() == 1);
 }
 
 TEST_CASE("command line: good options parse, each bad one is a usage error naming it") {

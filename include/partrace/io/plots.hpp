@@ -10,7 +10,9 @@
 /// - `event_raster`: every `begin` event, time against trace, a colour per shape pair;
 /// - `sequence_clusters`: the size of each contact-sequence cluster, novel ones highlighted;
 /// - `sensitivity`: the rank-biserial correlation of each parameter with failure;
-/// - `heat_map` (grid designs, when asked for): a value per cell of two parameters.
+/// - `heat_map` (grid designs, when asked for): a value per cell of two parameters;
+/// - `time_to_failure_sweep` (groups that sweep a setting, when asked for): each group's restricted
+///   mean time to failure against its setting, with every failure's time.
 
 #include <partrace/analysis/group_report.hpp>
 #include <partrace/io/detail/atomic_file.hpp>
@@ -41,10 +43,17 @@ struct HeatMapPlot {
   std::function<double(const Trace&)> value;
 };
 
+/// Groups that sweep one setting, e.g. the paper's mean time to fall against the gait period.
+struct GroupSweepPlot {
+  std::string setting;         ///< the swept setting with its unit, e.g. "gait period (s)"
+  std::vector<double> values;  ///< its value in each group, in group order (Trace::group 0, 1, ...)
+};
+
 /// Which plots to draw and how.
 struct PlotOptions {
   std::string telemetry_channel = {};                  ///< channel of the telemetry fan; empty: the first channel
   std::optional<HeatMapPlot> heat_map = std::nullopt;  ///< drawn only when given
+  std::optional<GroupSweepPlot> group_sweep = std::nullopt;  ///< drawn only when given
   bool render = true;                                  ///< run gnuplot (when on the PATH) after writing the scripts
 };
 
@@ -329,6 +338,40 @@ inline bool write_heat_map(const std::filesystem::path& directory, const std::ve
   return true;
 }
 
+/// The time-to-failure sweep: per group with a value in `sweep`, the restricted mean time to
+/// failure and, beside it, the time of each of its failures; false when no group has a value.
+inline bool write_group_sweep(const std::filesystem::path& directory, const std::vector<Trace>& traces,
+                              const std::vector<analysis::GroupReport>& reports, const GroupSweepPlot& sweep) {
+  std::string means = "# " + sweep.setting + ", restricted mean time to failure (s), horizon (s), failures, traces, group\n";
+  std::string failures = "# " + sweep.setting + ", time of failure (s), particle\n";
+  bool any = false;
+  for (const analysis::GroupReport& report : reports) {
+    if (report.group < 0 || static_cast<std::size_t>(report.group) >= sweep.values.size()) continue;
+    const double value = sweep.values[static_cast<std::size_t>(report.group)];
+    means += exact_text(value) + " " + exact_text(report.time_to_failure.mean) + " " +
+             exact_text(report.time_to_failure.survival.horizon) + " " + std::to_string(report.outcomes.failure) + " " +
+             std::to_string(report.particles) + " " + gnuplot_data_string(report.name) + "\n";
+    for (const Trace& trace : traces) {
+      if (trace.group == report.group && trace.outcome == Outcome::failure)
+        failures += exact_text(value) + " " + exact_text(trace.end_time) + " " + std::to_string(trace.index) + "\n";
+    }
+    any = true;
+  }
+  if (!any) return false;
+  replace_file(directory / "time_to_failure_sweep.dat",
+               [&](std::ostream& output) { output << means << "\n\n" << failures; });
+  std::string script = gnuplot_preamble("time_to_failure_sweep", "time to failure against " + sweep.setting,
+                                        sweep.setting, "time (s)");
+  script += "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [0:*]\n";
+  script +=
+      "plot 'time_to_failure_sweep.dat' index 0 using 1:2 with linespoints lw 2 pt 7 ps 1.5 lc 1 "
+      "title 'restricted mean time to failure', \\\n"
+      "     '' index 0 using 1:3 with lines dt 2 lc rgb 'gray' title 'trace length', \\\n"
+      "     '' index 1 using 1:2 with points pt 6 ps 1 lc rgb 'black' title 'a failure'\n";
+  write_script(directory, "time_to_failure_sweep", script);
+  return true;
+}
+
 }  // namespace detail
 
 /// Writes the standard plots' scripts and data into `directory` and, when `options.render`,
@@ -378,6 +421,13 @@ inline PlotReport write_plots(const std::filesystem::path& directory, const std:
     } else {
       report.skipped.push_back("heat_map: no trace has both " + options.heat_map->x_parameter + " and " +
                                options.heat_map->y_parameter);
+    }
+  }
+  if (options.group_sweep) {
+    if (detail::write_group_sweep(directory, traces, reports, *options.group_sweep)) {
+      report.scripts.push_back("time_to_failure_sweep");
+    } else {
+      report.skipped.push_back("time_to_failure_sweep: no group has a value of " + options.group_sweep->setting);
     }
   }
   if (options.render) report.rendering = render_plots(directory, report.scripts);
