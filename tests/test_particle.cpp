@@ -254,6 +254,25 @@ TEST_CASE("particle 0 can be the nominal robot, and sampled parameters are recor
   CHECK(std::abs(*sampled.parameter("mass") - 1.5) <= 3 * 0.15 + 1e-12);
 }
 
+TEST_CASE("a particle replays with given true parameters: its own give the same bits, changed ones the new physics") {
+  using P = Particle<Slider, decltype(slider_uncertainty), StepPusher>;
+  ParticleOptions options;
+  options.duration = 0.5;
+  options.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2};
+  const P particle(slider_uncertainty, Slider::Params{}, options);
+  const Trace sampled = particle.run(3, 4);
+  check_identical(particle.run(particle.true_parameters(3, 4), 3, 4), sampled);
+  // A 4 kg block moving at 0.1 m/s, pushed with 1 N from t = 0.1 s: x(0.5) = 0.1 * 0.5 + 0.5 *
+  // (1 / 4) * 0.4^2 = 0.07 m (semi-implicit Euler at 1 ms is within 1e-3 m of it).
+  Slider::Params changed = particle.true_parameters(3, 4);
+  changed.mass = 4.0;
+  changed.initial_velocity = 0.1;
+  const Trace replayed = particle.run(changed, 3, 4);
+  CHECK(*replayed.parameter("mass") == 4.0);
+  CHECK(*replayed.metric("final_position") == doctest::Approx(0.07).epsilon(1e-3 / 0.07));
+  CHECK(replayed.index == 4);
+}
+
 TEST_CASE("bad ensemble input is refused before anything runs") {
   using P = Particle<Slider, decltype(slider_uncertainty), Holder>;
   ParticleOptions options;

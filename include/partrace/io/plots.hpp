@@ -362,7 +362,7 @@ inline bool write_group_sweep(const std::filesystem::path& directory, const std:
                [&](std::ostream& output) { output << means << "\n\n" << failures; });
   std::string script = gnuplot_preamble("time_to_failure_sweep", "time to failure against " + sweep.setting,
                                         sweep.setting, "time (s)");
-  script += "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [0:*]\n";
+  script += "set offsets graph 0.05, graph 0.05, graph 0.05, 0\nset yrange [0:*]\n";
   script +=
       "plot 'time_to_failure_sweep.dat' index 0 using 1:2 with linespoints lw 2 pt 7 ps 1.5 lc 1 "
       "title 'restricted mean time to failure', \\\n"

@@ -90,11 +90,17 @@ class Particle {
 
   /// Traces particle `index`. Never throws for a numerical problem: a failed initial state, a
   /// non-finite state or a contact-solver failure ends the trace as Outcome::numerical_failure.
-  Trace run(std::uint64_t seed, std::size_t index) const {
+  Trace run(std::uint64_t seed, std::size_t index) const { return run(true_parameters(seed, index), seed, index); }
+
+  /// Traces particle `index` with the true parameters `truth` in place of its sampled ones, e.g. a
+  /// diverging particle's with one parameter moved back toward nominal to see whether that one made
+  /// it diverge. The controller is still made from the nominal parameters, and the sensor noise and
+  /// lag jitter are those of (seed, index), so `run(true_parameters(seed, index), seed, index)` is
+  /// `run(seed, index)` bit for bit.
+  Trace run(const params_type& truth, std::uint64_t seed, std::size_t index) const {
     const auto start = std::chrono::steady_clock::now();
     Trace trace;
     trace.index = index;
-    const params_type truth = true_parameters(seed, index);
     trace.parameters = distributions_.values(truth);
     trace.telemetry.channel_names = Model::channel_names();
     try {
