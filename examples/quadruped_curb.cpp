@@ -32,10 +32,11 @@
 // caught behind it step after step and the turn stops; at 0.03 m the foot's lowest point passes within half a
 // millimetre of the sill's top edge, so whether it grazes it is decided by the sampled start.
 //
-// After the run the strike rate of each step height is printed with its Wilson 95 % interval,
-// with the contact-sequence clusters of the whole traces (as in summary.json) and of the crossing
-// step alone (0.25 to 0.7 s, the paper's sequences), each with how many of its traces struck; every
-// particle's first strike is written to curb_strikes.csv in the output folder.
+// The analysis clusters the contact sequences of the crossing step (0.25 to 0.7 s, the paper's
+// sequences; AnalysisOptions::sequence_begin and sequence_end), so summary.json's clusters are
+// those. After the run the strike rate of each step height is printed with its Wilson 95 %
+// interval, with those clusters and the clusters of the whole traces, each with how many of its
+// traces struck; every particle's first strike is written to curb_strikes.csv in the output folder.
 //
 //   quadruped_curb [--particles N (per step height) --threads T --seed S --duration SECONDS --out DIR
 //                   --quiet --resume --help]
@@ -48,6 +49,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -75,18 +77,6 @@ std::optional<TraceEvent> first_strike(const Trace& trace) {
   return first;
 }
 
-/// `trace` with only the events of the crossing step.
-Trace crossing_step(const Trace& trace) {
-  Trace step;
-  step.index = trace.index;
-  step.group = trace.group;
-  step.group_name = trace.group_name;
-  for (const TraceEvent& event : trace.events) {
-    if (event.time >= crossing_step_begin && event.time <= crossing_step_end) step.events.push_back(event);
-  }
-  return step;
-}
-
 /// Prints `clusters` with how many of their traces struck the curb.
 void print_clusters(const std::vector<analysis::SequenceCluster>& clusters, const std::set<std::size_t>& struck, bool with_signature) {
   for (const analysis::SequenceCluster& cluster : clusters) {
@@ -97,15 +87,13 @@ void print_clusters(const std::vector<analysis::SequenceCluster>& clusters, cons
   }
 }
 
-/// Prints one step height's strike rate and contact-sequence clusters (of whole traces, and of
-/// their crossing steps) to stdout, and writes one line per particle to `table`.
+/// Prints one step height's strike rate and contact-sequence clusters (of the crossing steps, as
+/// in summary.json, and of the whole traces) to stdout, and writes one line per particle to `table`.
 void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOptions& options, std::ostream& table) {
   std::set<std::size_t> struck;
-  std::vector<Trace> steps;
   for (const Trace* trace : group.traces) {
     const std::optional<TraceEvent> strike = first_strike(*trace);
     if (strike) struck.insert(trace->index);
-    steps.push_back(crossing_step(*trace));
     char line[160];
     std::snprintf(line, sizeof line, "%zu,%s,%d,%.4f,%s\n", trace->index, group.name.c_str(), strike ? 1 : 0, strike ? strike->time : 0.0,
                   strike ? strike->pair().c_str() : "");
@@ -116,12 +104,16 @@ void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOpt
   std::printf("%s: %zu of %zu strike the curb: %.1f %% (95 %% CI %.1f-%.1f %%)\n", group.name.c_str(), struck.size(), count,
               count > 0 ? 100.0 * static_cast<double>(struck.size()) / static_cast<double>(count) : 0.0, 100.0 * interval.low,
               100.0 * interval.high);
-  const std::vector<analysis::SequenceCluster> whole = analysis::cluster_sequences(group.traces, options);
-  std::printf("  %zu clusters of whole-trace contact sequences (summary.json)\n", whole.size());
-  print_clusters(whole, struck, false);
-  const std::vector<analysis::SequenceCluster> crossing = analysis::cluster_sequences(analysis::all_traces(steps), options);
-  std::printf("  %zu clusters of the crossing step's contact sequences (%.2f to %.2f s)\n", crossing.size(), crossing_step_begin, crossing_step_end);
+  const std::vector<analysis::SequenceCluster> crossing = analysis::cluster_sequences(group.traces, options);
+  std::printf("  %zu clusters of the crossing step's contact sequences (%.2f to %.2f s, summary.json)\n", crossing.size(),
+              options.sequence_begin, options.sequence_end);
   print_clusters(crossing, struck, true);
+  analysis::AnalysisOptions whole_traces = options;
+  whole_traces.sequence_begin = 0.0;
+  whole_traces.sequence_end = std::numeric_limits<double>::infinity();
+  const std::vector<analysis::SequenceCluster> whole = analysis::cluster_sequences(group.traces, whole_traces);
+  std::printf("  %zu clusters of whole-trace contact sequences\n", whole.size());
+  print_clusters(whole, struck, false);
 }
 
 /// Reports the strikes of the run in `folder` (see the file comment); returns the exit status (1
@@ -156,6 +148,9 @@ int main(int argc, char** argv) {
   // A foot off the ground for less than 0.1 s has not taken a step (a swing lasts 0.15 s): it
   // bounced, or lifted while the base rocked.
   experiment.analysis.chatter_window = 0.1;
+  experiment.analysis.sequence_begin = crossing_step_begin;
+  experiment.analysis.sequence_end = crossing_step_end;
+  experiment.configuration["contact_sequences"] = "of the crossing step, 0.25 to 0.7 s";
   std::filesystem::path folder;
   const int status = io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [&folder](const io::CommonOptions& options) {
     folder = options.out;

@@ -193,6 +193,11 @@ TEST_CASE("chatter: a contact that ends and begins again within the window count
   CHECK(signature_text(sequence) == "{LF/ground, RF/ground, LF/ground}");
   // Without a chatter window every begin counts.
   CHECK(contact_sequence(trace, 0.0).size() == 4);
+  // A time window keeps the contacts that begin in it; the flicker at 0.51 s stays chatter of the
+  // contact that ended at 0.504 s, before the window.
+  CHECK(contact_sequence(trace, 0.05, 0.9, 1.6) == ContactSequence{"RF/ground", "LF/ground"});
+  CHECK(contact_sequence(trace, 0.05, 0.505, 1.2) == ContactSequence{"RF/ground"});
+  CHECK(contact_sequence(trace, 0.0, 0.505, 1.2) == ContactSequence{"LF/ground", "RF/ground"});
   CHECK(signature_text({}) == "{}");
 }
 
@@ -408,6 +413,8 @@ TEST_CASE("analyse splits groups and rejects bad options naming the field") {
   rejects([](AnalysisOptions& o) { o.event_window = std::nan(""); }, "event_window");
   rejects([](AnalysisOptions& o) { o.novel_event_fraction = 1.5; }, "novel_event_fraction");
   rejects([](AnalysisOptions& o) { o.chatter_window = -0.01; }, "chatter_window");
+  rejects([](AnalysisOptions& o) { o.sequence_begin = -1.0; }, "sequence_begin");
+  rejects([](AnalysisOptions& o) { o.sequence_begin = 0.7; o.sequence_end = 0.25; }, "sequence_end");
   rejects([](AnalysisOptions& o) { o.sequence_merge_fraction = 1.0; }, "sequence_merge_fraction");
   rejects([](AnalysisOptions& o) { o.novel_cluster_fraction = 0.0; }, "novel_cluster_fraction");
   rejects([](AnalysisOptions& o) { o.outlier_threshold = -3.5; }, "outlier_threshold");

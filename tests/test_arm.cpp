@@ -184,6 +184,8 @@ TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its 
     const std::optional<PickFailureReport> report = classify_pick(params, trace);
     REQUIRE(report.has_value());
     CHECK(report->failure == test.failure);
+    // The particle wrote the class at the head of the outcome's detail.
+    CHECK(trace.outcome_detail.starts_with(std::string(to_string(test.failure)) + ": "));
     const PlanPhases phases = plan_phases(robot_model(params), params);
     const double moved = std::hypot(*trace.metric("ball_x") - params.ball_position[0], *trace.metric("ball_y") - params.ball_position[1]);
     if (test.failure == PickFailure::finger_tap) {
@@ -192,7 +194,7 @@ TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its 
       CHECK(moved > 0.1);  // it rolled away: to the table's edge, or over it
     } else {
       CHECK(report->first_touch.empty());
-      CHECK(trace.outcome_detail == "ball left on the table");
+      CHECK(trace.outcome_detail == "missed: ball left on the table");
       CHECK(moved < 1e-6);  // untouched, the ball still lies where it was
       // Judged at the end of the hold.
       CHECK(trace.end_time == doctest::Approx(judgement_time(robot_model(params), params)).epsilon(1e-3));

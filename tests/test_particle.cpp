@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <string>
 
 using namespace partrace;
 
@@ -175,6 +177,31 @@ TEST_CASE("a failure predicate ends the trace early and records the time") {
   CHECK(trace.outcome_detail == "passed the end of the rail");
   CHECK(trace.end_time == doctest::Approx(0.6).epsilon(0.01));
   CHECK(trace.telemetry.times.back() <= trace.end_time);
+}
+
+// The slider whose failures are classed by how fast the block passed the end, read from the
+// finished trace's metrics, as a model's failure_class reads a whole record.
+struct ClassedSlider : Slider {
+  static std::optional<std::string> failure_class(const Params& nominal, const Trace& trace) {
+    const std::optional<double> speed = trace.metric("final_velocity");
+    if (!speed) return std::nullopt;
+    return *speed * nominal.mass > 0.4 ? "overrun" : "creep";  // momentum, kg m/s
+  }
+};
+
+TEST_CASE("a model's failure class leads the outcome detail of a failed trace, and only of a failed one") {
+  using P = Particle<ClassedSlider, decltype(no_uncertainty), StepPusher>;
+  ParticleOptions options;
+  options.duration = 2.0;
+  Slider::threshold = 0.125;  // passed 0.5 s after the 1 N push on 1 kg begins, at 0.5 m/s
+  const Trace failed = P(no_uncertainty, Slider::Params{}, options).run(1, 0);
+  Slider::threshold = 1e9;
+  CHECK(failed.outcome == Outcome::failure);
+  CHECK(failed.outcome_detail == "overrun: passed the end of the rail");
+  options.duration = 0.3;
+  const Trace succeeded = P(no_uncertainty, Slider::Params{}, options).run(1, 0);
+  CHECK(succeeded.outcome == Outcome::success);
+  CHECK(succeeded.outcome_detail.empty());
 }
 
 TEST_CASE("a particle whose state goes non-finite is a numerical failure while the others complete") {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,11 @@ struct AnalysisOptions {
   /// s: a contact that ends and begins again within this time is one contact (chatter), so the
   /// second `begin` does not enter the contact sequence. At least 0.
   double chatter_window = 0.05;
+  /// s: only contacts that begin within [sequence_begin, sequence_end] enter the contact
+  /// sequences that are clustered, e.g. the step that crosses an obstacle; the defaults take the
+  /// whole trace. 0 <= sequence_begin <= sequence_end.
+  double sequence_begin = 0.0;
+  double sequence_end = std::numeric_limits<double>::infinity();
   /// Two contact sequences join one cluster when their edit distance (Levenshtein on pair tokens)
   /// is at most this fraction of the longer one's length. In [0, 1). A relative threshold keeps the
   /// paper's curb strike ({RH, LH, RF/obstacle, RF, LF}: one token in five) apart from a clean step
@@ -56,6 +62,8 @@ struct AnalysisOptions {
     if (!(std::isfinite(chatter_window) && chatter_window >= 0.0)) {
       fail("chatter_window", "at least 0 (seconds)", chatter_window);
     }
+    if (!(std::isfinite(sequence_begin) && sequence_begin >= 0.0)) fail("sequence_begin", "finite and at least 0 (seconds)", sequence_begin);
+    if (!(sequence_end >= sequence_begin)) fail("sequence_end", "at least sequence_begin (seconds)", sequence_end);
     if (!(sequence_merge_fraction >= 0.0 && sequence_merge_fraction < 1.0)) {
       fail("sequence_merge_fraction", "in [0, 1)", sequence_merge_fraction);
     }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -19,8 +20,11 @@ using ContactSequence = std::vector<std::string>;
 
 /// The contact sequence of `trace`: the pair of every `begin` event, in time order, except a
 /// `begin` that follows the same pair's `end` by at most `chatter_window` (s): that contact merely
-/// flickered (chatter) and continues the one before.
-inline ContactSequence contact_sequence(const Trace& trace, double chatter_window) {
+/// flickered (chatter) and continues the one before. Only contacts that begin within [`begin`,
+/// `end`] (s) enter it, e.g. one step of a walk; by default the whole trace (a contact that ended
+/// before `begin` can still make one inside it chatter).
+inline ContactSequence contact_sequence(const Trace& trace, double chatter_window, double begin = 0.0,
+                                        double end = std::numeric_limits<double>::infinity()) {
   std::vector<std::size_t> order(trace.events.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
@@ -36,7 +40,7 @@ inline ContactSequence contact_sequence(const Trace& trace, double chatter_windo
       const auto ended = last_end_time.find(pair);
       const bool chatter = ended != last_end_time.end() && event.time - ended->second <= chatter_window;
       if (ended != last_end_time.end()) last_end_time.erase(ended);
-      if (!chatter) sequence.push_back(std::move(pair));
+      if (!chatter && event.time >= begin && event.time <= end) sequence.push_back(std::move(pair));
     }
   }
   return sequence;

@@ -90,7 +90,7 @@ inline std::size_t medoid(const std::vector<const DistinctSequence*>& members, d
 inline std::vector<SequenceCluster> cluster_sequences(const TraceSet& traces, const AnalysisOptions& options) {
   std::map<ContactSequence, std::vector<std::size_t>> by_sequence;
   for (std::size_t position = 0; position < traces.size(); ++position) {
-    by_sequence[contact_sequence(*traces[position], options.chatter_window)].push_back(position);
+    by_sequence[contact_sequence(*traces[position], options.chatter_window, options.sequence_begin, options.sequence_end)].push_back(position);
   }
   std::map<std::string, int> token_ids;
   std::vector<detail::DistinctSequence> distinct;

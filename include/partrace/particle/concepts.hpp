@@ -16,6 +16,11 @@
 ///     task failure (a fall...) ends the trace when it returns a reason;
 ///   - optionally `static std::vector<NamedValue> metrics(const World&, const State&, double time)`
 ///     measured at the end;
+///   - optionally `static std::optional<std::string> failure_class(const Params& nominal, const
+///     Trace&)`: the kind of a task failure, read from the finished trace's whole record (events,
+///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
+///     ("finger_tap: ball left on the table"), so summary.json carries it (if it throws, the
+///     trace ends as a numerical failure with the message);
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
 ///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
 ///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
@@ -102,6 +107,14 @@ std::vector<NamedValue> task_metrics(const typename M::Params& params, const Wor
     return M::metrics(world, state, time);
   } else {
     return {};
+  }
+}
+
+template <class M>
+void classify_failure(const typename M::Params& nominal, Trace& trace) {
+  if constexpr (requires { M::failure_class(nominal, trace); }) {
+    if (trace.outcome != Outcome::failure) return;
+    if (const std::optional<std::string> kind = M::failure_class(nominal, trace)) trace.outcome_detail = *kind + ": " + trace.outcome_detail;
   }
 }
 

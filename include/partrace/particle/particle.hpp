@@ -108,6 +108,7 @@ class Particle {
       TraceStart start = detail::trace_start<Model>(truth, world);
       trace.metrics = std::move(start.labels);
       simulate(truth, world, start.state, seed, index, trace);
+      detail::classify_failure<Model>(nominal_, trace);
     } catch (const std::exception& error) {
       trace.outcome = Outcome::numerical_failure;
       trace.outcome_detail = error.what();

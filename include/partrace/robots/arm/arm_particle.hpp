@@ -7,6 +7,7 @@
 /// ball that got away has had the hold to come to rest (or fall to the ground) where the final
 /// positions show it. Units and frames as in arm_params.hpp.
 
+#include <partrace/robots/arm/arm_failures.hpp>
 #include <partrace/robots/arm/arm_model.hpp>
 #include <partrace/robots/arm/arm_plan.hpp>
 #include <partrace/sampling/named_value.hpp>
@@ -103,6 +104,13 @@ struct Arm {
             {"ball_z", ball.z()},
             {"held", ball_held(world, x) ? 1.0 : 0.0},
             {"miss", miss_distance(params, x)}};
+  }
+
+  /// The class of a failed pick (classify_pick against the plan of `nominal`), e.g. "finger_tap".
+  static std::optional<std::string> failure_class(const Params& nominal, const Trace& trace) {
+    const std::optional<PickFailureReport> report = classify_pick(nominal, trace);
+    if (!report) return std::nullopt;
+    return std::string(to_string(report->failure));
   }
 };
 
