@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -353,6 +354,15 @@ TEST_CASE("task outcomes: counts, and a success rate without numerical failures"
   CHECK(*rate.rate == 0.75);
   CHECK(rate.ci95.low == doctest::Approx(wilson_interval(3, 4).low));
   CHECK_FALSE(success_rate(OutcomeCounts{0, 0, 2}).rate.has_value());
+  // Kinds: the detail before its first ": ", or all of it; numerical failures are not counted.
+  traces[0].outcome = Outcome::failure;
+  traces[0].outcome_detail = "finger_tap: ball left on the table";
+  traces[1].outcome = Outcome::failure;
+  traces[1].outcome_detail = "finger_tap: ball on the ground";
+  traces[3].outcome_detail = "base roll beyond pi/2";
+  traces[4].outcome_detail = "contact_solver_failure: lemke";
+  const std::map<std::string, std::size_t> kinds = count_failure_kinds(all_traces(traces));
+  CHECK(kinds == std::map<std::string, std::size_t>{{"finger_tap", 2}, {"base roll beyond pi/2", 1}});
 }
 
 TEST_CASE("sensitivity ranks a planted driving parameter first, with its direction") {

@@ -247,8 +247,8 @@ TEST_CASE("summary.json parses and has every key of the schema") {
   CHECK(summary["configuration"]["duration"] == 0.05);
   REQUIRE(summary["groups"].size() == 2);
   for (const auto& group : summary["groups"]) {
-    for (const char* key : {"group", "name", "particles", "outcomes", "success_rate", "success_ci95", "time_to_failure",
-                            "sequence_clusters", "novel_events", "outliers", "sensitivity"}) {
+    for (const char* key : {"group", "name", "particles", "outcomes", "failure_kinds", "success_rate", "success_ci95",
+                            "time_to_failure", "sequence_clusters", "novel_events", "outliers", "sensitivity"}) {
       CHECK_MESSAGE(group.contains(key), key);
     }
     for (const char* key : {"success", "failure", "numerical_failure"}) CHECK(group["outcomes"].contains(key));
@@ -261,6 +261,7 @@ TEST_CASE("summary.json parses and has every key of the schema") {
   // Group 0 holds particles 0, 2, 4: 0 failed, 2 succeeded, 4 failed numerically.
   CHECK(summary["groups"][0]["outcomes"]["numerical_failure"] == 1);
   CHECK(summary["groups"][0]["success_rate"] == 0.5);
+  CHECK(summary["groups"][0]["failure_kinds"] == nlohmann::json{{"roll beyond pi/2", 1}});
   REQUIRE(summary["traces"].size() == 6);
   for (const auto& trace : summary["traces"]) {
     for (const char* key :

@@ -12,6 +12,7 @@
 #include <partrace/analysis/trace_set.hpp>
 
 #include <cstddef>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -25,6 +26,7 @@ struct GroupReport {
   std::string name;                               ///< Trace::group_name
   std::size_t particles = 0;                      ///< number of traces in the group
   OutcomeCounts outcomes;                         ///< how they ended
+  std::map<std::string, std::size_t> failure_kinds;  ///< task failures per kind (count_failure_kinds)
   SuccessRate success;                            ///< rate and Wilson 95 % interval, numerical failures excluded
   TimeToFailure time_to_failure;                  ///< Kaplan-Meier, successes censored
   std::vector<SequenceCluster> clusters;          ///< contact-sequence clusters, largest first
@@ -47,6 +49,7 @@ inline GroupReport analyse_group(const TraceGroup& group, const AnalysisOptions&
   report.name = group.name;
   report.particles = group.traces.size();
   report.outcomes = count_outcomes(group.traces);
+  report.failure_kinds = count_failure_kinds(group.traces);
   report.success = success_rate(report.outcomes);
   report.time_to_failure = time_to_failure(group.traces);
   report.clusters = cluster_sequences(group.traces, options);

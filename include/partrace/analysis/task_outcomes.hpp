@@ -1,14 +1,16 @@
 #pragma once
 /// \file
-/// Task-level divergence: how many traces of a group succeeded or failed, the success rate with
-/// its Wilson interval, and the time to failure (Kaplan-Meier, successes censored at their end).
+/// Task-level divergence: how many traces of a group succeeded or failed (and of which kind), the
+/// success rate with its Wilson interval, and the time to failure (Kaplan-Meier, successes censored at their end).
 
 #include <partrace/analysis/statistics.hpp>
 #include <partrace/analysis/survival.hpp>
 #include <partrace/analysis/trace_set.hpp>
 
 #include <cstddef>
+#include <map>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -41,6 +43,19 @@ inline OutcomeCounts count_outcomes(const TraceSet& traces) {
     }
   }
   return counts;
+}
+
+/// How many task failures of `traces` there are of each kind: a failure's kind is its
+/// outcome_detail up to the first ": " (the class a model's failure_class puts there, e.g.
+/// "finger_tap"), or the whole detail when it has none ("base roll beyond pi/2").
+inline std::map<std::string, std::size_t> count_failure_kinds(const TraceSet& traces) {
+  std::map<std::string, std::size_t> kinds;
+  for (const Trace* trace : traces) {
+    if (trace->outcome != Outcome::failure) continue;
+    const std::string& detail = trace->outcome_detail;
+    ++kinds[detail.substr(0, detail.find(": "))];
+  }
+  return kinds;
 }
 
 /// The task success rate. Numerical failures are left out of the denominator: they say the

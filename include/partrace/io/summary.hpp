@@ -8,6 +8,7 @@
 /// { "partrace_version": "0.1.0", "experiment": str, "configuration": {...}, "seed": uint,
 ///   "groups": [ { "group": int, "name": str, "particles": uint,
 ///       "outcomes": {"success": uint, "failure": uint, "numerical_failure": uint},
+///       "failure_kinds": {kind: uint},      // task failures by outcome_detail before its first ": "
 ///       "success_rate": num|null,            // successes / (successes + failures)
 ///       "success_ci95": [low, high],         // Wilson score interval
 ///       "time_to_failure": {"mean": num, "median": num|null, "horizon": num,
@@ -71,6 +72,8 @@ inline Json group_json(const analysis::GroupReport& report) {
   group["outcomes"] = Json{{"success", report.outcomes.success},
                            {"failure", report.outcomes.failure},
                            {"numerical_failure", report.outcomes.numerical_failure}};
+  group["failure_kinds"] = Json::object();
+  for (const auto& [kind, count] : report.failure_kinds) group["failure_kinds"][kind] = count;
   group["success_rate"] = report.success.rate ? number_or_null(*report.success.rate) : Json(nullptr);
   group["success_ci95"] = Json::array({report.success.ci95.low, report.success.ci95.high});
   const analysis::TimeToFailure& time = report.time_to_failure;

@@ -97,7 +97,7 @@ struct WalkerModel {
   static std::optional<std::string> failure(const Params& params, const World&, const State& state, double) {
     const Posture pose = posture(params, state);  // geometry only: r, w, l
     if (!has_fallen(pose)) return std::nullopt;
-    return std::abs(pose.roll) > FallCriteria{}.max_roll ? "fell: roll beyond pi/2" : "fell: hip below 0.8 l";
+    return std::abs(pose.roll) > FallCriteria{}.max_roll ? "fell, roll beyond pi/2" : "fell, hip below 0.8 l";
   }
 
   /// Distance walked down the ramp (l) and the final hip height (l).
