@@ -36,7 +36,8 @@
 // sequences; AnalysisOptions::sequence_begin and sequence_end), so summary.json's clusters are
 // those. After the run the strike rate of each step height is printed with its Wilson 95 %
 // interval, with those clusters and the clusters of the whole traces, each with how many of its
-// traces struck; every particle's first strike is written to curb_strikes.csv in the output folder.
+// traces struck; every particle's first strike is written to curb_strikes.csv and each step
+// height's strike rate with its interval to curb_strike_rates.csv in the output folder.
 //
 //   quadruped_curb [--particles N (per step height) --threads T --seed S --duration SECONDS --out DIR
 //                   --quiet --resume --help]
@@ -49,7 +50,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <limits>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -88,8 +88,9 @@ void print_clusters(const std::vector<analysis::SequenceCluster>& clusters, cons
 }
 
 /// Prints one step height's strike rate and contact-sequence clusters (of the crossing steps, as
-/// in summary.json, and of the whole traces) to stdout, and writes one line per particle to `table`.
-void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOptions& options, std::ostream& table) {
+/// in summary.json, and of the whole traces) to stdout, and writes one line per particle to `table`
+/// and the strike rate with its interval to `rates`.
+void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOptions& options, std::ostream& table, std::ostream& rates) {
   std::set<std::size_t> struck;
   for (const Trace* trace : group.traces) {
     const std::optional<TraceEvent> strike = first_strike(*trace);
@@ -104,13 +105,17 @@ void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOpt
   std::printf("%s: %zu of %zu strike the curb: %.1f %% (95 %% CI %.1f-%.1f %%)\n", group.name.c_str(), struck.size(), count,
               count > 0 ? 100.0 * static_cast<double>(struck.size()) / static_cast<double>(count) : 0.0, 100.0 * interval.low,
               100.0 * interval.high);
+  char rate_line[160];
+  std::snprintf(rate_line, sizeof rate_line, "%s,%zu,%zu,%.6f,%.6f,%.6f\n", group.name.c_str(), struck.size(), count,
+                count > 0 ? static_cast<double>(struck.size()) / static_cast<double>(count) : 0.0, interval.low, interval.high);
+  rates << rate_line;
   const std::vector<analysis::SequenceCluster> crossing = analysis::cluster_sequences(group.traces, options);
   std::printf("  %zu clusters of the crossing step's contact sequences (%.2f to %.2f s, summary.json)\n", crossing.size(),
               options.sequence_begin, options.sequence_end);
   print_clusters(crossing, struck, true);
   analysis::AnalysisOptions whole_traces = options;
-  whole_traces.sequence_begin = 0.0;
-  whole_traces.sequence_end = std::numeric_limits<double>::infinity();
+  whole_traces.sequence_begin = analysis::AnalysisOptions{}.sequence_begin;
+  whole_traces.sequence_end = analysis::AnalysisOptions{}.sequence_end;
   const std::vector<analysis::SequenceCluster> whole = analysis::cluster_sequences(group.traces, whole_traces);
   std::printf("  %zu clusters of whole-trace contact sequences\n", whole.size());
   print_clusters(whole, struck, false);
@@ -122,10 +127,14 @@ int report_strikes(const std::filesystem::path& folder, const analysis::Analysis
   try {
     const std::vector<Trace> traces = io::load_traces(folder);
     const std::filesystem::path path = folder / "curb_strikes.csv";
+    const std::filesystem::path rates_path = folder / "curb_strike_rates.csv";
     std::ofstream table(path);
+    std::ofstream rates(rates_path);
     table << "index,group,strike,first_strike_time,first_strike_pair\n";
-    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) report_group(group, options, table);
+    rates << "group,strikes,traces,strike_rate,ci95_low,ci95_high\n";
+    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) report_group(group, options, table, rates);
     if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+    if (!rates.flush()) throw std::runtime_error("cannot write " + rates_path.string());
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "quadruped_curb: " << error.what() << "\n";

@@ -119,11 +119,11 @@ TEST_CASE("the nominal robot stands for 5 s without drifting more than 1 cm") {
   CHECK(std::sqrt(dx * dx + dy * dy + dz * dz) < 0.01);
 }
 
-TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s without falling") {
+TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s for 20 s without falling") {
   Params params;
   params.forward_speed = 0.05;
   params.yaw_rate = 0.05 / (0.5 * 0.3048);
-  const Trace trace = nominal_trace(params, 5.0);
+  const Trace trace = nominal_trace(params, 20.0);
   CHECK(trace.outcome == Outcome::success);
 }
 
