@@ -5,11 +5,12 @@
 
 #include "fixtures/trees.hpp"
 
+#include <partrace/io/option_parser.hpp>
 #include <partrace/multibody.hpp>
 
 #include <chrono>
 #include <cstdio>
-#include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -69,18 +70,9 @@ void run(const std::string& name, const Model& model, double seconds) {
 
 int main(int argc, char** argv) {
   double seconds = 1.0;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--seconds") == 0 && i + 1 < argc) {
-      seconds = std::atof(argv[++i]);
-    } else {
-      std::fprintf(stderr, "usage: %s [--seconds S]   (time budget per measurement, default 1)\n", argv[0]);
-      return 2;
-    }
-  }
-  if (!(seconds > 0.0)) {
-    std::fprintf(stderr, "dynamics: --seconds must be positive\n");
-    return 2;
-  }
+  partrace::io::OptionParser parser("dynamics", "Microseconds per call of the multibody algorithms, as JSON lines.");
+  parser.add_option("--seconds", "S", "time budget per measurement", &seconds, {.min = 1e-3, .max = 3600});
+  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
   run("links_18dof", partrace::test::links_like_tree(), seconds);
   run("arm_11dof", partrace::test::arm_like_tree(), seconds);
   return 0;

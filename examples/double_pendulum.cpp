@@ -4,12 +4,14 @@
 //
 //   double_pendulum [--duration SECONDS] [--out DIR] [--quiet] [--help]
 
-#include <partrace/partrace.hpp>
+#include <partrace/io/option_parser.hpp>
+#include <partrace/multibody.hpp>
 
 #include <boost/numeric/odeint.hpp>
 
 #include <cstdio>
-#include <cstring>
+#include <optional>
+#include <system_error>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -19,10 +21,6 @@ namespace {
 
 using namespace partrace;
 using OdeState = std::vector<double>;
-
-void usage(const char* program) {
-  std::fprintf(stderr, "usage: %s [--duration SECONDS] [--out DIR] [--quiet] [--help]\n", program);
-}
 
 Model double_pendulum() {
   ModelBuilder builder;
@@ -39,26 +37,13 @@ int main(int argc, char** argv) {
   double duration = 10.0;
   std::string out = "results/double_pendulum";
   bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string option = argv[i];
-    if (option == "--duration" && i + 1 < argc) {
-      duration = std::atof(argv[++i]);
-    } else if (option == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else if (option == "--quiet") {
-      quiet = true;
-    } else if (option == "--help") {
-      usage(argv[0]);
-      return 0;
-    } else {
-      usage(argv[0]);
-      return 2;
-    }
-  }
-  if (!(duration > 0.0)) {
-    std::fprintf(stderr, "double_pendulum: --duration must be positive, got %g\n", duration);
-    return 2;
-  }
+  io::OptionParser parser("double_pendulum",
+                          "Integrates a double pendulum with Boost.Odeint's dopri5 and writes its trajectory and energy drift.");
+  parser.add_option("--duration", "SECONDS", "simulated time", &duration, {.min = 1e-3, .max = 1e6});
+  parser.add_option("--out", "DIR", "output folder (trajectory.csv)", &out);
+  parser.add_flag("--quiet", "print nothing", &quiet);
+  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
+  if (out.empty()) return *parser.handle(parser.usage_error("--out", "--out: expected a folder"));
   const Model model = double_pendulum();
   Data data(model);
   Eigen::VectorXd q(2), v(2), q_rate(2);
@@ -78,8 +63,14 @@ int main(int argc, char** argv) {
   };
   OdeState x{1.2, -0.7, 0.0, 0.0};
   const double initial_energy = energy(x);
-  std::filesystem::create_directories(out);
-  std::ofstream csv(std::filesystem::path(out) / "trajectory.csv");
+  std::error_code folder_error;
+  std::filesystem::create_directories(out, folder_error);
+  const std::filesystem::path csv_path = std::filesystem::path(out) / "trajectory.csv";
+  std::ofstream csv(csv_path);
+  if (folder_error || !csv) {
+    std::fprintf(stderr, "double_pendulum: cannot write %s\n", csv_path.c_str());
+    return 1;
+  }
   csv << "time,shoulder,elbow,energy_drift\n";
   double worst_drift = 0.0;
   namespace odeint = boost::numeric::odeint;
@@ -89,6 +80,11 @@ int main(int argc, char** argv) {
                             worst_drift = std::max(worst_drift, std::abs(drift));
                             csv << t << ',' << state[0] << ',' << state[1] << ',' << drift << '\n';
                           });
+  csv.flush();
+  if (!csv) {
+    std::fprintf(stderr, "double_pendulum: failed while writing %s\n", csv_path.c_str());
+    return 1;
+  }
   if (!quiet) {
     std::printf("double_pendulum: %.1f s simulated, worst energy drift %.3e J of %.3f J; wrote %s/trajectory.csv\n", duration,
                 worst_drift, std::abs(initial_energy), out.c_str());

@@ -21,16 +21,6 @@ namespace {
 
 using namespace partrace;
 
-constexpr const char* usage_text =
-    "usage: partrace_report DIR [--channel NAME] [--heat-map X,Y] [--partial]\n"
-    "Recomputes the analysis (summary.json) and the plots of the output folder DIR from its\n"
-    "traces.jsonl, traces.csv and events.csv.\n\n"
-    "options:\n"
-    "  --channel NAME   telemetry channel of the fan plot (default: the first channel)\n"
-    "  --heat-map X,Y   also plot the end time over the sampled parameters X and Y (grid designs)\n"
-    "  --partial        analyse a folder cut short by an interrupted run (its finished traces)\n"
-    "  --help           print this and exit\n";
-
 /// The command line: the folder, the fan plot's channel, the heat map's parameters.
 struct ReportOptions {
   std::string directory;
@@ -41,44 +31,26 @@ struct ReportOptions {
 
 /// Parses the command line into `options`; returns the exit status when the program should stop.
 std::optional<int> parse(int argc, char** argv, ReportOptions& options) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view argument(argv[i]);
-    if (argument == "--help" || argument == "-h") {
-      std::fputs(usage_text, stdout);
-      return 0;
-    }
-    if (argument == "--channel") {
-      if (i + 1 >= argc) {
-        std::fprintf(stderr, "partrace_report: --channel needs a value NAME\n\n%s", usage_text);
-        return 2;
-      }
-      options.channel = argv[++i];
-    } else if (argument == "--heat-map") {
-      const std::string_view parameters = i + 1 < argc ? std::string_view(argv[i + 1]) : std::string_view();
-      const std::size_t comma = parameters.find(',');
-      if (comma == std::string_view::npos || comma == 0 || comma + 1 == parameters.size()) {
-        std::fprintf(stderr, "partrace_report: --heat-map needs two parameter names X,Y\n\n%s", usage_text);
-        return 2;
-      }
-      options.heat_map = io::HeatMapPlot{
-          std::string(parameters.substr(0, comma)), std::string(parameters.substr(comma + 1)), "end time (s)", {}};
-      ++i;
-    } else if (argument == "--partial") {
-      options.partial = true;
-    } else if (argument.starts_with("-")) {
-      std::fprintf(stderr, "partrace_report: unknown option %s\n\n%s", argv[i], usage_text);
-      return 2;
-    } else if (options.directory.empty()) {
-      options.directory = argv[i];
+  io::OptionParser parser("partrace_report",
+                          "Recomputes the analysis (summary.json) and the plots of the output folder DIR from its\n"
+                          "traces.jsonl, traces.csv and events.csv.");
+  std::vector<std::string> folders;
+  std::string heat_map;
+  parser.set_positionals("DIR", "the output folder", &folders, 1, 1);
+  parser.add_option("--channel", "NAME", "telemetry channel of the fan plot (default: the first channel)", &options.channel);
+  parser.add_option("--heat-map", "X,Y", "also plot the end time over the sampled parameters X and Y (grid designs)", &heat_map);
+  parser.add_flag("--partial", "analyse a folder cut short by an interrupted run (its finished traces)", &options.partial);
+  io::ParseResult result = parser.parse(argc, argv);
+  if (result.status == io::ParseStatus::run && !heat_map.empty()) {
+    const std::size_t comma = heat_map.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == heat_map.size()) {
+      result = parser.usage_error("--heat-map", "--heat-map needs two parameter names X,Y, got \"" + heat_map + "\"");
     } else {
-      std::fprintf(stderr, "partrace_report: unexpected argument \"%s\" (one folder only)\n\n%s", argv[i], usage_text);
-      return 2;
+      options.heat_map = io::HeatMapPlot{heat_map.substr(0, comma), heat_map.substr(comma + 1), "end time (s)", {}};
     }
   }
-  if (options.directory.empty()) {
-    std::fprintf(stderr, "partrace_report: which folder? give DIR\n\n%s", usage_text);
-    return 2;
-  }
+  if (const std::optional<int> exit_status = parser.handle(result)) return exit_status;
+  options.directory = folders.front();
   return std::nullopt;
 }
 
@@ -157,7 +129,12 @@ int main(int argc, char** argv) {
 
   try {
     const std::vector<analysis::GroupReport> reports = analysis::analyse(loaded.traces);
-    const auto summary = io::write_summary(options.directory, io::summary_json(loaded.run, loaded.traces, reports));
+    const auto summary_document = io::summary_json(loaded.run, loaded.traces, reports);
+    if (summary_document.contains("complete") && !summary_document["complete"].get<bool>()) {
+      std::fprintf(stderr, "partrace_report: warning: %s is incomplete: %zu of its particles are missing (summary.json says \"complete\": false)\n",
+                   options.directory.c_str(), summary_document["missing_particles"].get<std::size_t>());
+    }
+    const auto summary = io::write_summary(options.directory, summary_document);
     io::PlotOptions plot_options;
     plot_options.telemetry_channel = options.channel;
     plot_options.heat_map = options.heat_map;
@@ -168,8 +145,7 @@ int main(int argc, char** argv) {
     std::printf("wrote %s and %zu plot scripts\n", summary.string().c_str(), plots.scripts.size());
     for (const std::string& skipped : plots.skipped) std::printf("  skipped %s\n", skipped.c_str());
     for (const std::string& image : plots.rendering.rendered) std::printf("  rendered %s\n", image.c_str());
-    for (const std::string& failure : plots.rendering.failures)
-      std::fprintf(stderr, "partrace_report: %s\n", failure.c_str());
+    if (const int status = io::report_rendering("partrace_report", plots.rendering); status != 0) return status;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "partrace_report: %s\n", error.what());
     return 1;

@@ -387,10 +387,76 @@ TEST_CASE("resuming keeps the finished traces, drops leftovers, and checks the r
   io::RunDescription other = walker_run();
   other.seed = 3;
   CHECK_THROWS_WITH_AS(io::OutputFolder(scratch.path(), other, io::OpenMode::resume), doctest::Contains("seed"),
-                       std::runtime_error);
+                       io::FolderInUse);
+  io::RunDescription more_particles = walker_run();
+  more_particles.configuration["particles"] = 7;
+  CHECK_THROWS_WITH_AS(io::OutputFolder(scratch.path(), more_particles, io::OpenMode::resume),
+                       doctest::Contains("particles = 6 there, 7 here"), io::FolderInUse);
+  io::RunDescription other_option = walker_run();
+  other_option.configuration["options"] = {{"--cells", "9"}};
+  CHECK_THROWS_WITH_AS(io::OutputFolder(scratch.path(), other_option, io::OpenMode::resume),
+                       doctest::Contains("options.--cells = \"9\" here, not set there"), io::FolderInUse);
+  io::RunDescription older = walker_run();
+  older.partrace_version = "0.0.1";
+  CHECK(io::run_difference(older, walker_run()).value_or("").find("partrace version 0.0.1 there") == 0);
+  CHECK_FALSE(io::run_difference(walker_run(), walker_run()).has_value());
   // Overwriting starts afresh.
-  { io::OutputFolder folder(scratch.path(), other); }
+  { io::OutputFolder folder(scratch.path(), other, io::OpenMode::overwrite); }
   CHECK(io::load_run(scratch.path()).traces.empty());
+}
+
+TEST_CASE("a new run never touches a folder holding an earlier run's results") {
+  ScratchFolder scratch;
+  write_folder(scratch.path(), 2);
+  std::vector<std::pair<fs::path, std::string>> before;
+  for (const auto& entry : fs::directory_iterator(scratch.path())) {
+    std::ifstream file(entry.path(), std::ios::binary);
+    before.emplace_back(entry.path(), std::string(std::istreambuf_iterator<char>(file), {}));
+  }
+  CHECK_THROWS_WITH_AS(io::OutputFolder(scratch.path(), walker_run()), doctest::Contains("--overwrite"), io::FolderInUse);
+  for (const auto& [path, contents] : before) {
+    std::ifstream file(path, std::ios::binary);
+    CHECK_MESSAGE(std::string(std::istreambuf_iterator<char>(file), {}) == contents, path.string());
+  }
+  CHECK(fs::directory_iterator(scratch.path()) != fs::directory_iterator());
+}
+
+TEST_CASE("resumed traces keep their wall time; summary.json says whether the run is complete") {
+  ScratchFolder scratch;
+  {
+    io::OutputFolder folder(scratch.path(), walker_run());
+    Trace trace = sample_trace(0);
+    trace.wall_time = 0.125;
+    folder.append(trace);
+  }
+  io::OutputFolder resumed(scratch.path(), walker_run(), io::OpenMode::resume);
+  REQUIRE(resumed.resumed().size() == 1);
+  CHECK(resumed.resumed().front().wall_time == 0.125);
+
+  io::RunDescription run = walker_run();
+  run.configuration["groups"] = {{{"name", "a"}, {"particles", 5}}, {{"name", "b"}, {"particles", 6}}};
+  CHECK(io::expected_particles(run) == 11u);
+  run.configuration["shard"] = {{"index", 2}, {"count", 3}};
+  CHECK(io::expected_particles(run) == 3u);  // 2, 5, 8 of 0..10
+  run.configuration["shard"] = {{"index", 1}, {"count", 3}};
+  CHECK(io::expected_particles(run) == 4u);  // 1, 4, 7, 10
+  const std::vector<Trace> three = {sample_trace(1), sample_trace(4), sample_trace(7)};
+  const auto summary = io::summary_json(run, three, analysis::analyse(three));
+  CHECK_FALSE(summary["complete"].get<bool>());
+  CHECK(summary["missing_particles"] == 1);
+  CHECK_FALSE(io::expected_particles(walker_run()).has_value());
+}
+
+TEST_CASE("a picture counts as rendered only when the PNG is whole") {
+  ScratchFolder scratch;
+  const unsigned char whole[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  const fs::path good = scratch.path() / "good.png";
+  std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(whole), sizeof whole);
+  CHECK(io::detail::is_complete_png(good));
+  const fs::path cut = scratch.path() / "cut.png";
+  std::ofstream(cut, std::ios::binary).write(reinterpret_cast<const char*>(whole), sizeof whole - 3);
+  CHECK_FALSE(io::detail::is_complete_png(cut));
+  CHECK_FALSE(io::detail::is_complete_png(scratch.path() / "missing.png"));
 }
 
 TEST_CASE("append rejects traces that would not read back the same") {
@@ -543,6 +609,11 @@ TEST_CASE("command line: good options parse, each bad one is a usage error namin
         {{"--particles", "0"}, "--particles"},
         {{"--particles", "-5"}, "--particles"},
         {{"--threads", "0"}, "--threads"},
+        {{"--threads", "4294967297"}, "--threads"},
+        {{"--particles", "5abc"}, "--particles"},
+        {{"--particles", "18446744073709551616"}, "--particles"},
+        {{"--duration", "1e300"}, "--duration"},
+        {{"--duration", "nan"}, "--duration"},
         {{"--seed", "1.5"}, "--seed"},
         {{"--duration", "-1"}, "--duration"},
         {{"--duration", "ten"}, "--duration"},
@@ -583,6 +654,38 @@ TEST_CASE("command line: good options parse, each bad one is a usage error namin
     CHECK(command_line.handle(result, out, errors) == 2);
     CHECK(errors.str().find("--slope must be positive") != std::string::npos);
   }
+}
+
+TEST_CASE("option parser: ranges, positional arguments and the values of every option") {
+  io::OptionParser parser("merge", "Merges folders.");
+  std::vector<std::string> folders;
+  int cells = 4;
+  double seconds = 1.0;
+  bool overwrite = false;
+  parser.set_positionals("OUT SHARD...", "folders", &folders, 2, 3);
+  parser.add_option("--cells", "N", "grid cells", &cells, {.min = 1, .max = 1000});
+  parser.add_option("--seconds", "S", "time", &seconds, {.min = 0.001});
+  parser.add_flag("--overwrite", "replace", &overwrite);
+  const auto parse_arguments = [&](std::vector<const char*> arguments) {
+    folders.clear();
+    arguments.insert(arguments.begin(), "merge");
+    return parser.parse(static_cast<int>(arguments.size()), arguments.data());
+  };
+  CHECK(parse_arguments({"out", "a", "--cells", "12", "b"}).status == io::ParseStatus::run);
+  CHECK(folders == std::vector<std::string>{"out", "a", "b"});
+  CHECK(cells == 12);
+  const auto values = parser.values();
+  REQUIRE(values.size() == 3);
+  CHECK(values[0] == std::pair<std::string, std::string>{"--cells", "12"});
+  CHECK(values[1] == std::pair<std::string, std::string>{"--seconds", "1"});
+  CHECK(values[2] == std::pair<std::string, std::string>{"--overwrite", "false"});
+  CHECK(parse_arguments({"out"}).message == "expected OUT SHARD...");
+  CHECK(parse_arguments({"out", "a", "b", "c"}).message.find("too many arguments") == 0);
+  CHECK(parse_arguments({"out", "a", "--cells", "0"}).message == "--cells: expected a value from 1 to 1000, got \"0\"");
+  CHECK(parse_arguments({"out", "a", "--cells", "3000000000"}).message.find("--cells: expected an integer from") == 0);
+  CHECK(parse_arguments({"out", "a", "--seconds", "0"}).message == "--seconds: expected at least 0.001, got \"0\"");
+  CHECK(parse_arguments({"--help"}).exit_status() == 0);
+  CHECK(parser.usage().find("usage: merge [options] OUT SHARD...") == 0);
 }
 
 TEST_CASE("progress line: counts from several threads, silent when quiet") {

@@ -9,6 +9,7 @@
 #include <partrace/io/folder_format.hpp>
 #include <partrace/io/gnuplot.hpp>
 #include <partrace/io/load_traces.hpp>
+#include <partrace/io/option_parser.hpp>
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/plots.hpp>
 #include <partrace/io/progress.hpp>

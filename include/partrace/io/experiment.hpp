@@ -27,9 +27,13 @@
 #include <csignal>
 #include <exception>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace partrace::io {
 
@@ -49,24 +53,79 @@ inline std::atomic<bool>& interrupted() {
   return flag;
 }
 extern "C" inline void on_interrupt(int) { interrupted().store(true); }
+
+/// Installs the Ctrl-C handler that asks the ensemble to stop, and puts the previous one back
+/// when it goes out of scope, however the run ends.
+class InterruptHandler {
+ public:
+  InterruptHandler() : previous_(std::signal(SIGINT, on_interrupt)) {}
+  InterruptHandler(const InterruptHandler&) = delete;
+  InterruptHandler& operator=(const InterruptHandler&) = delete;
+  ~InterruptHandler() { std::signal(SIGINT, previous_); }
+
+ private:
+  void (*previous_)(int);
+};
+
+/// Bytes of memory on this machine (0 when the system does not say).
+inline double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long page_size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page_size > 0 ? static_cast<double>(pages) * static_cast<double>(page_size) : 0.0;
+}
+
+/// Bytes an ensemble holds per particle at least, whatever its model: the trace's slot and
+/// bookkeeping (its telemetry and events come on top).
+inline constexpr double bytes_per_particle_at_least = 512.0;
+
+/// Throws std::invalid_argument when `particles` traces cannot fit in this machine's memory,
+/// saying what they would need.
+inline void check_memory(std::size_t particles) {
+  const double needed = static_cast<double>(particles) * bytes_per_particle_at_least;
+  const double available = physical_memory_bytes();
+  if (available > 0.0 && needed > available) {
+    std::ostringstream message;
+    message << particles << " particles need at least " << needed / double(1 << 30) << " GiB of memory for their traces; this machine has "
+            << available / double(1 << 30) << " GiB (run fewer, or split the run with --shard K/N)";
+    throw std::invalid_argument(message.str());
+  }
+}
 }  // namespace detail
 
-/// Runs an experiment binary and returns its exit status: 0 when it finished, 2 for a bad option
-/// or configuration (reported before any simulation, naming the field), 1 for a run-time
-/// failure (e.g. an unwritable folder), 130 when interrupted (finished particles are kept;
-/// rerun with `--resume`). Built with PARTRACE_WITH_MPI and started by mpirun with several
+/// Prints what went wrong in rendering the plots, and returns the exit status it deserves: 0
+/// when every plot rendered or gnuplot is not installed (the scripts wait for it), 1 when
+/// gnuplot failed to write a picture.
+inline int report_rendering(const std::string& program, const RenderReport& rendering) {
+  for (const std::string& failure : rendering.failures) std::cerr << program << ": " << failure << "\n";
+  return rendering.gnuplot_found && !rendering.failures.empty() ? 1 : 0;
+}
+
+/// Runs an experiment binary and returns its exit status: 0 when it finished; 2 for a bad
+/// command line (a bad option, or an output folder holding other results without --resume or
+/// --overwrite), reported before the folder is touched; 1 when the experiment cannot be run or
+/// fails (a bad configuration, an unwritable folder, a write that fails); 130 when interrupted
+/// (finished particles are kept; rerun with `--resume`). The folder records the run's
+/// configuration with every experiment option's value and the shard, and `--resume` continues
+/// only a run with the same ones. Built with PARTRACE_WITH_MPI and started by mpirun with several
 /// ranks, each rank runs its share and rank 0 gathers the traces and writes the folder (it
 /// appends the other ranks' traces when they arrive at the end; --shard and --resume are then
-/// refused). `add_options(CommandLine&)` registers the experiment's own options;
-/// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and may throw
-/// std::invalid_argument for a bad configuration.
+/// refused); a rank that fails aborts the whole job with its message.
+/// `add_options(CommandLine&)` registers the experiment's own options;
+/// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and throws for a
+/// configuration it cannot run.
 template <typename AddOptions, typename MakeEnsemble>
 int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptions&& add_options, MakeEnsemble&& make_ensemble) {
   CommandLine command_line(argc > 0 ? argv[0] : experiment.name, experiment.summary, experiment.defaults);
   bool resume = false;
+  bool overwrite = false;
   command_line.add_flag("--resume", "keep the finished particles of an interrupted run in --out and run the rest", &resume);
+  command_line.add_flag("--overwrite", "replace the results of an earlier run in --out", &overwrite);
+  const std::size_t common_option_count = command_line.values().size();
   add_options(command_line);
   if (std::optional<int> status = command_line.handle(command_line.parse(argc, argv))) return *status;
+  if (resume && overwrite) {
+    return *command_line.handle(command_line.usage_error("--overwrite", "--resume and --overwrite exclude each other"));
+  }
   const CommonOptions& options = command_line.options();
   const std::string program = experiment.name;
 #ifdef PARTRACE_WITH_MPI
@@ -82,16 +141,29 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     return 2;
   }
   const bool writer = layout.rank == 0;
+  // A failing rank ends the whole job: the others would otherwise wait for it forever.
+  const auto fail = [&](int status) {
+    if (layout.size > 1) MPI_Abort(MPI_COMM_WORLD, status);
+    return status;
+  };
 #else
   const bool writer = true;
+  const auto fail = [](int status) { return status; };
 #endif
   try {
     const auto ensemble = make_ensemble(options);
+    experiment.analysis.validate();
+    detail::check_memory(ensemble.size() / options.shard.count + 1);
     nlohmann::ordered_json configuration = experiment.configuration;
     configuration["particles"] = options.particles;
     configuration["duration"] = options.duration;
     configuration["groups"] = nlohmann::ordered_json::array();
     for (const auto& group : ensemble.groups()) configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
+    configuration["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
+    nlohmann::ordered_json own_options = nlohmann::ordered_json::object();
+    const auto values = command_line.values();
+    for (std::size_t i = common_option_count; i < values.size(); ++i) own_options[values[i].first] = values[i].second;
+    configuration["options"] = std::move(own_options);
     if (!writer) {
 #ifdef PARTRACE_WITH_MPI
       Execution execution;
@@ -100,7 +172,8 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
 #endif
       return 0;
     }
-    OutputFolder folder(options.out, {experiment.name, options.seed, configuration}, resume ? OpenMode::resume : OpenMode::overwrite);
+    const OpenMode mode = resume ? OpenMode::resume : overwrite ? OpenMode::overwrite : OpenMode::create;
+    OutputFolder folder(options.out, {experiment.name, options.seed, configuration}, mode);
     Execution execution;
     execution.threads = static_cast<int>(options.threads);
     execution.shard = options.shard;
@@ -114,25 +187,26 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     };
     detail::interrupted().store(false);
     execution.cancel = &detail::interrupted();
-    const auto previous_handler = std::signal(SIGINT, detail::on_interrupt);
-#ifdef PARTRACE_WITH_MPI
     std::vector<Trace> traces;
-    if (layout.size > 1) {
-      traces = run_distributed(ensemble, execution, layout);
-      // Rank 0's own traces (index % size == 0) went to the folder as they finished.
-      for (const Trace& trace : traces) {
-        if (trace.index % static_cast<std::size_t>(layout.size) != 0) {
-          folder.append(trace);
-          progress.completed();
+    {
+      const detail::InterruptHandler interrupt_handler;
+#ifdef PARTRACE_WITH_MPI
+      if (layout.size > 1) {
+        traces = run_distributed(ensemble, execution, layout);
+        // Rank 0's own traces (index % size == 0) went to the folder as they finished.
+        for (const Trace& trace : traces) {
+          if (trace.index % static_cast<std::size_t>(layout.size) != 0) {
+            folder.append(trace);
+            progress.completed();
+          }
         }
+      } else {
+        traces = ensemble.run(execution);
       }
-    } else {
-      traces = ensemble.run(execution);
-    }
 #else
-    std::vector<Trace> traces = ensemble.run(execution);
+      traces = ensemble.run(execution);
 #endif
-    std::signal(SIGINT, previous_handler);
+    }
     progress.finish();
     if (detail::interrupted().load()) {
       std::cerr << program << ": interrupted; " << folder.resumed().size() + traces.size() << " finished particles are kept in "
@@ -150,13 +224,13 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
       }
       std::cerr << program << ": wrote " << finished.summary.string() << "\n";
     }
-    return 0;
-  } catch (const std::invalid_argument& error) {
+    return report_rendering(program, finished.plots.rendering);
+  } catch (const FolderInUse& error) {
     std::cerr << program << ": " << error.what() << "\n";
-    return 2;
+    return fail(2);
   } catch (const std::exception& error) {
     std::cerr << program << ": " << error.what() << "\n";
-    return 1;
+    return fail(1);
   }
 }
 

@@ -13,6 +13,8 @@
 ///   sample.
 /// - `events.csv`: `index,group,time,kind,shape_a,shape_b,body_a,body_b,x,y,z,nx,ny,nz,impulse`,
 ///   one row per event (world frame, metres, N s), for people and spreadsheets.
+/// - `wall_times.csv`: `index,group,wall_time`, the seconds of computer time each trace took, kept
+///   apart so that the other files are the same bits on every run.
 ///
 /// Numbers are written as the shortest decimal that reads back to the same double; non-finite
 /// numbers in `traces.jsonl` are the strings "nan", "inf", "-inf".
@@ -24,7 +26,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -39,12 +43,15 @@ struct RunDescription {
   std::uint64_t seed = 0;  ///< the ensemble's seed
   /// Free-form settings worth keeping with the results (options, nominal constants, ...).
   nlohmann::ordered_json configuration = nlohmann::ordered_json::object();
+  /// The partrace version that made the run, "major.minor.patch" (empty: this one).
+  std::string partrace_version;
 };
 
 inline constexpr const char* summary_file_name = "summary.json";      ///< the analysis, written by finish
 inline constexpr const char* records_file_name = "traces.jsonl";      ///< one line per finished trace
 inline constexpr const char* telemetry_file_name = "traces.csv";      ///< decimated telemetry
 inline constexpr const char* events_file_name = "events.csv";         ///< every event
+inline constexpr const char* wall_times_file_name = "wall_times.csv";  ///< computer time per trace
 inline constexpr const char* folder_format_name = "partrace.traces";  ///< `format` in the header line
 inline constexpr int folder_format_version = 1;  ///< `format_version` in the header line; bumped on any change
 
@@ -56,6 +63,9 @@ inline std::string version_text() {
 namespace detail {
 
 using Json = nlohmann::ordered_json;
+
+/// The columns of wall_times.csv.
+inline constexpr std::string_view wall_times_header = "index,group,wall_time";
 
 /// The columns of events.csv.
 inline constexpr std::string_view events_header =
@@ -105,8 +115,61 @@ inline RunDescription read_header(const Json& header) {
   run.experiment = header.at("experiment").get<std::string>();
   run.seed = header.at("seed").get<std::uint64_t>();
   run.configuration = header.at("configuration");
+  run.partrace_version = header.value("partrace_version", std::string("?"));
   return run;
 }
+
+}  // namespace detail
+
+/// What differs between the run `earlier` (read from a folder) and `now`, in words naming the
+/// first difference (experiment, seed, partrace version, or a configuration entry such as
+/// `particles` or `options.--cells`), or nothing when they are the same run. Configuration
+/// entries named in `ignored` (e.g. "shard" when merging shards) are not compared.
+inline std::optional<std::string> run_difference(const RunDescription& earlier, const RunDescription& now,
+                                                 const std::vector<std::string>& ignored = {}) {
+  const auto quoted = [](const std::string& text) { return "\"" + text + "\""; };
+  if (earlier.experiment != now.experiment)
+    return "experiment " + quoted(earlier.experiment) + " there, " + quoted(now.experiment) + " here";
+  if (earlier.seed != now.seed)
+    return "seed " + std::to_string(earlier.seed) + " there, " + std::to_string(now.seed) + " here";
+  const std::string earlier_version = earlier.partrace_version.empty() ? version_text() : earlier.partrace_version;
+  const std::string now_version = now.partrace_version.empty() ? version_text() : now.partrace_version;
+  if (earlier_version != now_version) return "partrace version " + earlier_version + " there, " + now_version + " here";
+  // The first entry of `there` or `here` (objects) that differs, skipping `skipped` names.
+  const auto entry_difference = [](const detail::Json& there, const detail::Json& here, const std::string& prefix,
+                                   const std::vector<std::string>& skipped) -> std::optional<std::string> {
+    const auto is_skipped = [&](const std::string& key) {
+      return std::find(skipped.begin(), skipped.end(), prefix + key) != skipped.end();
+    };
+    for (const auto& [key, value] : there.items()) {
+      if (is_skipped(key)) continue;
+      if (!here.contains(key)) return prefix + key + " = " + value.dump() + " there, not set here";
+      if (here.at(key) != value) return prefix + key + " = " + value.dump() + " there, " + here.at(key).dump() + " here";
+    }
+    for (const auto& [key, value] : here.items()) {
+      if (!is_skipped(key) && !there.contains(key)) return prefix + key + " = " + value.dump() + " here, not set there";
+    }
+    return std::nullopt;
+  };
+  const detail::Json& there = earlier.configuration;
+  const detail::Json& here = now.configuration;
+  if (!there.is_object() || !here.is_object()) {
+    if (there != here) return "configuration " + there.dump() + " there, " + here.dump() + " here";
+    return std::nullopt;
+  }
+  const detail::Json no_options = detail::Json::object();
+  const detail::Json& options_there = there.contains("options") ? there["options"] : no_options;
+  const detail::Json& options_here = here.contains("options") ? here["options"] : no_options;
+  if (options_there.is_object() && options_here.is_object()) {
+    if (auto difference = entry_difference(options_there, options_here, "options.", ignored)) return difference;
+  }
+  std::vector<std::string> skipped = ignored;
+  if (options_there.is_object() && options_here.is_object()) skipped.push_back("options");
+  if (auto difference = entry_difference(there, here, "", skipped)) return difference;
+  return std::nullopt;
+}
+
+namespace detail {
 
 /// Named values as a JSON object, in their order.
 inline Json named_values_json(const std::vector<NamedValue>& values) {
@@ -263,6 +326,14 @@ inline std::string event_rows(const Trace& trace) {
     rows += '\n';
   }
   return rows;
+}
+
+/// The wall_times.csv row of `trace`.
+inline std::string wall_time_row(const Trace& trace) {
+  std::string row = std::to_string(trace.index) + "," + std::to_string(trace.group) + ",";
+  append_exact(row, trace.wall_time);
+  row += '\n';
+  return row;
 }
 
 }  // namespace detail

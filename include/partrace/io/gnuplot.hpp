@@ -2,7 +2,8 @@
 /// \file
 /// gnuplot scripts: the common preamble of partrace's plots, quoting, finding `gnuplot` on the
 /// PATH and rendering a script to PNG. Rendering never throws: a machine without gnuplot, or a
-/// script gnuplot rejects, is reported, and the script and its data stay for later.
+/// script gnuplot rejects or a picture it leaves incomplete, is reported (and the shipped
+/// binaries exit non-zero for the latter), and the script and its data stay for later.
 
 #include <partrace/io/folder_format.hpp>
 
@@ -10,6 +11,8 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -100,6 +103,20 @@ inline std::string shell_quoted(std::string_view text) {
   return quoted;
 }
 
+/// Whether `path` holds a whole PNG: the signature at the start and the IEND chunk at the end
+/// (gnuplot exiting 0 is no proof: a full disk leaves a truncated file).
+inline bool is_complete_png(const std::filesystem::path& path) {
+  constexpr unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  constexpr unsigned char end_chunk[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream file(path, std::ios::binary);
+  unsigned char head[8] = {};
+  unsigned char tail[12] = {};
+  if (!file.read(reinterpret_cast<char*>(head), sizeof head)) return false;
+  file.seekg(-static_cast<std::streamoff>(sizeof tail), std::ios::end);
+  if (!file.read(reinterpret_cast<char*>(tail), sizeof tail)) return false;
+  return std::equal(std::begin(head), std::end(head), signature) && std::equal(std::begin(tail), std::end(tail), end_chunk);
+}
+
 }  // namespace detail
 
 /// Runs gnuplot on each script (names without `.gp`) in `directory`, which is where the scripts
@@ -122,10 +139,10 @@ inline RenderReport render_plots(const std::filesystem::path& directory, const s
                                   detail::shell_quoted(gnuplot->string()) + " " + detail::shell_quoted(name + ".gp") +
                                   " >> gnuplot.log 2>&1";
       const int status = std::system(command.c_str());
-      if (status == 0 && std::filesystem::is_regular_file(image, ignored)) {
+      if (status == 0 && detail::is_complete_png(image)) {
         report.rendered.push_back(image.string());
       } else {
-        report.failures.push_back("gnuplot could not render " + name + ".gp (see " +
+        report.failures.push_back("gnuplot could not render " + name + ".png" + (status == 0 ? " whole" : "") + " (see " +
                                   (directory / "gnuplot.log").string() + ")");
       }
     }

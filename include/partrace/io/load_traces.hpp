@@ -128,6 +128,30 @@ inline void read_telemetry(const std::filesystem::path& path, const std::map<Tra
   }
 }
 
+/// Reads wall_times.csv, when the folder has one (folders of older runs do not), into the
+/// committed traces of `loaded`; rows of traces without a record (an interrupted write) and a
+/// cut-off last line are skipped.
+inline void read_wall_times(const std::filesystem::path& path, LoadedRun& loaded) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return;
+  std::map<TraceKey, Trace*> by_key;
+  for (Trace& trace : loaded.traces) by_key[{trace.group, trace.index}] = &trace;
+  LineReader reader(path);
+  std::string line;
+  if (!reader.next(line) || !reader.finished() || line != wall_times_header) {
+    throw std::runtime_error(path.string() + " line 1: expected the header " + std::string(wall_times_header));
+  }
+  while (reader.next(line) && reader.finished()) {
+    const auto fields = split_csv_line(line);
+    if (!fields || fields->size() != 3) throw std::runtime_error(reader.where() + "expected 3 fields");
+    const auto index = parse_integer<std::size_t>((*fields)[0]);
+    const auto group = parse_integer<int>((*fields)[1]);
+    const auto seconds = parse_double((*fields)[2]);
+    if (!index || !group || !seconds) throw std::runtime_error(reader.where() + "expected index,group,wall_time");
+    if (const auto found = by_key.find({*group, *index}); found != by_key.end()) found->second->wall_time = *seconds;
+  }
+}
+
 /// Checks that events.csv is there and has the expected header (its rows repeat what the records
 /// hold, for people; the records are what is read back).
 inline void check_events_file(const std::filesystem::path& path) {
@@ -154,6 +178,7 @@ inline LoadedRun load_run(const std::filesystem::path& directory) {
   const auto samples = detail::read_records(directory / records_file_name, loaded);
   detail::read_telemetry(directory / telemetry_file_name, samples, loaded);
   detail::check_events_file(directory / events_file_name);
+  detail::read_wall_times(directory / wall_times_file_name, loaded);
   std::sort(loaded.traces.begin(), loaded.traces.end(),
             [](const Trace& a, const Trace& b) { return a.group != b.group ? a.group < b.group : a.index < b.index; });
   return loaded;

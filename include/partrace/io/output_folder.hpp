@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -35,8 +36,17 @@ namespace partrace::io {
 
 /// What to do with results already in the folder.
 enum class OpenMode {
+  create,     ///< a new run: refused (FolderInUse) when the folder holds an earlier run's results
   overwrite,  ///< start afresh: the trace files are emptied and a stale summary.json removed
   resume,     ///< keep the finished traces (see OutputFolder::resumed) and append after them
+};
+
+/// Thrown when a folder cannot be opened as asked because of what it holds: an earlier run's
+/// results (OpenMode::create) or another run's (OpenMode::resume). The message names the folder,
+/// what is in it and the option that would proceed (--resume, --overwrite, another --out).
+class FolderInUse : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// What finish wrote.
@@ -99,28 +109,34 @@ inline void write_through(std::ofstream& output, const std::string& text, const 
 class OutputFolder {
  public:
   /// Opens `directory` (created if missing) for the run `run`. With OpenMode::resume and a
-  /// folder of an earlier run of the same experiment and seed, its finished traces are kept
-  /// (see resumed) and the files rewritten without the leftovers of an interrupted write.
-  /// Throws std::runtime_error naming the path when the folder cannot be created or written, or
-  /// (resume) when its files are broken or belong to another experiment or seed.
-  OutputFolder(std::filesystem::path directory, RunDescription run, OpenMode mode = OpenMode::overwrite)
+  /// folder of an earlier run of the same run (experiment, seed, configuration, partrace
+  /// version: see run_difference), its finished traces are kept (see resumed) and the files
+  /// rewritten without the leftovers of an interrupted write. Throws FolderInUse when the folder
+  /// holds results that `mode` may not touch (OpenMode::create) or another run's (resume), and
+  /// std::runtime_error naming the path when the folder cannot be created or written or its
+  /// files are broken. Nothing in the folder is changed before these checks pass.
+  OutputFolder(std::filesystem::path directory, RunDescription run, OpenMode mode = OpenMode::create)
       : directory_(std::move(directory)), run_(std::move(run)) {
     std::error_code error;
+    const bool holds_run = std::filesystem::exists(records_path(), error) ||
+                           std::filesystem::exists(directory_ / summary_file_name, error);
+    if (mode == OpenMode::create && holds_run) {
+      throw FolderInUse(directory_.string() + " holds the results of an earlier run; pass --resume to finish it, " +
+                        "--overwrite to replace it, or another --out");
+    }
+    const bool earlier_run = mode == OpenMode::resume && std::filesystem::exists(records_path(), error);
+    if (earlier_run) load_earlier_run();
     std::filesystem::create_directories(directory_, error);
     if (error || !std::filesystem::is_directory(directory_, error)) {
       throw std::runtime_error("cannot create output folder " + directory_.string() +
                                (error ? ": " + error.message() : std::string()));
     }
-    const bool earlier_run = mode == OpenMode::resume && std::filesystem::exists(records_path(), error);
-    if (earlier_run) {
-      load_earlier_run();
-    } else {
-      std::filesystem::remove(directory_ / summary_file_name, error);
-    }
+    if (!earlier_run) std::filesystem::remove(directory_ / summary_file_name, error);
     rewrite_files();
     records_ = detail::open_for_writing(records_path(), std::ios::app);
     telemetry_ = detail::open_for_writing(telemetry_path(), std::ios::app);
     events_ = detail::open_for_writing(events_path(), std::ios::app);
+    wall_times_ = detail::open_for_writing(wall_times_path(), std::ios::app);
   }
 
   OutputFolder(const OutputFolder&) = delete;
@@ -153,6 +169,7 @@ class OutputFolder {
     detail::write_through(telemetry_, telemetry_rows, telemetry_path());
     detail::write_through(events_, event_rows, events_path());
     detail::write_through(records_, record, records_path());
+    detail::write_through(wall_times_, detail::wall_time_row(trace), wall_times_path());
     written_.insert({trace.group, trace.index});
     if (trace.telemetry.sample_count() > 0) telemetry_rows_written_ = true;
   }
@@ -174,14 +191,14 @@ class OutputFolder {
   std::filesystem::path records_path() const { return directory_ / records_file_name; }
   std::filesystem::path telemetry_path() const { return directory_ / telemetry_file_name; }
   std::filesystem::path events_path() const { return directory_ / events_file_name; }
+  std::filesystem::path wall_times_path() const { return directory_ / wall_times_file_name; }
 
   /// Reads the earlier run in the folder into resumed_ after checking it is this run's.
   void load_earlier_run() {
     LoadedRun earlier = load_run(directory_);
-    if (earlier.run.experiment != run_.experiment || earlier.run.seed != run_.seed) {
-      throw std::runtime_error(records_path().string() + " holds experiment \"" + earlier.run.experiment + "\" seed " +
-                               std::to_string(earlier.run.seed) + ", not \"" + run_.experiment + "\" seed " +
-                               std::to_string(run_.seed) + "; resume it with those, or write elsewhere");
+    if (const std::optional<std::string> difference = run_difference(earlier.run, run_)) {
+      throw FolderInUse(directory_.string() + " holds another run (" + *difference +
+                        "); resume it with the same options, --overwrite it, or write elsewhere");
     }
     resumed_ = std::move(earlier.traces);
     for (const Trace& trace : resumed_) {
@@ -202,6 +219,10 @@ class OutputFolder {
     detail::replace_file(events_path(), [&](std::ostream& output) {
       output << detail::events_header << '\n';
       for (const Trace& trace : resumed_) output << detail::event_rows(trace);
+    });
+    detail::replace_file(wall_times_path(), [&](std::ostream& output) {
+      output << detail::wall_times_header << '\n';
+      for (const Trace& trace : resumed_) output << detail::wall_time_row(trace);
     });
     detail::replace_file(records_path(), [&](std::ostream& output) {
       output << detail::header_record(run_).dump(-1, ' ', false, detail::Json::error_handler_t::replace) << '\n';
@@ -238,6 +259,7 @@ class OutputFolder {
   std::ofstream records_;
   std::ofstream telemetry_;
   std::ofstream events_;
+  std::ofstream wall_times_;
 };
 
 }  // namespace partrace::io

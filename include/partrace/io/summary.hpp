@@ -6,6 +6,7 @@
 /// Schema (times in seconds; a number that is not finite, or does not exist, is `null`):
 /// ```
 /// { "partrace_version": "0.1.0", "experiment": str, "configuration": {...}, "seed": uint,
+///   "complete": bool, "missing_particles": uint,  // when the configuration lists its groups
 ///   "groups": [ { "group": int, "name": str, "particles": uint,
 ///       "outcomes": {"success": uint, "failure": uint, "numerical_failure": uint},
 ///       "failure_kinds": {kind: uint},      // task failures by outcome_detail before its first ": "
@@ -35,7 +36,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -138,6 +141,37 @@ inline Json trace_summary_json(const Trace& trace) {
 
 }  // namespace detail
 
+/// How many particles the run `run` owes its folder: the particles of the groups its
+/// configuration lists (`groups`: [{name, particles}]) that its shard (`shard`: {index, count},
+/// the whole run when absent) runs; nothing when the configuration does not say.
+inline std::optional<std::size_t> expected_particles(const RunDescription& run) {
+  const detail::Json& configuration = run.configuration;
+  if (!configuration.is_object() || !configuration.contains("groups") || !configuration["groups"].is_array()) {
+    return std::nullopt;
+  }
+  std::size_t total = 0;
+  for (const detail::Json& group : configuration["groups"]) {
+    if (!group.is_object() || !group.contains("particles") || !group["particles"].is_number_integer() ||
+        group["particles"].get<long long>() < 0) {
+      return std::nullopt;
+    }
+    total += group["particles"].get<std::size_t>();
+  }
+  std::size_t shard_index = 0;
+  std::size_t shard_count = 1;
+  if (configuration.contains("shard")) {
+    const detail::Json& shard = configuration["shard"];
+    if (!shard.is_object() || !shard.contains("index") || !shard.contains("count") || !shard["index"].is_number_integer() ||
+        !shard["count"].is_number_integer() || shard["index"].get<long long>() < 0) {
+      return std::nullopt;
+    }
+    shard_index = shard["index"].get<std::size_t>();
+    shard_count = shard["count"].get<std::size_t>();
+    if (shard_count == 0 || shard_index >= shard_count) return std::nullopt;
+  }
+  return total / shard_count + (shard_index < total % shard_count ? 1 : 0);
+}
+
 /// The summary document of a run (schema in this file's comment).
 inline nlohmann::ordered_json summary_json(const RunDescription& run, const std::vector<Trace>& traces,
                                            const std::vector<analysis::GroupReport>& reports) {
@@ -146,6 +180,11 @@ inline nlohmann::ordered_json summary_json(const RunDescription& run, const std:
   summary["experiment"] = run.experiment;
   summary["configuration"] = run.configuration;
   summary["seed"] = run.seed;
+  if (const std::optional<std::size_t> expected = expected_particles(run)) {
+    const std::size_t missing = *expected > traces.size() ? *expected - traces.size() : 0;
+    summary["complete"] = missing == 0;
+    summary["missing_particles"] = missing;
+  }
   detail::Json groups = detail::Json::array();
   for (const analysis::GroupReport& report : reports) groups.push_back(detail::group_json(report));
   summary["groups"] = std::move(groups);
