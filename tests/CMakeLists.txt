@@ -15,6 +15,19 @@ target_compile_options(partrace_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DI
 target_include_directories(partrace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 doctest_discover_tests(partrace_tests)
 
+# A model or controller with a near-miss hook signature fails to compile with a sentence saying the
+# expected signature (the file must not compile; its `// expect:` lines are the sentences).
+if(NOT PARTRACE_SANITIZE)
+  get_target_property(partrace_eigen_include_dirs Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  string(REPLACE ";" "," partrace_compile_fail_includes "${PROJECT_SOURCE_DIR}/include;${partrace_eigen_include_dirs}")
+  add_test(NAME near_miss_hooks_fail_to_compile
+    COMMAND ${CMAKE_COMMAND}
+      -DCOMPILER=${CMAKE_CXX_COMPILER}
+      -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/near_miss_hooks.cpp
+      -DINCLUDES=${partrace_compile_fail_includes}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/expect_errors.cmake)
+endif()
+
 # Installs partrace into a scratch prefix and builds a small project against it with find_package
 # (a packaging check, run in the Release tree only).
 if(NOT PARTRACE_SANITIZE)

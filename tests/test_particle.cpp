@@ -317,4 +317,35 @@ TEST_CASE("bad ensemble input is refused before anything runs") {
   options.control_lag.jitter = -0.1;
   CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("jitter"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(ensemble.run({.shard = {3, 2}}), doctest::Contains("shard 3/2"), std::invalid_argument);
+  // A lag of 0.2 s at Holder's 5 ms period has 42 commands in flight: 16 cannot hold them.
+  options = {};
+  options.control_lag = {0.2, 0.0};
+  options.command_capacity = 16;
+  CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("raise it to at least 42"),
+                       std::invalid_argument);
+  options.command_capacity = 42;
+  CHECK(P(slider_uncertainty, Slider::Params{}, options).run(1, 0).outcome == Outcome::success);
+  Slider::Params massless;
+  massless.mass = 0.0;
+  CHECK_THROWS_AS(P(slider_uncertainty, massless, ParticleOptions{}), std::invalid_argument);
+}
+
+namespace {
+// A controller with a programming error: it writes past the command's end.
+struct OutOfRangeController {
+  explicit OutOfRangeController(const Slider::Params&) {}
+  double period() const { return 0.01; }
+  void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd> command) {
+    if (command.size() < 2) throw std::out_of_range("command has " + std::to_string(command.size()) + " entries, wrote entry 1");
+  }
+};
+}  // namespace
+
+TEST_CASE("a programming error in a particle stops the ensemble naming the particle; it is no numerical failure") {
+  using P = Particle<Slider, decltype(no_uncertainty), OutOfRangeController>;
+  ParticleOptions options;
+  options.duration = 0.1;
+  Ensemble<P> ensemble(P(no_uncertainty, Slider::Params{}, options), 3, 7);
+  CHECK_THROWS_WITH_AS(ensemble.run(), doctest::Contains("wrote entry 1"), std::logic_error);
+  CHECK_THROWS_WITH_AS(P(no_uncertainty, Slider::Params{}, options).run(7, 2), doctest::Contains("particle 2: "), std::logic_error);
 }

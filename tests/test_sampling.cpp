@@ -370,7 +370,7 @@ TEST_CASE("a distribution set samples every bound field and leaves the others no
   static_assert(TestSet::size() == 7);
   static_assert(TestSet::value_count() == 1 + 4 + 3 + 6 + 3 + 3 + 1);
   static_assert(ParameterDistributions<TestSet, TestParams>);
-  static_assert(sampling::check_parameter_distributions<TestSet, TestParams>());
+  static_assert((sampling::check_parameter_distributions<TestSet, TestParams>(), true));
   static_assert(!ParameterDistributions<TestSet, Vector3>);
 
   const TestParams nominal;

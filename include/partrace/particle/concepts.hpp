@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// What a particle's parts must provide, as C++20 concepts with `static_assert` checks whose
-/// messages say what to add.
+/// messages say what to add. An optional hook (metrics, failure_class, apply_command) is found by
+/// its name: a member of that name with another signature is an error saying the expected one.
 ///
 /// A **model** is a type with static members (a traits class):
 ///   - `Params`: the parameters the uncertainty perturbs (copyable);
@@ -19,8 +20,8 @@
 ///   - optionally `static std::optional<std::string> failure_class(const Params& nominal, const
 ///     Trace&)`: the kind of a task failure, read from the finished trace's whole record (events,
 ///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
-///     ("finger_tap: ball left on the table"), so summary.json carries it (if it throws, the
-///     trace ends as a numerical failure with the message);
+///     ("finger_tap: ball left on the table"), so summary.json carries it (a std::runtime_error
+///     it throws ends the trace as a numerical failure; a std::logic_error stops the run);
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
 ///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
 ///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
@@ -54,21 +55,104 @@ struct TraceStart {
 template <class T>
 concept InitialStateResult = std::same_as<T, State> || std::same_as<T, TraceStart>;
 
+/// The requirements on a model and a controller, one concept each. ParticleModel and
+/// ParticleController are their conjunctions; check_particle_model and check_particle_controller
+/// assert them one by one with a sentence saying what to write; the particle calls the hooks
+/// through the same concepts.
+namespace requirement {
+
+template <class M>
+concept HasParams = requires { typename M::Params; } && std::copy_constructible<typename M::Params>;
+
+template <class M>
+concept BuildsWorld = requires(const typename M::Params& p) {
+  { M::build_world(p) } -> std::same_as<World>;
+};
+
+template <class M>
+concept HasInitialState = requires(const typename M::Params& p, const World& w) {
+  { M::initial_state(p, w) } -> InitialStateResult;
+};
+
+template <class M>
+concept NamesChannels = requires {
+  { M::channel_names() } -> std::same_as<std::vector<std::string>>;
+};
+
+template <class M>
+concept RecordsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t, std::span<double> c) {
+  M::record(p, w, x, t, c);
+};
+template <class M>
+concept Records = RecordsWithParams<M> || requires(const World& w, const State& x, double t, std::span<double> c) {
+  M::record(w, x, t, c);
+};
+
+template <class M>
+concept FailsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t) {
+  { M::failure(p, w, x, t) } -> std::same_as<std::optional<std::string>>;
+};
+template <class M>
+concept HasFailure = FailsWithParams<M> || requires(const World& w, const State& x, double t) {
+  { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
+};
+
+// Optional hooks: a model without a member of the hook's name is fine; one with the name must
+// provide the hook's signature (a near miss would otherwise be silently never called).
+template <class M>
+concept NamesMetrics = requires { &M::metrics; };
+template <class M>
+concept MetricsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t) {
+  { M::metrics(p, w, x, t) } -> std::same_as<std::vector<NamedValue>>;
+};
+template <class M>
+concept HasMetrics = MetricsWithParams<M> || requires(const World& w, const State& x, double t) {
+  { M::metrics(w, x, t) } -> std::same_as<std::vector<NamedValue>>;
+};
+
+template <class M>
+concept NamesFailureClass = requires { &M::failure_class; };
+template <class M>
+concept HasFailureClass = requires(const typename M::Params& nominal, const Trace& trace) {
+  { M::failure_class(nominal, trace) } -> std::same_as<std::optional<std::string>>;
+};
+
+template <class M>
+concept NamesApplyCommand = requires { &M::apply_command; };
+template <class M>
+concept HasApplyCommand = requires(const World& w, const State& x, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau) {
+  { M::apply_command(w, x, command, tau) } -> std::same_as<void>;
+};
+
+/// An optional hook: absent (no member of its name), or present with its signature.
+template <bool named, bool well_formed>
+inline constexpr bool optional_hook = !named || well_formed;
+
+template <class M>
+concept HooksWellFormed = optional_hook<NamesMetrics<M>, HasMetrics<M>> &&
+                          optional_hook<NamesFailureClass<M>, HasFailureClass<M>> &&
+                          optional_hook<NamesApplyCommand<M>, HasApplyCommand<M>>;
+
+template <class C, class M>
+concept BuiltFromNominal = std::constructible_from<C, const typename M::Params&>;
+template <class C>
+concept HasPeriod = requires(const C& c) {
+  { c.period() } -> std::convertible_to<double>;
+};
+template <class C>
+concept Controls = requires(C& c, const SensorReadings& r, Eigen::Ref<Eigen::VectorXd> u) { c.control(r, u); };
+
+}  // namespace requirement
+
 /// A model a particle can simulate (see the file comment).
 template <class M>
-concept ParticleModel = requires(const typename M::Params& params, const World& world, const State& state, double time,
-                                 std::span<double> channels) {
-  requires std::copy_constructible<typename M::Params>;
-  { M::build_world(params) } -> std::same_as<World>;
-  { M::initial_state(params, world) } -> InitialStateResult;
-  { M::channel_names() } -> std::same_as<std::vector<std::string>>;
-  requires requires { M::record(world, state, time, channels); } || requires { M::record(params, world, state, time, channels); };
-  requires requires {
-    { M::failure(world, state, time) } -> std::same_as<std::optional<std::string>>;
-  } || requires {
-    { M::failure(params, world, state, time) } -> std::same_as<std::optional<std::string>>;
-  };
-};
+concept ParticleModel = requirement::HasParams<M> && requirement::BuildsWorld<M> && requirement::HasInitialState<M> &&
+                        requirement::NamesChannels<M> && requirement::Records<M> && requirement::HasFailure<M> &&
+                        requirement::HooksWellFormed<M>;
+
+/// A controller for model M: made from the nominal Params, with a period and a control law.
+template <class C, class M>
+concept ParticleController = requirement::BuiltFromNominal<C, M> && requirement::HasPeriod<C> && requirement::Controls<C>;
 
 namespace detail {
 
@@ -85,7 +169,7 @@ TraceStart trace_start(const typename M::Params& params, const World& world) {
 // Calls the model's record, failure and metrics in whichever form it provides.
 template <class M>
 void record_channels(const typename M::Params& params, const World& world, const State& state, double time, std::span<double> channels) {
-  if constexpr (requires { M::record(params, world, state, time, channels); }) {
+  if constexpr (requirement::RecordsWithParams<M>) {
     M::record(params, world, state, time, channels);
   } else {
     M::record(world, state, time, channels);
@@ -93,7 +177,7 @@ void record_channels(const typename M::Params& params, const World& world, const
 }
 template <class M>
 std::optional<std::string> task_failure(const typename M::Params& params, const World& world, const State& state, double time) {
-  if constexpr (requires { M::failure(params, world, state, time); }) {
+  if constexpr (requirement::FailsWithParams<M>) {
     return M::failure(params, world, state, time);
   } else {
     return M::failure(world, state, time);
@@ -101,9 +185,9 @@ std::optional<std::string> task_failure(const typename M::Params& params, const 
 }
 template <class M>
 std::vector<NamedValue> task_metrics(const typename M::Params& params, const World& world, const State& state, double time) {
-  if constexpr (requires { M::metrics(params, world, state, time); }) {
+  if constexpr (requirement::MetricsWithParams<M>) {
     return M::metrics(params, world, state, time);
-  } else if constexpr (requires { M::metrics(world, state, time); }) {
+  } else if constexpr (requirement::HasMetrics<M>) {
     return M::metrics(world, state, time);
   } else {
     return {};
@@ -112,62 +196,67 @@ std::vector<NamedValue> task_metrics(const typename M::Params& params, const Wor
 
 template <class M>
 void classify_failure(const typename M::Params& nominal, Trace& trace) {
-  if constexpr (requires { M::failure_class(nominal, trace); }) {
+  if constexpr (requirement::HasFailureClass<M>) {
     if (trace.outcome != Outcome::failure) return;
     if (const std::optional<std::string> kind = M::failure_class(nominal, trace)) trace.outcome_detail = *kind + ": " + trace.outcome_detail;
   }
 }
 
-}  // namespace detail
-
-/// A controller for model M: made from the nominal Params, with a period and a control law.
-template <class C, class M>
-concept ParticleController = std::constructible_from<C, const typename M::Params&> &&
-                             requires(C& controller, const C& constant, const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
-                               { constant.period() } -> std::convertible_to<double>;
-                               { controller.control(readings, command) };
-                             };
-
-/// Checks ParticleModel<M> member by member so that a misuse names what is missing.
+// The generalised forces of `command`: the model's actuators when it has apply_command, else the
+// command itself.
 template <class M>
-consteval bool check_particle_model() {
-  static_assert(requires { typename M::Params; }, "a particle model needs a nested `Params` type: the parameters the uncertainty perturbs");
-  static_assert(requires(const typename M::Params& p) {
-    { M::build_world(p) } -> std::same_as<World>;
-  }, "a particle model needs `static World build_world(const Params&)` that builds the robot and its environment");
-  static_assert(requires(const typename M::Params& p, const World& w) {
-    { M::initial_state(p, w) } -> InitialStateResult;
-  }, "a particle model needs `static State initial_state(const Params&, const World&)` (or one returning a "
-     "TraceStart): where a trace starts");
-  static_assert(requires {
-    { M::channel_names() } -> std::same_as<std::vector<std::string>>;
-  }, "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");
-  static_assert(requires(const typename M::Params& p, const World& w, const State& x, double t, std::span<double> c) {
-    requires requires { M::record(w, x, t, c); } || requires { M::record(p, w, x, t, c); };
-  }, "a particle model needs `static void record([const Params&,] const World&, const State&, double time, "
-     "std::span<double> channels)`");
-  static_assert(requires(const typename M::Params& p, const World& w, const State& x, double t) {
-    requires requires {
-      { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
-    } || requires {
-      { M::failure(p, w, x, t) } -> std::same_as<std::optional<std::string>>;
-    };
-  }, "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const State&, "
-     "double time)`; return std::nullopt while the task goes on");
-  return ParticleModel<M>;
+void apply_command(const World& world, const State& state, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau) {
+  if constexpr (requirement::HasApplyCommand<M>) {
+    M::apply_command(world, state, command, tau);
+  } else {
+    tau = command;
+  }
 }
 
-/// Checks ParticleController<C, M> so that a misuse names what is missing.
+}  // namespace detail
+
+/// Asserts each requirement of ParticleModel<M> with a sentence saying what to add or fix. Use
+/// as `static_assert((check_particle_model<M>(), true))`: the messages come from inside.
+template <class M>
+consteval void check_particle_model() {
+  static_assert(requirement::HasParams<M>,
+                "a particle model needs a nested, copyable `Params` type: the parameters the uncertainty perturbs");
+  if constexpr (requirement::HasParams<M>) {
+    static_assert(requirement::BuildsWorld<M>,
+                  "a particle model needs `static World build_world(const Params&)` that builds the robot and its environment");
+    static_assert(requirement::HasInitialState<M>,
+                  "a particle model needs `static State initial_state(const Params&, const World&)` (or one returning a "
+                  "TraceStart): where a trace starts");
+    static_assert(requirement::NamesChannels<M>,
+                  "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");
+    static_assert(requirement::Records<M>,
+                  "a particle model needs `static void record([const Params&,] const World&, const State&, double time, "
+                  "std::span<double> channels)`");
+    static_assert(requirement::HasFailure<M>,
+                  "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const "
+                  "State&, double time)`; return std::nullopt while the task goes on");
+    static_assert(requirement::optional_hook<requirement::NamesMetrics<M>, requirement::HasMetrics<M>>,
+                  "the model's `metrics` must be `static std::vector<NamedValue> metrics([const Params&,] const World&, "
+                  "const State&, double time)`; with another signature it would never be called");
+    static_assert(requirement::optional_hook<requirement::NamesFailureClass<M>, requirement::HasFailureClass<M>>,
+                  "the model's `failure_class` must be `static std::optional<std::string> failure_class(const Params& "
+                  "nominal, const Trace&)`; with another signature it would never be called");
+    static_assert(requirement::optional_hook<requirement::NamesApplyCommand<M>, requirement::HasApplyCommand<M>>,
+                  "the model's `apply_command` must be `static void apply_command(const World&, const State&, const "
+                  "Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`; with another signature it would never be "
+                  "called and tau would be the raw command");
+  }
+}
+
+/// Asserts each requirement of ParticleController<C, M> with a sentence saying what to add; use
+/// as check_particle_model.
 template <class C, class M>
-consteval bool check_particle_controller() {
-  static_assert(std::constructible_from<C, const typename M::Params&>,
+consteval void check_particle_controller() {
+  static_assert(requirement::BuiltFromNominal<C, M>,
                 "a controller must be constructible from the model's nominal `const Params&` (it never sees the true ones)");
-  static_assert(requires(const C& c) {
-    { c.period() } -> std::convertible_to<double>;
-  }, "a controller needs `double period() const`: its control period in seconds");
-  static_assert(requires(C& c, const SensorReadings& r, Eigen::Ref<Eigen::VectorXd> u) { c.control(r, u); },
+  static_assert(requirement::HasPeriod<C>, "a controller needs `double period() const`: its control period in seconds");
+  static_assert(requirement::Controls<C>,
                 "a controller needs `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd> command)`");
-  return ParticleController<C, M>;
 }
 
 /// The controller of a passive robot: never acts.

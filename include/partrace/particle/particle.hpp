@@ -22,8 +22,11 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace partrace {
@@ -61,20 +64,41 @@ struct ParticleOptions {
 template <class Model, class Distributions, class Controller>
 class Particle {
   using distributions_type = std::remove_cvref_t<Distributions>;
-  static_assert(check_particle_model<Model>());
-  static_assert(sampling::check_parameter_distributions<distributions_type, typename Model::Params>());
-  static_assert(check_particle_controller<Controller, Model>());
+  // The messages come from inside the checks; these asserts cannot fail themselves.
+  static_assert((check_particle_model<Model>(), true));
+  static_assert((sampling::check_parameter_distributions<distributions_type, typename Model::Params>(), true));
+  static_assert((check_particle_controller<Controller, Model>(), true));
 
  public:
   using model_type = Model;                     ///< the model
   using params_type = typename Model::Params;   ///< its parameters
   using controller_type = Controller;           ///< the controller
 
-  /// A particle type perturbing `nominal` with `distributions`; throws std::invalid_argument on
-  /// bad options.
+  /// A particle type perturbing `nominal` with `distributions`. Throws std::invalid_argument when
+  /// the options are bad, when the nominal model cannot be built, or when the control lag spans
+  /// more control periods than `options.command_capacity` commands can hold: such mistakes stop
+  /// the experiment before any particle runs instead of failing every particle.
   Particle(distributions_type distributions, params_type nominal, ParticleOptions options)
       : distributions_(std::move(distributions)), nominal_(std::move(nominal)), options_(options) {
     options_.validate();
+    Model::build_world(nominal_);
+    const double period = Controller(nominal_).period();
+    if (std::isfinite(period) && period > 0.0) {
+      const double lag = options_.control_lag.delay + options_.control_lag.jitter;
+      const double in_flight = std::floor(lag / period) + 2.0;
+      if (in_flight > static_cast<double>(options_.command_capacity)) {
+        std::ostringstream message;
+        message << "ParticleOptions: control_lag (delay " << options_.control_lag.delay << " s + jitter "
+                << options_.control_lag.jitter << " s) spans " << lag / period << " control periods of " << period
+                << " s, so up to " << in_flight << " commands are in flight; command_capacity is "
+                << options_.command_capacity << " (raise it to at least " << in_flight << ")";
+        throw std::invalid_argument(message.str());
+      }
+    } else if (!(period == std::numeric_limits<double>::infinity())) {
+      std::ostringstream message;
+      message << "the controller's period() must be positive (s) or infinity for none, got " << period;
+      throw std::invalid_argument(message.str());
+    }
   }
 
   const params_type& nominal() const { return nominal_; }       ///< the nominal (expected) parameters
@@ -88,8 +112,11 @@ class Particle {
     return distributions_.sample(stream, nominal_);
   }
 
-  /// Traces particle `index`. Never throws for a numerical problem: a failed initial state, a
-  /// non-finite state or a contact-solver failure ends the trace as Outcome::numerical_failure.
+  /// Traces particle `index`. Never throws for a numerical problem: a sampled model that cannot
+  /// be built or started, a non-finite state or a contact-solver failure ends the trace as
+  /// Outcome::numerical_failure. A programming error met while simulating (a std::logic_error,
+  /// e.g. from a hook or the controller) is no numerical failure: it is thrown on, naming the
+  /// particle, and stops the ensemble.
   Trace run(std::uint64_t seed, std::size_t index) const { return run(true_parameters(seed, index), seed, index); }
 
   /// Traces particle `index` with the true parameters `truth` in place of its sampled ones, e.g. a
@@ -103,15 +130,26 @@ class Particle {
     trace.index = index;
     trace.parameters = distributions_.values(truth);
     trace.telemetry.channel_names = Model::channel_names();
+    std::optional<World> world;
+    TraceStart start_state;
     try {
-      const World world = Model::build_world(truth);
-      TraceStart start = detail::trace_start<Model>(truth, world);
-      trace.metrics = std::move(start.labels);
-      simulate(truth, world, start.state, seed, index, trace);
-      detail::classify_failure<Model>(nominal_, trace);
+      world.emplace(Model::build_world(truth));
+      start_state = detail::trace_start<Model>(truth, *world);
     } catch (const std::exception& error) {
       trace.outcome = Outcome::numerical_failure;
-      trace.outcome_detail = error.what();
+      trace.outcome_detail = std::string("the sampled model could not be built or started: ") + error.what();
+    }
+    if (world) {
+      trace.metrics = std::move(start_state.labels);
+      try {
+        simulate(truth, *world, start_state.state, seed, index, trace);
+        detail::classify_failure<Model>(nominal_, trace);
+      } catch (const std::logic_error& error) {
+        throw std::logic_error("particle " + std::to_string(index) + ": " + error.what());
+      } catch (const std::exception& error) {
+        trace.outcome = Outcome::numerical_failure;
+        trace.outcome_detail = error.what();
+      }
     }
     trace.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return trace;
@@ -124,11 +162,7 @@ class Particle {
     const CommandPipeline& commands;
     Trace& trace;
     void operator()(const State& x, double, Eigen::Ref<Eigen::VectorXd> tau) {
-      if constexpr (requires { Model::apply_command(world, x, commands.active(), tau); }) {
-        Model::apply_command(world, x, commands.active(), tau);
-      } else {
-        tau = commands.active();
-      }
+      detail::apply_command<Model>(world, x, commands.active(), tau);
     }
     void on_contact_event(const contact::ContactEvent& event) {
       trace.events.push_back({event.time, event.kind, world.geom_name(event.geom_a), world.geom_name(event.geom_b),

@@ -36,33 +36,42 @@ concept QuantileDistribution = std::copy_constructible<D> &&
                                  { distribution.quantile(unit, nominal) } -> std::convertible_to<double>;
                                };
 
+/// The requirements on a distribution set, one concept each (ParameterDistributions is their
+/// conjunction; check_parameter_distributions asserts them one by one).
+namespace requirement {
+template <class Set, class Params>
+concept SamplesParams = requires(const Set& set, RandomStream& stream, const Params& params) {
+  { set.sample(stream, params) } -> std::same_as<Params>;
+};
+template <class Set, class Params>
+concept NamesValues = requires(const Set& set, const Params& params) {
+  { set.values(params) } -> std::same_as<std::vector<NamedValue>>;
+};
+template <class Set>
+concept CountsFields = requires {
+  { Set::size() } -> std::convertible_to<std::size_t>;
+};
+}  // namespace requirement
+
 /// Set samples a particle's true `Params` from the nominal ones and lists the bound values.
 template <class Set, class Params>
-concept ParameterDistributions =
-    std::copy_constructible<Params> && requires(const Set& set, RandomStream& stream, const Params& params) {
-      { set.sample(stream, params) } -> std::same_as<Params>;
-      { set.values(params) } -> std::same_as<std::vector<NamedValue>>;
-      { Set::size() } -> std::convertible_to<std::size_t>;
-    };
+concept ParameterDistributions = std::copy_constructible<Params> && requirement::SamplesParams<Set, Params> &&
+                                 requirement::NamesValues<Set, Params> && requirement::CountsFields<Set>;
 
-/// True when `Set` models `ParameterDistributions<Set, Params>`; otherwise compilation stops at
-/// a `static_assert` that names the missing member. Use as
-/// `static_assert(check_parameter_distributions<Set, Params>())`.
+/// Asserts each requirement of `ParameterDistributions<Set, Params>` with a sentence naming what
+/// is missing. Use as `static_assert((check_parameter_distributions<Set, Params>(), true))`: the
+/// messages come from inside.
 template <class Set, class Params>
-consteval bool check_parameter_distributions() {
+consteval void check_parameter_distributions() {
   static_assert(std::copy_constructible<Params>, "the model's Params must be copy constructible: a particle's true "
                                                  "parameters start as a copy of the nominal ones");
-  static_assert(requires(const Set& set, RandomStream& stream, const Params& params) {
-    { set.sample(stream, params) } -> std::same_as<Params>;
-  }, "a distribution set must provide `Params sample(RandomStream&, const Params& nominal) const`; make it with "
-     "distributions(field<&Params::member>(\"name\", distribution), ...)");
-  static_assert(requires(const Set& set, const Params& params) {
-    { set.values(params) } -> std::same_as<std::vector<NamedValue>>;
-  }, "a distribution set must provide `std::vector<NamedValue> values(const Params&) const` naming its fields");
-  static_assert(requires {
-    { Set::size() } -> std::convertible_to<std::size_t>;
-  }, "a distribution set must provide `static constexpr std::size_t size()`, the number of bound fields");
-  return ParameterDistributions<Set, Params>;
+  static_assert(requirement::SamplesParams<Set, Params>,
+                "a distribution set must provide `Params sample(RandomStream&, const Params& nominal) const`; make it "
+                "with distributions(field<&Params::member>(\"name\", distribution), ...)");
+  static_assert(requirement::NamesValues<Set, Params>,
+                "a distribution set must provide `std::vector<NamedValue> values(const Params&) const` naming its fields");
+  static_assert(requirement::CountsFields<Set>,
+                "a distribution set must provide `static constexpr std::size_t size()`, the number of bound fields");
 }
 
 }  // namespace partrace::sampling
