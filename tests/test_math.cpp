@@ -164,3 +164,16 @@ TEST_CASE("twist exponential equals the integral of a constant body twist") {
   const Transform small = twist_exp(twist * 1e-7);
   CHECK((small.translation - twist.tail<3>() * 1e-7).norm() < 1e-13);
 }
+
+TEST_CASE("roll, pitch and yaw invert Rz(yaw) Ry(pitch) Rx(roll)") {
+  for (const Vector3 angles : {Vector3(0.3, -0.4, 2.5), Vector3(-3.0, 1.2, -0.1), Vector3(0.0, 0.0, 0.0)}) {
+    const Matrix3 rotation = rotation_from_roll_pitch_yaw(angles);
+    const Matrix3 by_hand = (Eigen::AngleAxisd(angles.z(), Vector3::UnitZ()) * Eigen::AngleAxisd(angles.y(), Vector3::UnitY()) *
+                             Eigen::AngleAxisd(angles.x(), Vector3::UnitX()))
+                                .toRotationMatrix();
+    CHECK((rotation - by_hand).norm() < 1e-15);
+    CHECK((roll_pitch_yaw(rotation) - angles).norm() < 1e-12);
+  }
+  // A pure roll of 0.5 rad tips the body's y axis toward world z by sin 0.5.
+  CHECK(rotation_from_roll_pitch_yaw(Vector3(0.5, 0.0, 0.0))(2, 1) == doctest::Approx(std::sin(0.5)).epsilon(1e-15));
+}

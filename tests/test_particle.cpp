@@ -5,6 +5,7 @@
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/particle.hpp>
 #include <partrace/sampling.hpp>
+#include <partrace/sim/free_body.hpp>
 
 #include <doctest/doctest.h>
 
@@ -348,4 +349,30 @@ TEST_CASE("a programming error in a particle stops the ensemble naming the parti
   Ensemble<P> ensemble(P(no_uncertainty, Slider::Params{}, options), 3, 7);
   CHECK_THROWS_WITH_AS(ensemble.run(), doctest::Contains("wrote entry 1"), std::logic_error);
   CHECK_THROWS_WITH_AS(P(no_uncertainty, Slider::Params{}, options).run(7, 2), doctest::Contains("particle 2: "), std::logic_error);
+}
+
+TEST_CASE("a free body placed and set moving through the kit reads back through the kinematics") {
+  ModelBuilder builder;
+  const Transform placement{rotation_from_roll_pitch_yaw(Vector3(0.2, -0.1, 0.7)), Vector3(0.5, -0.3, 0.1)};
+  builder.add_body("base", "world", JointSpec::free("float", placement), SpatialInertia(2.0, Vector3::Zero(), Matrix3::Identity() * 0.1));
+  builder.add_body("arm", "base", JointSpec::revolute("shoulder", Vector3::UnitY()), SpatialInertia(1.0, Vector3(0, 0, 0.2), Matrix3::Identity() * 0.01));
+  const Model model = builder.build();
+  State state = State::neutral(model);
+  const Transform X_WB{rotation_from_roll_pitch_yaw(Vector3(0.4, 0.3, -2.0)), Vector3(1.0, 2.0, 0.7)};
+  const Vector3 omega_world(0.3, -1.2, 2.0);
+  const Vector3 velocity_world(-0.5, 0.25, 1.5);
+  set_free_body_pose(model, state, 0, X_WB);
+  set_free_body_velocity(model, state, 0, omega_world, velocity_world);
+  Data data(model);
+  forward_kinematics(model, data, state.q, state.v);
+  CHECK((data.X_world[0].rotation - X_WB.rotation).norm() < 1e-14);
+  CHECK((data.X_world[0].translation - X_WB.translation).norm() < 1e-14);
+  CHECK((angular_velocity_world(model, data, 0) - omega_world).norm() < 1e-14);
+  CHECK((point_velocity(model, data, 0, Vector3::Zero()) - velocity_world).norm() < 1e-14);
+  CHECK((free_body_pose(model, state, 0).translation - X_WB.translation).norm() < 1e-14);
+  CHECK((free_body_linear_velocity(model, state, 0) - velocity_world).norm() < 1e-14);
+  CHECK((free_body_angular_velocity(model, state, 0) - omega_world).norm() < 1e-14);
+  CHECK((free_body_roll_pitch_yaw(model, state, 0) - Vector3(0.4, 0.3, -2.0)).norm() < 1e-12);
+  CHECK_THROWS_WITH_AS(set_free_body_pose(model, state, 1, X_WB), doctest::Contains("\"arm\" is not a free body"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(free_body_pose(model, state, 7), doctest::Contains("body index 7"), std::invalid_argument);
 }

@@ -2,6 +2,7 @@
 /// \file
 /// The simulation layer: World, State and the time-stepping integrator.
 
+#include <partrace/sim/free_body.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/step_status.hpp>
 #include <partrace/sim/time_stepper.hpp>

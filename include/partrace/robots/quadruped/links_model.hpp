@@ -10,6 +10,7 @@
 /// so that contact sequences read like the paper's ("RF/obstacle"). To keep contacts few, the
 /// feet touch the ground and the curb, the shins only the curb, the base both; nothing else.
 
+#include <partrace/math/roll_pitch_yaw.hpp>
 #include <partrace/multibody/kinematics.hpp>
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/particle/concepts.hpp>
@@ -29,13 +30,6 @@ namespace partrace::robots::quadruped {
 inline constexpr int base_body = 0;
 /// Velocity index of the first actuated joint: the free base takes dofs 0 .. 5.
 inline constexpr int first_joint_dof = 6;
-
-/// Roll, pitch and yaw (rad) of a base whose attitude is R = Rz(yaw) Ry(pitch) Rx(roll); roll and
-/// yaw in (-pi, pi], pitch in [-pi/2, pi/2].
-inline Vector3 roll_pitch_yaw(const Matrix3& rotation) {
-  return {std::atan2(rotation(2, 1), rotation(2, 2)), std::asin(std::clamp(-rotation(2, 0), -1.0, 1.0)),
-          std::atan2(rotation(1, 0), rotation(0, 0))};
-}
 
 namespace detail {
 
