@@ -46,7 +46,7 @@ struct Data {
   Eigen::VectorXd bias_forces;              ///< (nv) C(q, v) v + g(q); bias_forces
   Eigen::VectorXd tau;                      ///< (nv) generalised force; inverse_dynamics
   Eigen::VectorXd qdd;                      ///< (nv) generalised acceleration; forward_dynamics
-  Eigen::VectorXd passive_forces;           ///< (nv) joint damping forces -d qdot; passive_forces
+  Eigen::VectorXd passive_forces;           ///< (nv) joint damping and spring forces -d qdot - k (q - q_ref); passive_forces
 };
 
 }  // namespace partrace

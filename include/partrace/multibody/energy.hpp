@@ -16,12 +16,12 @@ inline double kinetic_energy(const Model& model, const Data& data) {
   return energy;
 }
 
-/// Gravitational potential energy (J) relative to the world origin; needs poses.
+/// Gravitational potential energy (J) relative to the world origin (joint springs not included); needs poses.
 inline double potential_energy(const Model& model, const Data& data) {
   double energy = 0.0;
   for (int i = 0; i < model.body_count(); ++i) {
     const SpatialInertia& inertia = model.bodies[i].inertia;
-    energy -= inertia.mass() * model.gravity.dot(data.X_world[i].apply(inertia.com()));
+    if (inertia.mass() > 0.0) energy -= inertia.mass() * model.gravity.dot(data.X_world[i].apply(inertia.com()));
   }
   return energy;
 }
@@ -32,7 +32,7 @@ inline Vector3 centre_of_mass(const Model& model, const Data& data) {
   double mass = 0.0;
   for (int i = 0; i < model.body_count(); ++i) {
     const SpatialInertia& inertia = model.bodies[i].inertia;
-    weighted += inertia.mass() * data.X_world[i].apply(inertia.com());
+    if (inertia.mass() > 0.0) weighted += inertia.mass() * data.X_world[i].apply(inertia.com());
     mass += inertia.mass();
   }
   return weighted / mass;

@@ -66,9 +66,15 @@ inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
   return data.tau;
 }
 
-/// Joint damping forces -d qdot. Fills and returns `data.passive_forces`; needs forward_kinematics.
+/// Joint damping and spring forces -d qdot - k (q - q_ref) (N m or N per dof). Fills and returns
+/// `data.passive_forces`; needs forward_kinematics.
 inline const Eigen::VectorXd& passive_forces(const Model& model, Data& data) {
   data.passive_forces = -model.damping.cwiseProduct(data.v);
+  for (int dof = 0; dof < model.nv; ++dof) {
+    if (model.stiffness(dof) != 0.0) {
+      data.passive_forces(dof) -= model.stiffness(dof) * (data.q(model.dof_q_index[dof]) - model.spring_reference(dof));
+    }
+  }
   return data.passive_forces;
 }
 

@@ -81,6 +81,13 @@ struct JointSpec {
     copy.upper = upper_limit;
     return copy;
   }
+  /// Returns a copy with a joint spring of `joint_stiffness` (N m/rad or N/m) relaxed at `reference` (rad or m).
+  JointSpec with_spring(double joint_stiffness, double reference = 0.0) const {
+    JointSpec copy = *this;
+    copy.stiffness = joint_stiffness;
+    copy.spring_reference = reference;
+    return copy;
+  }
   /// Returns a copy with viscous damping and armature.
   JointSpec with_damping(double joint_damping, double joint_armature = 0.0) const {
     JointSpec copy = *this;

@@ -19,7 +19,7 @@ inline constexpr int world_index = -1;
 struct Body {
   std::string name;            ///< unique body name
   int parent = world_index;    ///< parent body index (world_index for the world); parent < own index
-  SpatialInertia inertia;      ///< inertia in the body frame
+  SpatialInertia inertia;      ///< inertia in the body frame; zero for a massless link between joints
   std::string joint_name;      ///< name of the joint to the parent
   JointType joint_type = JointType::fixed;
   Vector3 joint_axis = Vector3::UnitZ();  ///< unit axis in the joint (= body) frame
@@ -44,6 +44,9 @@ class Model {
   Eigen::VectorXd upper_limit;             ///< per dof position limit (rad or m; +inf if none)
   Eigen::VectorXd damping;                 ///< per dof viscous damping
   Eigen::VectorXd armature;                ///< per dof rotor inertia added to the mass matrix
+  Eigen::VectorXd stiffness;               ///< per dof joint spring stiffness (N m/rad or N/m; 0 for free joints)
+  Eigen::VectorXd spring_reference;        ///< per dof spring rest position (rad or m)
+  std::vector<int> dof_q_index;            ///< per dof: its configuration coordinate (revolute, prismatic) or -1 (free)
 
   /// Number of bodies (the world not counted).
   int body_count() const { return static_cast<int>(bodies.size()); }

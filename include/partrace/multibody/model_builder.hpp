@@ -19,7 +19,10 @@ class ModelBuilder {
   static constexpr std::string_view world = "world";
 
   /// Adds body `name` hanging from `parent` (a body name or `world`) by `joint`, with `inertia`
-  /// about the body frame (which coincides with the joint frame after the joint's motion).
+  /// about the body frame (which coincides with the joint frame after the joint's motion). The
+  /// zero inertia `SpatialInertia{}` makes a massless link, which chains several joints into one
+  /// rigid body (as an MJCF body with several joints); one with a moving joint needs a descendant
+  /// with mass.
   ModelBuilder& add_body(std::string name, std::string parent, JointSpec joint, const SpatialInertia& inertia) {
     pending_.push_back({std::move(name), std::move(parent), std::move(joint), inertia});
     return *this;
@@ -77,6 +80,7 @@ class ModelBuilder {
       model.bodies.push_back(std::move(body));
     }
     fill_dof_tables(model, order);
+    validate_massless_links(model);
     return model;
   }
 
@@ -115,8 +119,13 @@ class ModelBuilder {
     return order;
   }
 
+  static bool is_massless(const SpatialInertia& inertia) {
+    return inertia.mass() == 0.0 && inertia.first_moment().isZero(0.0) && inertia.inertia_about_origin().isZero(0.0);
+  }
+
   static SpatialInertia validated_inertia(const Pending& p) {
     const std::string who = "ModelBuilder: body '" + p.name + "'";
+    if (is_massless(p.inertia)) return p.inertia;
     const double mass = p.inertia.mass();
     if (!(std::isfinite(mass) && mass > 0.0)) {
       std::ostringstream message;
@@ -162,6 +171,14 @@ class ModelBuilder {
     if (!(std::isfinite(joint.armature) && joint.armature >= 0.0)) {
       fail("joint '" + joint.name + "'", "has armature " + describe(joint.armature) + "; need a finite value >= 0");
     }
+    if (!(std::isfinite(joint.stiffness) && joint.stiffness >= 0.0) || !std::isfinite(joint.spring_reference)) {
+      fail("joint '" + joint.name + "'", "has stiffness " + describe(joint.stiffness) + " and spring reference " +
+                                             describe(joint.spring_reference) + "; need finite values, stiffness >= 0");
+    }
+    if (joint.stiffness != 0.0 && joint.type != JointType::revolute && joint.type != JointType::prismatic) {
+      fail("joint '" + joint.name + "'", "is " + std::string(to_string(joint.type)) + " and cannot have a spring (stiffness " +
+                                             describe(joint.stiffness) + ")");
+    }
     if (joint.type == JointType::free && (std::isfinite(joint.lower) || std::isfinite(joint.upper))) {
       fail("joint '" + joint.name + "'", "is free and cannot have position limits");
     }
@@ -174,6 +191,9 @@ class ModelBuilder {
     model.upper_limit.resize(model.nv);
     model.damping.resize(model.nv);
     model.armature.resize(model.nv);
+    model.stiffness.resize(model.nv);
+    model.spring_reference.resize(model.nv);
+    model.dof_q_index.assign(model.nv, -1);
     for (int b = 0; b < model.body_count(); ++b) {
       const Body& body = model.bodies[b];
       const JointSpec& joint = pending_[order[b]].joint;
@@ -193,7 +213,25 @@ class ModelBuilder {
         model.upper_limit(dof) = joint.upper;
         model.damping(dof) = joint.damping;
         model.armature(dof) = joint.armature;
+        model.stiffness(dof) = joint.stiffness;
+        model.spring_reference(dof) = joint.spring_reference;
+        if (body.joint_type == JointType::revolute || body.joint_type == JointType::prismatic) model.dof_q_index[dof] = body.q_index;
         previous = dof;
+      }
+    }
+  }
+
+  // A massless body with a moving joint must carry a body with mass below it, or that joint would
+  // have no inertia; a massless welded body (a frame) is harmless.
+  static void validate_massless_links(const Model& model) {
+    std::vector<char> carries_mass(model.bodies.size(), 0);
+    for (int b = model.body_count() - 1; b >= 0; --b) {
+      if (model.bodies[b].inertia.mass() > 0.0) carries_mass[b] = 1;
+      if (carries_mass[b] && model.bodies[b].parent != world_index) carries_mass[model.bodies[b].parent] = 1;
+    }
+    for (int b = 0; b < model.body_count(); ++b) {
+      if (!carries_mass[b] && model.bodies[b].nv > 0) {
+        fail("body '" + model.bodies[b].name + "'", "is massless, has a moving joint and no descendant with mass");
       }
     }
   }
