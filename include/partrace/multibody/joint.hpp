@@ -56,6 +56,8 @@ struct JointSpec {
   double upper = std::numeric_limits<double>::infinity();   ///< upper position limit (rad or m)
   double damping = 0.0;                       ///< viscous damping (N m s/rad or N s/m)
   double armature = 0.0;                      ///< rotor inertia added to the mass matrix (kg m^2 or kg)
+  double stiffness = 0.0;                     ///< joint spring stiffness (N m/rad or N/m); revolute and prismatic only
+  double spring_reference = 0.0;              ///< joint position at which the spring is relaxed (rad or m)
 
   /// A welded joint.
   static JointSpec fixed(std::string name, const Transform& placement = {}) {
