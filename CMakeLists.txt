@@ -37,6 +37,21 @@ target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd nlohma
 
 install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS partrace EXPORT partraceTargets)
+
+# partrace::mjcf: the MJCF loader (include/partrace/mjcf.hpp), for those who load model files; it
+# alone needs an XML parser (tinyxml2, MuJoCo's own). Consumers ask for it with
+# find_package(partrace COMPONENTS mjcf).
+find_package(tinyxml2 QUIET)
+set(partrace_with_mjcf ${tinyxml2_FOUND})
+if(partrace_with_mjcf)
+  add_library(partrace_mjcf INTERFACE)
+  add_library(partrace::mjcf ALIAS partrace_mjcf)
+  set_target_properties(partrace_mjcf PROPERTIES EXPORT_NAME mjcf)
+  target_link_libraries(partrace_mjcf INTERFACE partrace tinyxml2::tinyxml2)
+  install(TARGETS partrace_mjcf EXPORT partraceTargets)
+else()
+  message(STATUS "partrace: tinyxml2 not found, so no partrace::mjcf (the MJCF loader) and no MJCF tests or example")
+endif()
 set(partrace_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/partrace)
 install(EXPORT partraceTargets NAMESPACE partrace:: DESTINATION ${partrace_cmake_dir})
 configure_package_config_file(cmake/partraceConfig.cmake.in

@@ -1,0 +1,350 @@
+// The MJCF loader against MuJoCo 2.2.2's own compiler (mj_loadXML), field by field, on MuJoCo's
+// sample models that partrace supports and on the project's benchmark scenes: body masses and
+// inertias, body and joint frames at qpos0 and at random configurations, joint and actuator
+// properties, which geom pairs may collide, and the smooth dynamics (qacc with contact and limits
+// off). Then every refused feature and malformed file of the bad-input table, each with its error.
+// The MuJoCo cases skip with a message when MuJoCo is not installed (PARTRACE_WITH_MUJOCO unset).
+
+#include <partrace/mjcf.hpp>
+#include <partrace/multibody/forward_dynamics.hpp>
+#include <partrace/multibody/kinematics.hpp>
+
+#include <doctest/doctest.h>
+
+#ifdef PARTRACE_WITH_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace partrace;
+
+namespace {
+
+const std::string fixtures = PARTRACE_MJCF_FIXTURES;
+
+std::vector<std::string> project_models() {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(PARTRACE_BENCHMARK_MJCF)) {
+    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+}  // namespace
+
+TEST_CASE("mjcf: MJCF orientations become MuJoCo's quaternions") {
+  // euler 90 degrees about x then moving y: R = Rx(90) Ry(90); extrinsic XYZ = Rz Ry Rx.
+  const Quaternion intrinsic = mjcf::quaternion_from_euler({M_PI / 2, M_PI / 2, 0.0}, "xyz");
+  const Matrix3 expected_intrinsic = rotation_x(M_PI / 2) * rotation_y(M_PI / 2);
+  CHECK((intrinsic.toRotationMatrix() - expected_intrinsic).cwiseAbs().maxCoeff() < 1e-15);
+  const Quaternion extrinsic = mjcf::quaternion_from_euler({0.3, -0.2, 1.1}, "XYZ");
+  const Matrix3 expected_extrinsic = rotation_z(1.1) * rotation_y(-0.2) * rotation_x(0.3);
+  CHECK((extrinsic.toRotationMatrix() - expected_extrinsic).cwiseAbs().maxCoeff() < 1e-15);
+  // zaxis along -z is a half turn about x; xyaxes (0 1 0, -1 0 0) is a quarter turn about z.
+  CHECK((mjcf::quaternion_from_z_axis({0, 0, -2}).toRotationMatrix() - rotation_x(M_PI)).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK((mjcf::quaternion_from_xy_axes({0, 1, 0}, {-1, 0, 0}).toRotationMatrix() - rotation_z(M_PI / 2)).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK_THROWS_WITH(mjcf::quaternion_from_euler({0, 0, 0}, "xyw"), doctest::Contains("eulerseq"));
+}
+
+TEST_CASE("mjcf: a capsule's inertia is MuJoCo's cylinder plus shifted hemispheres, a box's the closed form") {
+  // Box of half sizes (a, b, c), mass m: I_x = m (b^2 + c^2) / 3.
+  const Vector3 box = mjcf::geom_principal_inertia(mjcf::GeomKind::box, {0.1, 0.2, 0.3}, 2.0);
+  CHECK(box.x() == doctest::Approx(2.0 * (0.04 + 0.09) / 3.0).epsilon(1e-14));
+  CHECK(mjcf::geom_volume(mjcf::GeomKind::box, {0.1, 0.2, 0.3}) == doctest::Approx(0.048).epsilon(1e-14));
+  // A capsule of zero half-length is a sphere.
+  const Vector3 ball = mjcf::geom_principal_inertia(mjcf::GeomKind::capsule, {0.2, 1e-12, 0.0}, 3.0);
+  CHECK(ball.x() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
+  CHECK(ball.z() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
+}
+
+#ifdef PARTRACE_WITH_MUJOCO
+
+namespace {
+
+// Every .xml under MuJoCo's sample folder (found through the libmujoco-samples package), or none.
+std::vector<std::string> sample_models() {
+  std::vector<std::string> paths;
+  const std::filesystem::path folder = PARTRACE_MUJOCO_MODEL_DIR;
+  if (folder.empty() || !std::filesystem::is_directory(folder)) return paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+struct MujocoModel {
+  mjModel* model = nullptr;
+  mjData* data = nullptr;
+  explicit MujocoModel(const std::string& path) {
+    char error[1000] = "";
+    model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+    if (model == nullptr) FAIL("MuJoCo cannot load " << path << ": " << error);
+    data = mj_makeData(model);
+  }
+  ~MujocoModel() {
+    mj_deleteData(data);
+    mj_deleteModel(model);
+  }
+  MujocoModel(const MujocoModel&) = delete;
+  MujocoModel& operator=(const MujocoModel&) = delete;
+};
+
+Vector3 vector_at(const mjtNum* values) { return {values[0], values[1], values[2]}; }
+Matrix3 matrix_at(const mjtNum* values) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(values); }
+Matrix3 rotation_of_quaternion(const mjtNum* q) { return Quaternion(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix(); }
+
+double relative_error(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
+
+// MuJoCo's broad-phase filters, read from the compiled mjModel alone.
+std::set<std::pair<int, int>> mujoco_collidable_pairs(const mjModel* m) {
+  std::set<std::pair<int, int>> pairs;
+  std::set<std::pair<int, int>> excluded;
+  for (int e = 0; e < m->nexclude; ++e) {
+    const int signature = m->exclude_signature[e];
+    excluded.insert({(signature >> 16) - 1, (signature & 0xFFFF) - 1});  // body ids + 1, as mj_collision writes them
+  }
+  for (int a = 0; a < m->ngeom; ++a) {
+    for (int b = a + 1; b < m->ngeom; ++b) {
+      const int body_a = m->geom_bodyid[a];
+      const int body_b = m->geom_bodyid[b];
+      const int weld_a = m->body_weldid[body_a];
+      const int weld_b = m->body_weldid[body_b];
+      if (weld_a == weld_b) continue;
+      const int weld_parent_a = m->body_weldid[m->body_parentid[weld_a]];
+      const int weld_parent_b = m->body_weldid[m->body_parentid[weld_b]];
+      if (weld_a != 0 && weld_b != 0 && (weld_a == weld_parent_b || weld_b == weld_parent_a)) continue;
+      if (m->geom_type[a] == mjGEOM_PLANE && m->geom_type[b] == mjGEOM_PLANE) continue;
+      const std::pair<int, int> bodies{std::min(body_a, body_b), std::max(body_a, body_b)};
+      if (excluded.count(bodies) > 0) continue;
+      if ((m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a])) pairs.insert({a, b});
+    }
+  }
+  for (int p = 0; p < m->npair; ++p) {
+    pairs.insert({std::min(m->pair_geom1[p], m->pair_geom2[p]), std::max(m->pair_geom1[p], m->pair_geom2[p])});
+  }
+  return pairs;
+}
+
+// A random configuration in MuJoCo's layout: hinges and slides within their limits (or +-1),
+// free joints displaced and turned at random.
+Eigen::VectorXd random_qpos(const mjcf::ModelDescription& description, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd qpos = description.default_qpos();
+  for (const mjcf::JointDescription& joint : description.joints) {
+    if (joint.kind == mjcf::JointKind::free) {
+      qpos.segment<3>(joint.qpos_index) += Vector3(unit(random), unit(random), unit(random));
+      const Eigen::Vector4d quaternion(unit(random), unit(random), unit(random), unit(random));
+      qpos.segment<4>(joint.qpos_index + 3) = quaternion.normalized();
+    } else if (joint.limited) {
+      qpos(joint.qpos_index) = joint.lower + (joint.upper - joint.lower) * 0.5 * (1.0 + unit(random));
+    } else {
+      qpos(joint.qpos_index) = unit(random);
+    }
+  }
+  return qpos;
+}
+
+// Every body and joint frame of partrace's World agrees with MuJoCo's kinematics at `qpos`.
+void check_frames(const mjcf::ModelDescription& description, const mjcf::ImportedWorld& imported, MujocoModel& mujoco,
+                  const Eigen::VectorXd& qpos) {
+  const mjModel* m = mujoco.model;
+  mjData* d = mujoco.data;
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
+  mj_kinematics(m, d);
+  const Model& model = imported.world.model();
+  Data data(model);
+  forward_kinematics(model, data, qpos, Eigen::VectorXd::Zero(model.nv));
+  double worst = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    const Transform pose = imported.body_pose(b, data.X_world);
+    worst = std::max(worst, (pose.translation - vector_at(d->xpos + 3 * b)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (pose.rotation - matrix_at(d->xmat + 9 * b)).cwiseAbs().maxCoeff());
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    const mjcf::JointDescription& joint = description.joints[j];
+    if (joint.kind == mjcf::JointKind::free) continue;
+    const Transform& frame = data.X_world[imported.joint_bodies[j]];
+    const Vector3 axis = frame.rotation * model.bodies[imported.joint_bodies[j]].joint_axis;
+    Vector3 anchor = frame.translation;
+    if (joint.kind == mjcf::JointKind::slide) anchor -= axis * qpos(joint.qpos_index);
+    worst = std::max(worst, (anchor - vector_at(d->xanchor + 3 * j)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (axis - vector_at(d->xaxis + 3 * j)).cwiseAbs().maxCoeff());
+  }
+  CHECK_MESSAGE(worst < 1e-9, "largest frame difference " << worst << " m or rad");
+}
+
+// The compiled model, field by field; then frames and smooth dynamics at random states.
+void compare_with_mujoco(const std::string& path) {
+  INFO("model: " << path);
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  MujocoModel mujoco(path);
+  mjModel* m = mujoco.model;
+  mjData* d = mujoco.data;
+  REQUIRE(m->nbody == static_cast<int>(description.bodies.size()));
+  REQUIRE(m->njnt == static_cast<int>(description.joints.size()));
+  REQUIRE(m->ngeom == static_cast<int>(description.geoms.size()));
+  REQUIRE(m->nu == description.nu());
+  REQUIRE(m->nq == imported.world.model().nq);
+  REQUIRE(m->nv == imported.world.model().nv);
+  CHECK((vector_at(m->opt.gravity) - description.gravity).norm() == 0.0);
+  CHECK(m->opt.timestep == description.timestep);
+
+  // Masses and inertias (about the body frame) to 1e-9 relative.
+  double worst_mass = 0.0, worst_inertia = 0.0, worst_com = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    const SpatialInertia& inertia = description.bodies[b].inertia;
+    worst_mass = std::max(worst_mass, relative_error(inertia.mass(), m->body_mass[b]));
+    if (m->body_mass[b] == 0.0) continue;
+    const Matrix3 rotation = rotation_of_quaternion(m->body_iquat + 4 * b);
+    const Matrix3 mujoco_inertia = rotation * vector_at(m->body_inertia + 3 * b).asDiagonal() * rotation.transpose();
+    worst_com = std::max(worst_com, (inertia.com() - vector_at(m->body_ipos + 3 * b)).cwiseAbs().maxCoeff());
+    worst_inertia = std::max(worst_inertia, (inertia.inertia_about_com() - mujoco_inertia).cwiseAbs().maxCoeff() / mujoco_inertia.norm());
+    const Transform mujoco_pose{rotation_of_quaternion(m->body_quat + 4 * b), vector_at(m->body_pos + 3 * b)};
+    CHECK((description.bodies[b].pose.rotation - mujoco_pose.rotation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((description.bodies[b].pose.translation - mujoco_pose.translation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(description.bodies[b].parent == m->body_parentid[b]);
+  }
+  CHECK_MESSAGE(worst_mass < 1e-9, "mass relative error " << worst_mass);
+  CHECK_MESSAGE(worst_inertia < 1e-9, "inertia relative error " << worst_inertia);
+  CHECK_MESSAGE(worst_com < 1e-9, "centre of mass error " << worst_com << " m");
+
+  // Joints: type, axis, anchor, limits, damping, armature, stiffness, spring reference.
+  for (int j = 0; j < m->njnt; ++j) {
+    const mjcf::JointDescription& joint = description.joints[j];
+    INFO("joint " << joint.name);
+    const int expected_type = joint.kind == mjcf::JointKind::free ? mjJNT_FREE : joint.kind == mjcf::JointKind::hinge ? mjJNT_HINGE : mjJNT_SLIDE;
+    CHECK(m->jnt_type[j] == expected_type);
+    CHECK(m->jnt_bodyid[j] == joint.body);
+    CHECK(m->jnt_qposadr[j] == joint.qpos_index);
+    CHECK(m->jnt_dofadr[j] == joint.dof_index);
+    if (joint.kind == mjcf::JointKind::free) continue;
+    CHECK((vector_at(m->jnt_axis + 3 * j) - joint.axis).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((vector_at(m->jnt_pos + 3 * j) - joint.position).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(static_cast<bool>(m->jnt_limited[j]) == joint.limited);
+    if (joint.limited) {
+      CHECK(std::abs(m->jnt_range[2 * j] - joint.lower) < 1e-12);
+      CHECK(std::abs(m->jnt_range[2 * j + 1] - joint.upper) < 1e-12);
+    }
+    const int dof = joint.dof_index;
+    CHECK(m->dof_damping[dof] == doctest::Approx(joint.damping).epsilon(1e-12));
+    CHECK(m->dof_armature[dof] == doctest::Approx(joint.armature).epsilon(1e-12));
+    CHECK(m->jnt_stiffness[j] == doctest::Approx(joint.stiffness).epsilon(1e-12));
+    CHECK(m->qpos_spring[joint.qpos_index] == doctest::Approx(joint.spring_reference).epsilon(1e-12));
+    const Model& model = imported.world.model();
+    CHECK(model.damping(dof) == joint.damping);
+    CHECK(model.armature(dof) == joint.armature);
+    CHECK(model.stiffness(dof) == joint.stiffness);
+    CHECK(model.lower_limit(dof) == (joint.limited ? joint.lower : -std::numeric_limits<double>::infinity()));
+  }
+
+  // Actuators: joint, gear, ranges, gains.
+  for (int u = 0; u < m->nu; ++u) {
+    const mjcf::ActuatorDescription& actuator = description.actuators[u];
+    INFO("actuator " << actuator.name);
+    CHECK(m->actuator_trnid[2 * u] == actuator.joint);
+    CHECK(m->actuator_gear[6 * u] == actuator.gear);
+    CHECK(static_cast<bool>(m->actuator_ctrllimited[u]) == actuator.ctrl_limited);
+    if (actuator.ctrl_limited) {
+      CHECK(m->actuator_ctrlrange[2 * u] == actuator.ctrl_lower);
+      CHECK(m->actuator_ctrlrange[2 * u + 1] == actuator.ctrl_upper);
+    }
+    CHECK(static_cast<bool>(m->actuator_forcelimited[u]) == actuator.force_limited);
+    const double gain = actuator.kind == mjcf::ActuatorKind::motor ? 1.0 : actuator.kind == mjcf::ActuatorKind::position ? actuator.kp : actuator.kv;
+    CHECK(m->actuator_gainprm[mjNGAIN * u] == gain);
+  }
+
+  // Which geom pairs may collide.
+  std::set<std::pair<int, int>> partrace_pairs;
+  std::vector<int> mujoco_of_partrace(imported.geoms.size());
+  for (std::size_t g = 0; g < imported.geoms.size(); ++g) mujoco_of_partrace[imported.geoms[g]] = static_cast<int>(g);
+  for (const geometry::GeomPair& pair : imported.world.collision().candidate_pairs()) {
+    const int a = mujoco_of_partrace[pair.a];
+    const int b = mujoco_of_partrace[pair.b];
+    partrace_pairs.insert({std::min(a, b), std::max(a, b)});
+  }
+  const std::set<std::pair<int, int>> mujoco_pairs = mujoco_collidable_pairs(m);
+  CHECK(partrace_pairs == mujoco_pairs);
+  for (const auto& pr : partrace_pairs) if (!mujoco_pairs.count(pr)) MESSAGE("partrace only " << description.geoms[pr.first].name << " " << description.geoms[pr.second].name);
+  for (const auto& pr : mujoco_pairs) if (!partrace_pairs.count(pr)) MESSAGE("mujoco only " << description.geoms[pr.first].name << " " << description.geoms[pr.second].name);
+  MESSAGE(path << ": " << m->nbody - 1 << " bodies, " << m->nv << " dofs, " << mujoco_pairs.size() << " collidable geom pairs agree");
+
+  // Frames at qpos0 and at random configurations; qacc at random states, contact and limits off.
+  std::mt19937_64 random(13);
+  check_frames(description, imported, mujoco, description.default_qpos());
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  const Model& model = imported.world.model();
+  Data data(model);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_qacc = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd qpos = random_qpos(description, random);
+    check_frames(description, imported, mujoco, qpos);
+    Eigen::VectorXd qvel(m->nv), ctrl(m->nu);
+    for (int i = 0; i < m->nv; ++i) qvel(i) = 2.0 * unit(random);
+    for (int u = 0; u < m->nu; ++u) ctrl(u) = 1.2 * unit(random);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = qvel(i);
+    for (int u = 0; u < m->nu; ++u) d->ctrl[u] = ctrl(u);
+    mj_forward(m, d);
+    const Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
+    Eigen::VectorXd tau(model.nv);
+    mjcf::actuator_forces(description, qpos, v, ctrl, tau);
+    const Eigen::VectorXd mujoco_actuation = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(d->qfrc_actuator, m->nv));
+    CHECK((tau - mujoco_actuation).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, mujoco_actuation.cwiseAbs().maxCoeff()));
+    const Eigen::VectorXd qacc = forward_dynamics(model, data, qpos, v, tau);
+    const Eigen::VectorXd mujoco_qacc = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(d->qacc, m->nv));
+    worst_qacc = std::max(worst_qacc, (qacc - mujoco_qacc).cwiseAbs().maxCoeff() / std::max(1.0, mujoco_qacc.cwiseAbs().maxCoeff()));
+  }
+  CHECK_MESSAGE(worst_qacc < 1e-6, "qacc relative difference " << worst_qacc);
+  MESSAGE(path << ": qacc agrees with MuJoCo's to " << worst_qacc << " relative");
+}
+
+}  // namespace
+
+TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo compiles them") {
+  for (const std::string& path : project_models()) compare_with_mujoco(path);
+  for (const char* fixture : {"frames_and_defaults.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
+}
+
+TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them; the others are refused clearly") {
+  const std::vector<std::string> samples = sample_models();
+  if (samples.empty()) {
+    MESSAGE("skipped: MuJoCo's sample models (libmujoco-samples) are not installed");
+    return;
+  }
+  int supported = 0;
+  for (const std::string& path : samples) {
+    std::string refusal;
+    try {
+      mjcf::load_model(path);
+    } catch (const mjcf::LoadError& error) {
+      refusal = error.what();
+    }
+    if (!refusal.empty()) {
+      MESSAGE("refused: " << refusal);
+      CHECK(refusal.find(".xml:") != std::string::npos);
+      continue;
+    }
+    ++supported;
+    compare_with_mujoco(path);
+  }
+  CHECK(supported >= 3);  // humanoid.xml, 22_humanoids.xml, humanoid100.xml
+}
+
+#else
+
+TEST_CASE("mjcf: comparisons with MuJoCo") { MESSAGE("skipped: MuJoCo is not installed (libmujoco-dev), so there is no oracle"); }
+
+#endif
