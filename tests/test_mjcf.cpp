@@ -40,7 +40,94 @@ std::vector<std::string> project_models() {
   return paths;
 }
 
+// Writes `text` to a scratch file and returns its path.
+std::string scratch_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "partrace_test_mjcf";
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path path = folder / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+struct BadInput {
+  const char* what;      // the case
+  const char* body;      // the model, wrapped in <mujoco> unless it starts with '<?' or has no <mujoco
+  const char* expected;  // part of the error message
+  int line;              // line the error must name (0: not checked)
+};
+
 }  // namespace
+
+TEST_CASE("mjcf: every refused feature and malformed file gets an error naming file, line and element") {
+  const BadInput table[] = {
+      {"malformed XML", "<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>", "malformed", 3},
+      {"root is not mujoco", "<robot/>", "the root element must be <mujoco>", 1},
+      {"unknown section", "<mujoco>\n<robot/>\n</mujoco>", "robot: is not an MJCF section", 2},
+      {"tendon", "<mujoco>\n<tendon>\n<fixed name='t'/>\n</tendon>\n</mujoco>", "fixed 't': (tendon) is physics partrace does not simulate", 3},
+      {"equality", "<mujoco>\n<equality>\n<weld name='w' body1='a'/>\n</equality>\n</mujoco>", "(equality) is physics partrace does not simulate", 3},
+      {"flex", "<mujoco>\n<deformable>\n<flex name='f'/>\n</deformable>\n</mujoco>", "(deformable) is physics", 3},
+      {"composite", "<mujoco><worldbody>\n<body>\n<composite type='grid' count='2 2 1'/>\n</body></worldbody></mujoco>", "composite: is not supported", 3},
+      {"ball joint", "<mujoco><worldbody><body>\n<joint name='hip' type='ball'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': type=\"ball\" is not supported", 2},
+      {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "frictionloss=\"0.1\" is not supported", 1},
+      {"joint ref", "<mujoco><worldbody><body><joint name='k' ref='5'/><geom size='1'/></body></worldbody></mujoco>", "ref=\"5\" is not supported", 1},
+      {"mesh asset", "<mujoco>\n<asset>\n<mesh name='m' file='m.stl'/>\n</asset></mujoco>", "mesh 'm': is not supported yet", 3},
+      {"mesh geom", "<mujoco><worldbody><body><geom name='g' type='mesh' mesh='m'/></body></worldbody></mujoco>", "type=\"mesh\" is not supported yet", 1},
+      {"unknown attribute", "<mujoco><worldbody><body><geom name='g' size='1' wobble='2'/></body></worldbody></mujoco>", "geom 'g': attribute wobble is not supported", 1},
+      {"bad number", "<mujoco><worldbody><body><geom name='g' size='one'/></body></worldbody></mujoco>", "size=\"one\" must be 1 to 3 finite numbers", 1},
+      {"range without limited", "<mujoco><worldbody><body><joint name='k' range='0 1'/><geom size='1'/></body></worldbody></mujoco>", "has range but not limited", 1},
+      {"ctrlrange without ctrllimited", "<mujoco><worldbody><body><joint name='k'/><geom size='1'/></body></worldbody>\n<actuator><motor joint='k' ctrlrange='-1 1'/></actuator></mujoco>", "has ctrlrange but not ctrllimited", 2},
+      {"undefined class", "<mujoco><worldbody><body><geom class='nope' size='1'/></body></worldbody></mujoco>", "the default class 'nope', which is not defined", 1},
+      {"fromto on a sphere", "<mujoco><worldbody><body><geom fromto='0 0 0 1 0 0' size='1'/></body></worldbody></mujoco>", "fromto needs a capsule", 1},
+      {"pos and fromto", "<mujoco><worldbody><body><geom type='capsule' pos='1 0 0' fromto='0 0 0 1 0 0' size='1'/></body></worldbody></mujoco>", "has both pos and fromto", 1},
+      {"two orientations", "<mujoco><worldbody>\n<body name='b' quat='1 0 0 0' euler='0 0 1'><geom size='1'/></body></worldbody></mujoco>", "body 'b': has more than one of quat", 2},
+      {"zero size", "<mujoco><worldbody><body><geom name='g' type='box' size='1 0 1'/></body></worldbody></mujoco>", "size[1] must be positive for a box", 1},
+      {"plane on a body", "<mujoco><worldbody><body><geom type='plane' size='1 1 1'/></body></worldbody></mujoco>", "a plane must be in the world body", 1},
+      {"fluid forces", "<mujoco><option density='1.2'/></mujoco>", "fluid forces are not modelled", 1},
+      {"joint in the world", "<mujoco><worldbody><joint name='j'/></worldbody></mujoco>", "the world body cannot have joints", 1},
+      {"nested free joint", "<mujoco><worldbody><body><geom size='1'/><body><freejoint/><geom size='1'/></body></body></worldbody></mujoco>", "a free joint is supported only on a child of the world body", 1},
+      {"global coordinates", "<mujoco><compiler coordinate='global'/></mujoco>", "coordinate=\"global\" is not supported", 1},
+      {"unknown body child", "<mujoco><worldbody><body><wheel/></body></worldbody></mujoco>", "wheel: is not a body child partrace knows", 1},
+      {"exclude of a missing body", "<mujoco><contact><exclude body1='a' body2='b'/></contact></mujoco>", "has no body named 'a'", 1},
+      {"tendon actuator", "<mujoco><actuator><motor tendon='t'/></actuator></mujoco>", "transmission 'tendon' is not supported", 1},
+      {"general actuator", "<mujoco><actuator><general joint='j'/></actuator></mujoco>", "partrace applies motor, position and velocity actuators", 1},
+      {"keyframe of the wrong size", "<mujoco><worldbody><body><joint name='k'/><geom size='1'/></body></worldbody>\n<keyframe><key qpos='1 2'/></keyframe></mujoco>", "qpos has 2 numbers, the model needs 1", 2},
+      {"missing include", "<mujoco>\n<include file='missing_part.xml'/>\n</mujoco>", "missing_part.xml': cannot be read", 2},
+      {"bad eulerseq", "<mujoco><compiler eulerseq='xyw'/></mujoco>", "eulerseq may contain only x, y, z", 1},
+      {"negative mass", "<mujoco><worldbody><body><geom size='1' mass='-1'/></body></worldbody></mujoco>", "mass and density must not be negative", 1},
+  };
+  int refused = 0;
+  for (const BadInput& bad : table) {
+    INFO("case: " << std::string(bad.what));
+    const std::string path = scratch_file("bad_input.xml", bad.body);
+    std::string message;
+    int line = -1;
+    try {
+      mjcf::load_model(path);
+    } catch (const mjcf::LoadError& error) {
+      message = error.what();
+      line = error.where().line;
+    }
+    CHECK_MESSAGE(message.find(bad.expected) != std::string::npos, "got: " << message);
+    CHECK_MESSAGE(message.find(path + ":") == 0, "got: " << message);
+    if (bad.line > 0) CHECK_MESSAGE(line == bad.line, "got: " << message);
+    refused += message.find(bad.expected) != std::string::npos ? 1 : 0;
+  }
+  CHECK(refused == static_cast<int>(std::size(table)));
+  MESSAGE(refused << " bad inputs refused, each with its own error");
+  CHECK_THROWS_WITH_AS(mjcf::load_model("/nonexistent/robot.xml"), doctest::Contains("/nonexistent/robot.xml': cannot be read"), mjcf::LoadError);
+}
+
+TEST_CASE("mjcf: names resolve, keyframes fill MuJoCo's defaults, and a massless moving body is refused by the builder") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  CHECK(description.joints[description.joint_index("shoulder_x")].stiffness == 5.0);  // class heavy over limb
+  CHECK(description.actuators[description.actuator_index("actuator3")].gear == 50.0);  // class strong, from the included file
+  const mjcf::KeyframeDescription& key = description.keyframes[description.keyframe_index("bent")];
+  CHECK(key.qvel.size() == description.nv());
+  CHECK(key.qvel.isZero());
+  CHECK_THROWS_WITH(description.joint_index("elbow"), doctest::Contains("no joint named 'elbow' (it has: root, shoulder_y"));
+  const std::string massless = scratch_file("massless.xml", "<mujoco><worldbody><body name='ghost'><joint name='j'/></body></worldbody></mujoco>");
+  CHECK_THROWS_WITH(mjcf::build_world(mjcf::load_model(massless)), doctest::Contains("body 'ghost' is massless, has a moving joint"));
+}
 
 TEST_CASE("mjcf: MJCF orientations become MuJoCo's quaternions") {
   // euler 90 degrees about x then moving y: R = Rx(90) Ry(90); extrinsic XYZ = Rz Ry Rx.
@@ -200,6 +287,14 @@ void compare_with_mujoco(const std::string& path) {
   REQUIRE(m->nv == imported.world.model().nv);
   CHECK((vector_at(m->opt.gravity) - description.gravity).norm() == 0.0);
   CHECK(m->opt.timestep == description.timestep);
+  // The load report lists each visual-only element MuJoCo compiled.
+  auto reported = [&](const char* tag) {
+    const auto found = description.report.ignored_elements.find(tag);
+    return found == description.report.ignored_elements.end() ? 0 : found->second;
+  };
+  CHECK(reported("light") == m->nlight);
+  CHECK(reported("camera") == m->ncam);
+  CHECK(reported("material") == m->nmat);
 
   // Masses and inertias (about the body frame) to 1e-9 relative.
   double worst_mass = 0.0, worst_inertia = 0.0, worst_com = 0.0;
