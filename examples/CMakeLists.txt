@@ -1,9 +1,16 @@
 file(GLOB partrace_example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT TARGET partrace::mjcf)
+  list(FILTER partrace_example_sources EXCLUDE REGEX "mjcf_particles\\.cpp$")
+endif()
 foreach(source ${partrace_example_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE partrace::partrace partrace_project_options)
 endforeach()
+if(TARGET partrace::mjcf)
+  target_link_libraries(mjcf_particles PRIVATE partrace::mjcf)
+  target_compile_definitions(mjcf_particles PRIVATE PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
+endif()
 
 if(PARTRACE_BUILD_TESTS)
   add_test(NAME custom_particle_interrupt_resume_and_merge

@@ -15,7 +15,7 @@ add_executable(partrace_tests main.cpp ${partrace_test_sources})
 target_link_libraries(partrace_tests PRIVATE partrace::partrace partrace_project_options doctest::doctest)
 if(TARGET partrace::mjcf)
   # The MJCF suite: its fixtures, the project's MJCF scenes, and MuJoCo as the oracle when it is
-  # installed (its sample models found through the libmujoco-samples package).
+  # installed (its sample models found through the libmujoco-samples package, see ../CMakeLists.txt).
   target_link_libraries(partrace_tests PRIVATE partrace::mjcf)
   target_compile_definitions(partrace_tests PRIVATE
     PARTRACE_MJCF_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/mjcf"
@@ -23,18 +23,9 @@ if(TARGET partrace::mjcf)
   find_library(PARTRACE_MUJOCO_LIBRARY mujoco)
   find_path(PARTRACE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
   if(PARTRACE_MUJOCO_LIBRARY AND PARTRACE_MUJOCO_INCLUDE_DIR)
-    set(mujoco_model_dir "")
-    execute_process(COMMAND dpkg -L libmujoco-samples OUTPUT_VARIABLE mujoco_sample_files ERROR_QUIET RESULT_VARIABLE dpkg_status)
-    if(dpkg_status EQUAL 0)
-      string(REGEX MATCH "[^\n]*/model\n" mujoco_model_dir "${mujoco_sample_files}")
-      string(STRIP "${mujoco_model_dir}" mujoco_model_dir)
-    endif()
-    if(NOT mujoco_model_dir)
-      message(STATUS "partrace: libmujoco-samples is not installed; the MJCF tests skip MuJoCo's sample models")
-    endif()
     target_include_directories(partrace_tests PRIVATE ${PARTRACE_MUJOCO_INCLUDE_DIR})
     target_link_libraries(partrace_tests PRIVATE ${PARTRACE_MUJOCO_LIBRARY})
-    target_compile_definitions(partrace_tests PRIVATE PARTRACE_WITH_MUJOCO PARTRACE_MUJOCO_MODEL_DIR="${mujoco_model_dir}")
+    target_compile_definitions(partrace_tests PRIVATE PARTRACE_WITH_MUJOCO PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
   endif()
 endif()
 # Makes every Eigen heap allocation countable, in Release too (see eigen_checks.hpp).

@@ -8,5 +8,7 @@
 #include <partrace/mjcf/load_error.hpp>
 #include <partrace/mjcf/model_description.hpp>
 #include <partrace/mjcf/orientation.hpp>
+#include <partrace/mjcf/params.hpp>
 #include <partrace/mjcf/parser.hpp>
+#include <partrace/mjcf/particle_model.hpp>
 #include <partrace/mjcf/world_builder.hpp>

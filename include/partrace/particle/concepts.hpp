@@ -22,9 +22,10 @@
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (if it throws, the
 ///     trace ends as a numerical failure with the message);
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
-///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
-///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
-///     command to generalised forces (actuator saturation); without it tau = command.
+///   when they need its dimensions; and, optionally, `static void apply_command([const Params&,] const World&,
+///     const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the
+///     controller's command to generalised forces (actuator saturation, or the true actuators of an
+///     imported model when it takes the particle's true Params); without it tau = command.
 ///
 /// A **controller** is made from the nominal `Params` only, and provides `double period() const`
 /// (s; infinity for none) and `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>

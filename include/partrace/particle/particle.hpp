@@ -120,11 +120,14 @@ class Particle {
  private:
   // Records events with names, and applies the active command as generalised forces.
   struct Plant {
+    const params_type& truth;
     const World& world;
     const CommandPipeline& commands;
     Trace& trace;
     void operator()(const State& x, double, Eigen::Ref<Eigen::VectorXd> tau) {
-      if constexpr (requires { Model::apply_command(world, x, commands.active(), tau); }) {
+      if constexpr (requires { Model::apply_command(truth, world, x, commands.active(), tau); }) {
+        Model::apply_command(truth, world, x, commands.active(), tau);
+      } else if constexpr (requires { Model::apply_command(world, x, commands.active(), tau); }) {
         Model::apply_command(world, x, commands.active(), tau);
       } else {
         tau = commands.active();
@@ -144,7 +147,7 @@ class Particle {
     CommandPipeline commands(nv, options_.command_capacity);
     sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
     sampling::RandomStream jitter_stream(seed, index, sampling::StreamId::control_jitter);
-    Plant plant{world, commands, trace};
+    Plant plant{truth, world, commands, trace};
     Eigen::VectorXd command = Eigen::VectorXd::Zero(nv);
     std::vector<double> geom_impulse(world.collision().geom_count(), 0.0);
     std::vector<double> channels(trace.telemetry.channel_count(), 0.0);

@@ -1,0 +1,185 @@
+#pragma once
+/// \file
+/// `RuntimeFields`: distributions bound to parameters by name at run time, for models whose
+/// parameters are only known once a file is read (an imported MJCF model's `mjcf::Params`).
+///
+/// ```cpp
+/// partrace::RuntimeFields uncertainty;
+/// uncertainty.bind("torso.mass", partrace::normal_relative(0.1))
+///            .bind("floor.friction", partrace::parse_distribution("uniform(0.6, 1.0)"));
+/// uncertainty.validate(nominal);   // unknown names throw here, listing the nearest ones
+/// using P = Particle<MjcfModel, RuntimeFields, HoldKeyframe>;
+/// ```
+///
+/// The parameters type must be `RuntimeNamedParams`: `names()`, `value(i)`, `set(i, value)` and
+/// `index_of(name)` (which throws for an unknown name). A bound name that is not a parameter
+/// binds every parameter called `name[k]` ("torso.com" binds torso.com[0..2]), each drawn on its
+/// own from the same distribution. Draws happen in binding order, each group in index order, so a
+/// stream keyed (seed, index, StreamId::parameters) always gives the same parameters.
+
+#include <partrace/sampling/concepts.hpp>
+#include <partrace/sampling/named_value.hpp>
+#include <partrace/sampling/normal.hpp>
+#include <partrace/sampling/random_stream.hpp>
+#include <partrace/sampling/uniform.hpp>
+
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace partrace::sampling {
+
+/// Parameters addressed by name at run time (see the file comment).
+template <class P>
+concept RuntimeNamedParams = std::copy_constructible<P> && requires(P& params, const P& constant, std::size_t index, double value,
+                                                                     std::string_view name) {
+  { constant.names() } -> std::convertible_to<const std::vector<std::string>&>;
+  { constant.value(index) } -> std::convertible_to<double>;
+  { constant.index_of(name) } -> std::convertible_to<std::size_t>;
+  params.set(index, value);
+};
+
+/// A scalar distribution of any type, kept with the text that describes it.
+class RuntimeDistribution {
+ public:
+  /// Wraps `distribution` (anything with `double sample(RandomStream&, double nominal) const`).
+  template <class D>
+    requires Distribution<D, double>
+  RuntimeDistribution(const D& distribution, std::string text)  // NOLINT: implicit from a distribution is the point
+      : sample_([distribution](RandomStream& stream, double nominal) { return distribution.sample(stream, nominal); }),
+        text_(std::move(text)) {}
+
+  /// A draw given the parameter's nominal value.
+  double sample(RandomStream& stream, double nominal) const { return sample_(stream, nominal); }
+  /// How it was written, e.g. "normal_relative(0.05)".
+  const std::string& text() const { return text_; }
+
+ private:
+  std::function<double(RandomStream&, double)> sample_;
+  std::string text_;
+};
+
+/// Reads a distribution written as in C++: `normal(mean, sigma)`, `truncated_normal(mean, sigma[,
+/// k])`, `normal_relative(fraction[, k])`, `offset_normal(sigma)`, `log_normal(mu, sigma)`,
+/// `uniform(low, high)`, `uniform_relative(fraction)`, `offset_uniform(half_width)`,
+/// `constant(value)`. Throws std::invalid_argument naming the text and what is accepted.
+inline RuntimeDistribution parse_distribution(std::string_view text) {
+  const std::string written(text);
+  const std::string accepted = "; write one of normal(mean, sigma), truncated_normal(mean, sigma[, k]), normal_relative(fraction[, k]), "
+                               "offset_normal(sigma), log_normal(mu, sigma), uniform(low, high), uniform_relative(fraction), "
+                               "offset_uniform(half_width), constant(value)";
+  const std::size_t open = written.find('(');
+  if (open == std::string::npos || written.back() != ')') throw std::invalid_argument("distribution '" + written + "' is not name(arguments)" + accepted);
+  const std::string name = written.substr(0, open);
+  std::vector<double> arguments;
+  const std::string inside = written.substr(open + 1, written.size() - open - 2);
+  const char* cursor = inside.c_str();
+  while (*cursor != '\0') {
+    char* end = nullptr;
+    const double value = std::strtod(cursor, &end);
+    if (end == cursor) throw std::invalid_argument("distribution '" + written + "' has an argument that is not a number" + accepted);
+    arguments.push_back(value);
+    cursor = end;
+    while (*cursor == ' ') ++cursor;
+    if (*cursor == ',') ++cursor;
+  }
+  auto need = [&](std::size_t low, std::size_t high) {
+    if (arguments.size() < low || arguments.size() > high) {
+      throw std::invalid_argument("distribution '" + written + "' has " + std::to_string(arguments.size()) + " arguments" + accepted);
+    }
+  };
+  const auto& a = arguments;
+  if (name == "normal") return need(2, 2), RuntimeDistribution(normal(a[0], a[1]), written);
+  if (name == "truncated_normal") return need(2, 3), RuntimeDistribution(truncated_normal(a[0], a[1], a.size() > 2 ? a[2] : 3.0), written);
+  if (name == "normal_relative") return need(1, 2), RuntimeDistribution(normal_relative(a[0], a.size() > 1 ? a[1] : 3.0), written);
+  if (name == "offset_normal") return need(1, 1), RuntimeDistribution(offset_normal(a[0]), written);
+  if (name == "log_normal") return need(2, 2), RuntimeDistribution(log_normal(a[0], a[1]), written);
+  if (name == "uniform") return need(2, 2), RuntimeDistribution(uniform(a[0], a[1]), written);
+  if (name == "uniform_relative") return need(1, 1), RuntimeDistribution(uniform_relative(a[0]), written);
+  if (name == "offset_uniform") return need(1, 1), RuntimeDistribution(offset_uniform(a[0]), written);
+  if (name == "constant") return need(1, 1), RuntimeDistribution(constant(a[0]), written);
+  throw std::invalid_argument("distribution '" + written + "' is unknown" + accepted);
+}
+
+/// Distributions bound to parameter names at run time; models `ParameterDistributions` for any
+/// `RuntimeNamedParams` (see the file comment).
+class RuntimeFields {
+ public:
+  /// Binds `distribution` to the parameter `name` (or to the group `name[k]`). Names are checked
+  /// against a model by `validate` and `sample`.
+  RuntimeFields& bind(std::string name, RuntimeDistribution distribution) {
+    for (const Binding& binding : bindings_) {
+      if (binding.name == name) throw std::invalid_argument("RuntimeFields: '" + name + "' is bound twice");
+    }
+    bindings_.push_back({std::move(name), std::move(distribution)});
+    return *this;
+  }
+
+  /// The set counts as one field (a runtime group of names); `binding_count()` counts the names.
+  static constexpr std::size_t size() { return 1; }
+  /// Number of bound names.
+  std::size_t binding_count() const { return bindings_.size(); }
+
+  /// Throws std::invalid_argument, listing the nearest names, if a bound name is not in `params`.
+  template <RuntimeNamedParams P>
+  void validate(const P& params) const {
+    for (const Binding& binding : bindings_) indices(params, binding.name);
+  }
+
+  /// The true parameters of a particle: `nominal` with every bound parameter drawn.
+  template <RuntimeNamedParams P>
+  P sample(RandomStream& stream, const P& nominal) const {
+    P params = nominal;
+    for (const Binding& binding : bindings_) {
+      for (const std::size_t index : indices(nominal, binding.name)) {
+        try {
+          params.set(index, binding.distribution.sample(stream, nominal.value(index)));
+        } catch (const std::invalid_argument& error) {
+          throw std::invalid_argument("parameter '" + nominal.names()[index] + "' (" + binding.distribution.text() + "): " + error.what());
+        }
+      }
+    }
+    return params;
+  }
+
+  /// The bound parameters' values in `params`, named, in binding order.
+  template <RuntimeNamedParams P>
+  std::vector<NamedValue> values(const P& params) const {
+    std::vector<NamedValue> named;
+    for (const Binding& binding : bindings_) {
+      for (const std::size_t index : indices(params, binding.name)) named.push_back({params.names()[index], params.value(index)});
+    }
+    return named;
+  }
+
+ private:
+  struct Binding {
+    std::string name;
+    RuntimeDistribution distribution;
+  };
+
+  template <RuntimeNamedParams P>
+  static std::vector<std::size_t> indices(const P& params, const std::string& name) {
+    const std::vector<std::string>& names = params.names();
+    std::vector<std::size_t> found;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return {i};
+      if (names[i].size() > name.size() && names[i].compare(0, name.size(), name) == 0 && names[i][name.size()] == '[') found.push_back(i);
+    }
+    if (found.empty()) params.index_of(name);  // throws, naming the nearest parameters
+    return found;
+  }
+
+  std::vector<Binding> bindings_;
+};
+
+}  // namespace partrace::sampling
+
+namespace partrace {
+using sampling::parse_distribution;
+using sampling::RuntimeDistribution;
+using sampling::RuntimeFields;
+}  // namespace partrace
