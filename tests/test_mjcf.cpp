@@ -6,6 +6,8 @@
 // The MuJoCo cases skip with a message when MuJoCo is not installed (PARTRACE_WITH_MUJOCO unset).
 
 #include <partrace/mjcf.hpp>
+#include <partrace/sampling/normal.hpp>
+#include <partrace/sampling/runtime_fields.hpp>
 #include <partrace/multibody/forward_dynamics.hpp>
 #include <partrace/multibody/kinematics.hpp>
 
@@ -127,6 +129,52 @@ TEST_CASE("mjcf: names resolve, keyframes fill MuJoCo's defaults, and a massless
   CHECK_THROWS_WITH(description.joint_index("elbow"), doctest::Contains("no joint named 'elbow' (it has: root, shoulder_y"));
   const std::string massless = scratch_file("massless.xml", "<mujoco><worldbody><body name='ghost'><joint name='j'/></body></worldbody></mujoco>");
   CHECK_THROWS_WITH(mjcf::build_world(mjcf::load_model(massless)), doctest::Contains("body 'ghost' is massless, has a moving joint"));
+}
+
+TEST_CASE("mjcf: named parameters reach the built World; unknown names list the nearest; inertias stay physical") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  mjcf::Params params(description);
+  CHECK(params.value("arm.mass") == doctest::Approx(description.bodies[description.body_index("arm")].inertia.mass()).epsilon(1e-15));
+  params.set(params.index_of("arm.mass"), 2.5);
+  params.set(params.index_of("shoulder_y.damping"), 0.7);
+  params.set(params.index_of("palm.friction"), 0.25);
+  params.set(params.index_of("shoulder_y.gear"), 9.0);
+  params.set(params.index_of("gravity[2]"), -3.0);
+  const mjcf::ImportedWorld imported = mjcf::build_world(params.description());
+  const Model& model = imported.world.model();
+  CHECK(model.bodies[imported.bodies[description.body_index("arm")].body].inertia.mass() == doctest::Approx(2.5).epsilon(1e-15));
+  CHECK(model.damping(description.joints[description.joint_index("shoulder_y")].dof_index) == 0.7);
+  CHECK(imported.world.collision().geoms()[imported.geoms[description.geom_index("palm")]].material.friction == 0.25);
+  CHECK(model.gravity.z() == -3.0);
+  CHECK(params.description().actuators[0].gear == 9.0);
+  CHECK_THROWS_WITH(params.index_of("arm.mas"), doctest::Contains("no parameter named 'arm.mas'; nearest: arm.mass"));
+  CHECK_THROWS_WITH(params.set(params.index_of("arm.mass"), -1.0), doctest::Contains("arm.mass must be >= 0"));
+  // Principal moments that break the triangle inequality: the smallest is raised until it holds.
+  params.set(params.index_of("arm.inertia[0]"), 1.0);
+  params.set(params.index_of("arm.inertia[1]"), 0.1);
+  params.set(params.index_of("arm.inertia[2]"), 0.1);
+  const SpatialInertia& arm = params.description().bodies[description.body_index("arm")].inertia;
+  CHECK_NOTHROW(validate_rotational_inertia(arm.inertia_about_com(), "arm"));
+
+  // Bound by name, a distribution reaches the particle's true Params; the nominal ones keep the file's values.
+  RuntimeFields uncertainty;
+  uncertainty.bind("arm.com", parse_distribution("offset_uniform(0.01)")).bind("pendulum.mass", normal_relative(0.1));
+  const mjcf::Params nominal(description);
+  uncertainty.validate(nominal);
+  sampling::RandomStream stream(7, 3, sampling::StreamId::parameters);
+  const mjcf::Params truth = uncertainty.sample(stream, nominal);
+  const std::vector<NamedValue> drawn = uncertainty.values(truth);
+  REQUIRE(drawn.size() == 4);
+  CHECK(drawn[0].name == "arm.com[0]");
+  CHECK(drawn[3].name == "pendulum.mass");
+  const int pendulum = description.body_index("pendulum");
+  CHECK(truth.description().bodies[pendulum].inertia.mass() == drawn[3].value);
+  CHECK(drawn[3].value != nominal.description().bodies[pendulum].inertia.mass());
+  CHECK(nominal.value("pendulum.mass") == 1.5);
+  RuntimeFields misspelt;
+  misspelt.bind("pendulum.masss", normal_relative(0.1));
+  CHECK_THROWS_WITH(misspelt.validate(nominal), doctest::Contains("nearest: pendulum.mass"));
+  CHECK_THROWS_WITH(parse_distribution("gaussian(1, 2)"), doctest::Contains("is unknown; write one of normal(mean, sigma)"));
 }
 
 TEST_CASE("mjcf: MJCF orientations become MuJoCo's quaternions") {

@@ -45,10 +45,11 @@ concept RuntimeNamedParams = std::copy_constructible<P> && requires(P& params, c
 /// A scalar distribution of any type, kept with the text that describes it.
 class RuntimeDistribution {
  public:
-  /// Wraps `distribution` (anything with `double sample(RandomStream&, double nominal) const`).
+  /// Wraps `distribution` (anything with `double sample(RandomStream&, double nominal) const`);
+  /// `text` names it in messages. Implicit, so a distribution binds as it is.
   template <class D>
     requires Distribution<D, double>
-  RuntimeDistribution(const D& distribution, std::string text)  // NOLINT: implicit from a distribution is the point
+  RuntimeDistribution(const D& distribution, std::string text = "bound distribution")
       : sample_([distribution](RandomStream& stream, double nominal) { return distribution.sample(stream, nominal); }),
         text_(std::move(text)) {}
 
