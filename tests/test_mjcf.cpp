@@ -177,6 +177,28 @@ TEST_CASE("mjcf: named parameters reach the built World; unknown names list the 
   CHECK_THROWS_WITH(parse_distribution("gaussian(1, 2)"), doctest::Contains("is unknown; write one of normal(mean, sigma)"));
 }
 
+TEST_CASE("mjcf: the controller's nominal actuators and the particle's true ones differ only where perturbed") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  mjcf::MjcfModel::Params nominal(description);
+  mjcf::MjcfModel::Params truth = nominal;
+  truth.set(truth.index_of("shoulder_y.gear"), 6.0);  // the file says 3
+  const World world = mjcf::MjcfModel::build_world(truth);
+  const State state = mjcf::MjcfModel::initial_state(truth, world);
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(description.nv());
+  command(0) = 0.5;  // shoulder_y's motor
+  Eigen::VectorXd true_tau(description.nv()), nominal_tau(description.nv());
+  mjcf::MjcfModel::apply_command(truth, world, state, command, true_tau);
+  mjcf::MjcfModel::apply_command(nominal, world, state, command, nominal_tau);
+  const int dof = description.joints[description.joint_index("shoulder_y")].dof_index;
+  CHECK(true_tau(dof) == doctest::Approx(3.0).epsilon(1e-15));
+  CHECK(nominal_tau(dof) == doctest::Approx(1.5).epsilon(1e-15));
+  CHECK(nominal.description().actuators[0].gear == 3.0);
+  // The report lists soft-constraint attributes a default class gives (humanoid-style solimp).
+  const std::string soft = scratch_file("soft.xml", "<mujoco><default><geom solimp='0.9 0.95 0.001'/></default>"
+                                                    "<worldbody><body><geom size='0.1'/></body></worldbody></mujoco>");
+  CHECK(mjcf::load_model(soft).report.ignored_attributes.at("geom.solimp") == 1);
+}
+
 TEST_CASE("mjcf: MJCF orientations become MuJoCo's quaternions") {
   // euler 90 degrees about x then moving y: R = Rx(90) Ry(90); extrinsic XYZ = Rz Ry Rx.
   const Quaternion intrinsic = mjcf::quaternion_from_euler({M_PI / 2, M_PI / 2, 0.0}, "xyz");

@@ -150,6 +150,16 @@ class Attributes {
       if (!ignored) fail("attribute " + name + " is not supported by partrace's MJCF loader");
       if (name != "class" && name != "childclass") report_.ignored_attributes[kind_ + "." + name] += 1;
     }
+    // What the element's default class gives and the loader did not use counts the same way
+    // (actuator shortcuts share one default, so another shortcut's gains are passed over).
+    if (defaults_ == nullptr) return;
+    for (const auto& [name, value] : *defaults_) {
+      if (used_.count(name) > 0 || element_.Attribute(name.c_str()) != nullptr) continue;
+      bool ignored = is_visual_attribute(name) || is_soft_constraint_attribute(name) || kind_ == "actuator";
+      for (std::string_view other : also_ignored) ignored = ignored || name == other;
+      if (!ignored) fail("attribute " + name + "=\"" + value + "\" (from its default class) is not supported by partrace's MJCF loader");
+      if (kind_ != "actuator") report_.ignored_attributes[kind_ + "." + name] += 1;
+    }
   }
 
  private:
