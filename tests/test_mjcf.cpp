@@ -314,13 +314,12 @@ Eigen::VectorXd random_qpos(const mjcf::ModelDescription& description, std::mt19
 
 // Every body and joint frame of partrace's World agrees with MuJoCo's kinematics at `qpos`.
 void check_frames(const mjcf::ModelDescription& description, const mjcf::ImportedWorld& imported, MujocoModel& mujoco,
-                  const Eigen::VectorXd& qpos) {
+                  const Eigen::VectorXd& qpos, Data& data) {
   const mjModel* m = mujoco.model;
   mjData* d = mujoco.data;
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
   mj_kinematics(m, d);
   const Model& model = imported.world.model();
-  Data data(model);
   forward_kinematics(model, data, qpos, Eigen::VectorXd::Zero(model.nv));
   double worst = 0.0;
   for (int b = 1; b < m->nbody; ++b) {
@@ -447,15 +446,15 @@ void compare_with_mujoco(const std::string& path) {
 
   // Frames at qpos0 and at random configurations; qacc at random states, contact and limits off.
   std::mt19937_64 random(13);
-  check_frames(description, imported, mujoco, description.default_qpos());
-  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
   const Model& model = imported.world.model();
   Data data(model);
+  check_frames(description, imported, mujoco, description.default_qpos(), data);
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   double worst_qacc = 0.0;
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd qpos = random_qpos(description, random);
-    check_frames(description, imported, mujoco, qpos);
+    check_frames(description, imported, mujoco, qpos, data);
     Eigen::VectorXd qvel(m->nv), ctrl(m->nu);
     for (int i = 0; i < m->nv; ++i) qvel(i) = 2.0 * unit(random);
     for (int u = 0; u < m->nu; ++u) ctrl(u) = 1.2 * unit(random);
