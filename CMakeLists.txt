@@ -42,8 +42,9 @@ install(TARGETS partrace EXPORT partraceTargets)
 # alone needs an XML parser (tinyxml2, MuJoCo's own). Consumers ask for it with
 # find_package(partrace COMPONENTS mjcf).
 find_package(tinyxml2 QUIET)
-set(partrace_with_mjcf ${tinyxml2_FOUND})
-if(partrace_with_mjcf)
+set(partrace_with_mjcf FALSE)
+if(tinyxml2_FOUND)
+  set(partrace_with_mjcf TRUE)
   add_library(partrace_mjcf INTERFACE)
   add_library(partrace::mjcf ALIAS partrace_mjcf)
   set_target_properties(partrace_mjcf PROPERTIES EXPORT_NAME mjcf)
