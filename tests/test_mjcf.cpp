@@ -10,6 +10,7 @@
 #include <partrace/sampling/runtime_fields.hpp>
 #include <partrace/multibody/forward_dynamics.hpp>
 #include <partrace/multibody/kinematics.hpp>
+#include <partrace/sim/time_stepper.hpp>
 
 #include <doctest/doctest.h>
 
@@ -429,6 +430,30 @@ void compare_with_mujoco(const std::string& path) {
     CHECK(m->actuator_gainprm[mjNGAIN * u] == gain);
   }
 
+  // Geoms (kind, body, size, pose, friction, filters) and sites (body, pose).
+  REQUIRE(m->nsite == static_cast<int>(description.sites.size()));
+  double worst_geom = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const mjcf::GeomDescription& geom = description.geoms[g];
+    INFO("geom " << geom.name);
+    static constexpr int mujoco_type[] = {mjGEOM_PLANE, mjGEOM_SPHERE, mjGEOM_CAPSULE, mjGEOM_CYLINDER, mjGEOM_BOX, mjGEOM_ELLIPSOID};
+    CHECK(m->geom_type[g] == mujoco_type[static_cast<int>(geom.kind)]);
+    CHECK(m->geom_bodyid[g] == geom.body);
+    CHECK(m->geom_condim[g] == geom.condim);
+    CHECK(m->geom_contype[g] == geom.contype);
+    CHECK(m->geom_conaffinity[g] == geom.conaffinity);
+    CHECK(m->geom_friction[3 * g] == geom.friction[0]);
+    if (geom.kind != mjcf::GeomKind::plane) worst_geom = std::max(worst_geom, (vector_at(m->geom_size + 3 * g) - geom.size).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (vector_at(m->geom_pos + 3 * g) - geom.pose.translation).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (rotation_of_quaternion(m->geom_quat + 4 * g) - geom.pose.rotation).cwiseAbs().maxCoeff());
+  }
+  for (int site = 0; site < m->nsite; ++site) {
+    CHECK(m->site_bodyid[site] == description.sites[site].body);
+    worst_geom = std::max(worst_geom, (vector_at(m->site_pos + 3 * site) - description.sites[site].pose.translation).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (rotation_of_quaternion(m->site_quat + 4 * site) - description.sites[site].pose.rotation).cwiseAbs().maxCoeff());
+  }
+  CHECK_MESSAGE(worst_geom < 1e-9, "largest geom or site size or pose difference " << worst_geom);
+
   // Which geom pairs may collide.
   std::set<std::pair<int, int>> partrace_pairs;
   std::vector<int> mujoco_of_partrace(imported.geoms.size());
@@ -505,6 +530,63 @@ TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo co
     compare_with_mujoco(path);
   }
   CHECK(supported >= 3);  // humanoid.xml, 22_humanoids.xml, humanoid100.xml
+}
+
+TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the floor with each foot when MuJoCo's does") {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+    MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
+    return;
+  }
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const double dt = 1e-3;      // both engines
+  const double duration = 0.4;  // the feet land at about 0.2 s
+  const int floor = description.geom_index("floor");
+  // partrace: the first "begin" event of each body with the floor.
+  struct Recorder {
+    const mjcf::ImportedWorld& imported;
+    std::vector<double> first_touch;  // per MuJoCo body, s (or -1)
+    int floor;
+    void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
+    void on_contact_event(const contact::ContactEvent& event) {
+      if (event.kind != contact::ContactEventKind::begin) return;
+      const int floor_geom = imported.geoms[floor];
+      if (event.geom_a != floor_geom && event.geom_b != floor_geom) return;
+      const int other = event.geom_a == floor_geom ? event.geom_b : event.geom_a;
+      for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
+        if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
+      }
+    }
+  } recorder{imported, std::vector<double>(description.bodies.size(), -1.0), floor};
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
+  // MuJoCo: the first step after which the body has a contact with the floor.
+  MujocoModel mujoco(path);
+  mujoco.model->opt.timestep = dt;
+  std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
+  for (int step = 0; step * dt < duration; ++step) {
+    const double time = mujoco.data->time;
+    mj_step(mujoco.model, mujoco.data);
+    for (int c = 0; c < mujoco.data->ncon; ++c) {
+      const mjContact& contact = mujoco.data->contact[c];
+      if (contact.geom1 != floor && contact.geom2 != floor) continue;
+      const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
+      if (mujoco_touch[body] < 0.0) mujoco_touch[body] = time;
+    }
+  }
+  int compared = 0;
+  for (std::size_t b = 1; b < description.bodies.size(); ++b) {
+    if (mujoco_touch[b] < 0.0 && recorder.first_touch[b] < 0.0) continue;
+    INFO("body " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+    CHECK(recorder.first_touch[b] >= 0.0);
+    CHECK(mujoco_touch[b] >= 0.0);
+    CHECK(std::abs(recorder.first_touch[b] - mujoco_touch[b]) <= 2.0 * dt);
+    MESSAGE("first floor contact of " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+    ++compared;
+  }
+  CHECK(compared >= 2);  // both feet
 }
 
 #else
