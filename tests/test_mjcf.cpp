@@ -8,6 +8,7 @@
 #include <partrace/mjcf.hpp>
 #include <partrace/sampling/normal.hpp>
 #include <partrace/sampling/runtime_fields.hpp>
+#include <partrace/multibody/configuration.hpp>
 #include <partrace/multibody/forward_dynamics.hpp>
 #include <partrace/multibody/kinematics.hpp>
 #include <partrace/sim/time_stepper.hpp>
@@ -587,6 +588,59 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
     ++compared;
   }
   CHECK(compared >= 2);  // both feet
+}
+
+TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's RK4 does agrees with MuJoCo's") {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+    MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
+    return;
+  }
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const Model& model = imported.world.model();
+  Data data(model);
+  MujocoModel mujoco(path);
+  mjModel* m = mujoco.model;
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  m->opt.integrator = mjINT_RK4;
+  const double dt = m->opt.timestep;  // the file's 5 ms
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd qvel(m->nv);
+  for (int i = 0; i < m->nv; ++i) qvel(i) = unit(random);
+  Eigen::VectorXd q = description.default_qpos();
+  Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
+  for (int i = 0; i < m->nq; ++i) mujoco.data->qpos[i] = q(i);
+  for (int i = 0; i < m->nv; ++i) mujoco.data->qvel[i] = qvel(i);
+  const Eigen::VectorXd zero_tau = Eigen::VectorXd::Zero(model.nv);
+  // MuJoCo's RK4 (mj_RungeKutta): stages moved from the start along the weighted velocities
+  // (configurations by integrate_configuration, as mj_integratePos), then one combined step.
+  auto acceleration = [&](const Eigen::VectorXd& stage_q, const Eigen::VectorXd& stage_v) {
+    return Eigen::VectorXd(forward_dynamics(model, data, stage_q, stage_v, zero_tau));
+  };
+  const int steps = static_cast<int>(std::lround(0.5 / dt));
+  for (int step = 0; step < steps; ++step) {
+    const Eigen::VectorXd k1v = v, k1a = acceleration(q, v);
+    Eigen::VectorXd stage_q(model.nq);
+    integrate_configuration(model, q, k1v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k2v = v + 0.5 * dt * k1a, k2a = acceleration(stage_q, k2v);
+    integrate_configuration(model, q, k2v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k3v = v + 0.5 * dt * k2a, k3a = acceleration(stage_q, k3v);
+    integrate_configuration(model, q, k3v, dt, stage_q);
+    const Eigen::VectorXd k4v = v + dt * k3a, k4a = acceleration(stage_q, k4v);
+    integrate_configuration(model, q, Eigen::VectorXd((k1v + 2.0 * k2v + 2.0 * k3v + k4v) / 6.0), dt, q);
+    v += dt * (k1a + 2.0 * k2a + 2.0 * k3a + k4a) / 6.0;
+    mj_step(m, mujoco.data);
+  }
+  const Eigen::VectorXd mujoco_q = Eigen::Map<const Eigen::VectorXd>(mujoco.data->qpos, m->nq);
+  const Eigen::VectorXd mujoco_v = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(mujoco.data->qvel, m->nv));
+  const double position_difference = (q - mujoco_q).cwiseAbs().maxCoeff();
+  const double velocity_difference = (v - mujoco_v).cwiseAbs().maxCoeff();
+  MESSAGE("after 0.5 s (" << steps << " RK4 steps of " << dt << " s): largest q difference " << position_difference
+                          << " (m or rad, quaternion parts), largest v difference " << velocity_difference);
+  CHECK(position_difference < 1e-12);
+  CHECK(velocity_difference < 1e-10);
 }
 
 #else
