@@ -37,6 +37,33 @@ target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd nlohma
 
 install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS partrace EXPORT partraceTargets)
+
+# partrace::mjcf: the MJCF loader (include/partrace/mjcf.hpp), for those who load model files; it
+# alone needs an XML parser (tinyxml2, MuJoCo's own). Consumers ask for it with
+# find_package(partrace COMPONENTS mjcf).
+find_package(tinyxml2 QUIET)
+set(partrace_with_mjcf FALSE)
+if(tinyxml2_FOUND)
+  set(partrace_with_mjcf TRUE)
+  add_library(partrace_mjcf INTERFACE)
+  add_library(partrace::mjcf ALIAS partrace_mjcf)
+  set_target_properties(partrace_mjcf PROPERTIES EXPORT_NAME mjcf)
+  target_link_libraries(partrace_mjcf INTERFACE partrace tinyxml2::tinyxml2)
+  install(TARGETS partrace_mjcf EXPORT partraceTargets)
+  # MuJoCo's sample models (libmujoco-samples), found through the package: the MJCF tests compare
+  # with them and examples/mjcf_particles runs humanoid.xml by default.
+  set(partrace_mujoco_model_dir "")
+  execute_process(COMMAND dpkg -L libmujoco-samples OUTPUT_VARIABLE mujoco_sample_files ERROR_QUIET RESULT_VARIABLE dpkg_status)
+  if(dpkg_status EQUAL 0)
+    string(REGEX MATCH "[^\n]*/model\n" partrace_mujoco_model_dir "${mujoco_sample_files}")
+    string(STRIP "${partrace_mujoco_model_dir}" partrace_mujoco_model_dir)
+  endif()
+  if(NOT partrace_mujoco_model_dir)
+    message(STATUS "partrace: libmujoco-samples is not installed; the MJCF tests skip MuJoCo's sample models")
+  endif()
+else()
+  message(STATUS "partrace: tinyxml2 not found, so no partrace::mjcf (the MJCF loader) and no MJCF tests or example")
+endif()
 set(partrace_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/partrace)
 install(EXPORT partraceTargets NAMESPACE partrace:: DESTINATION ${partrace_cmake_dir})
 configure_package_config_file(cmake/partraceConfig.cmake.in

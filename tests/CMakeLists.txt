@@ -8,8 +8,26 @@ if(PARTRACE_SANITIZE)
   # minutes each under the sanitizers and run the same layers; they run in the Release tree.
   list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm)\\.cpp$")
 endif()
+if(NOT TARGET partrace::mjcf)
+  list(FILTER partrace_test_sources EXCLUDE REGEX "test_mjcf\\.cpp$")
+endif()
 add_executable(partrace_tests main.cpp ${partrace_test_sources})
 target_link_libraries(partrace_tests PRIVATE partrace::partrace partrace_project_options doctest::doctest)
+if(TARGET partrace::mjcf)
+  # The MJCF suite: its fixtures, the project's MJCF scenes, and MuJoCo as the oracle when it is
+  # installed (its sample models found through the libmujoco-samples package, see ../CMakeLists.txt).
+  target_link_libraries(partrace_tests PRIVATE partrace::mjcf)
+  target_compile_definitions(partrace_tests PRIVATE
+    PARTRACE_MJCF_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/mjcf"
+    PARTRACE_BENCHMARK_MJCF="${PROJECT_SOURCE_DIR}/benchmarks/mujoco")
+  find_library(PARTRACE_MUJOCO_LIBRARY mujoco)
+  find_path(PARTRACE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  if(PARTRACE_MUJOCO_LIBRARY AND PARTRACE_MUJOCO_INCLUDE_DIR)
+    target_include_directories(partrace_tests PRIVATE ${PARTRACE_MUJOCO_INCLUDE_DIR})
+    target_link_libraries(partrace_tests PRIVATE ${PARTRACE_MUJOCO_LIBRARY})
+    target_compile_definitions(partrace_tests PRIVATE PARTRACE_WITH_MUJOCO PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
+  endif()
+endif()
 # Makes every Eigen heap allocation countable, in Release too (see eigen_checks.hpp).
 target_compile_options(partrace_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/eigen_checks.hpp)
 target_include_directories(partrace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

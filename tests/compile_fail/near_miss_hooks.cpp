@@ -30,7 +30,7 @@ struct NonStaticFailureClass : Valid {
   std::optional<std::string> failure_class(const Params&, const Trace&) const { return std::nullopt; }
 };
 
-// expect: the model's `apply_command` must be `static void apply_command(const World&, const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`
+// expect: the model's `apply_command` must be `static void apply_command([const Params&,] const World&, const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`
 struct ApplyCommandWithoutWorld : Valid {
   static void apply_command(const State&, const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd>) {}
 };

@@ -56,6 +56,8 @@ struct JointSpec {
   double upper = std::numeric_limits<double>::infinity();   ///< upper position limit (rad or m)
   double damping = 0.0;                       ///< viscous damping (N m s/rad or N s/m)
   double armature = 0.0;                      ///< rotor inertia added to the mass matrix (kg m^2 or kg)
+  double stiffness = 0.0;                     ///< joint spring stiffness (N m/rad or N/m); revolute and prismatic only
+  double spring_reference = 0.0;              ///< joint position at which the spring is relaxed (rad or m)
 
   /// A welded joint.
   static JointSpec fixed(std::string name, const Transform& placement = {}) {
@@ -79,6 +81,13 @@ struct JointSpec {
     JointSpec copy = *this;
     copy.lower = lower_limit;
     copy.upper = upper_limit;
+    return copy;
+  }
+  /// Returns a copy with a joint spring of `joint_stiffness` (N m/rad or N/m) relaxed at `reference` (rad or m).
+  JointSpec with_spring(double joint_stiffness, double reference = 0.0) const {
+    JointSpec copy = *this;
+    copy.stiffness = joint_stiffness;
+    copy.spring_reference = reference;
     return copy;
   }
   /// Returns a copy with viscous damping and armature.

@@ -23,9 +23,10 @@
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (a std::runtime_error
 ///     it throws ends the trace as a numerical failure; a std::logic_error stops the run);
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
-///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
-///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
-///     command to generalised forces (actuator saturation); without it tau = command.
+///   when they need its dimensions; and, optionally, `static void apply_command([const Params&,] const World&,
+///     const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the
+///     controller's command to generalised forces (actuator saturation, or the true actuators of an
+///     imported model when it takes the particle's true Params); without it tau = command.
 ///
 /// A **controller** is made from the nominal `Params` only, and provides `double period() const`
 /// (s; infinity for none) and `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>
@@ -120,7 +121,13 @@ concept HasFailureClass = requires(const typename M::Params& nominal, const Trac
 template <class M>
 concept NamesApplyCommand = requires { &M::apply_command; };
 template <class M>
-concept HasApplyCommand = requires(const World& w, const State& x, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau) {
+concept ApplyCommandWithParams = requires(const typename M::Params& p, const World& w, const State& x,
+                                          const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau) {
+  { M::apply_command(p, w, x, command, tau) } -> std::same_as<void>;
+};
+template <class M>
+concept HasApplyCommand = ApplyCommandWithParams<M> || requires(const World& w, const State& x, const Eigen::VectorXd& command,
+                                                                 Eigen::Ref<Eigen::VectorXd> tau) {
   { M::apply_command(w, x, command, tau) } -> std::same_as<void>;
 };
 
@@ -202,11 +209,14 @@ void classify_failure(const typename M::Params& nominal, Trace& trace) {
   }
 }
 
-// The generalised forces of `command`: the model's actuators when it has apply_command, else the
-// command itself.
+// The generalised forces of `command`: the model's actuators (with the particle's true `params`
+// when it takes them) when it has apply_command, else the command itself.
 template <class M>
-void apply_command(const World& world, const State& state, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau) {
-  if constexpr (requirement::HasApplyCommand<M>) {
+void apply_command(const typename M::Params& params, const World& world, const State& state, const Eigen::VectorXd& command,
+                   Eigen::Ref<Eigen::VectorXd> tau) {
+  if constexpr (requirement::ApplyCommandWithParams<M>) {
+    M::apply_command(params, world, state, command, tau);
+  } else if constexpr (requirement::HasApplyCommand<M>) {
     M::apply_command(world, state, command, tau);
   } else {
     tau = command;
@@ -242,9 +252,9 @@ consteval void check_particle_model() {
                   "the model's `failure_class` must be `static std::optional<std::string> failure_class(const Params& "
                   "nominal, const Trace&)`; with another signature it would never be called");
     static_assert(requirement::optional_hook<requirement::NamesApplyCommand<M>, requirement::HasApplyCommand<M>>,
-                  "the model's `apply_command` must be `static void apply_command(const World&, const State&, const "
-                  "Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`; with another signature it would never be "
-                  "called and tau would be the raw command");
+                  "the model's `apply_command` must be `static void apply_command([const Params&,] const World&, const "
+                  "State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`; with another signature it "
+                  "would never be called and tau would be the raw command");
   }
 }
 

@@ -158,11 +158,12 @@ class Particle {
  private:
   // Records events with names, and applies the active command as generalised forces.
   struct Plant {
+    const params_type& truth;
     const World& world;
     const CommandPipeline& commands;
     Trace& trace;
     void operator()(const State& x, double, Eigen::Ref<Eigen::VectorXd> tau) {
-      detail::apply_command<Model>(world, x, commands.active(), tau);
+      detail::apply_command<Model>(truth, world, x, commands.active(), tau);
     }
     void on_contact_event(const contact::ContactEvent& event) {
       trace.events.push_back({event.time, event.kind, world.geom_name(event.geom_a), world.geom_name(event.geom_b),
@@ -178,7 +179,7 @@ class Particle {
     CommandPipeline commands(nv, options_.command_capacity);
     sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
     sampling::RandomStream jitter_stream(seed, index, sampling::StreamId::control_jitter);
-    Plant plant{world, commands, trace};
+    Plant plant{truth, world, commands, trace};
     Eigen::VectorXd command = Eigen::VectorXd::Zero(nv);
     std::vector<double> geom_impulse(world.collision().geom_count(), 0.0);
     std::vector<double> channels(trace.telemetry.channel_count(), 0.0);

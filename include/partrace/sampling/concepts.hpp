@@ -48,8 +48,8 @@ concept NamesValues = requires(const Set& set, const Params& params) {
   { set.values(params) } -> std::same_as<std::vector<NamedValue>>;
 };
 template <class Set>
-concept CountsFields = requires {
-  { Set::size() } -> std::convertible_to<std::size_t>;
+concept CountsFields = requires(const Set& set) {
+  { set.size() } -> std::convertible_to<std::size_t>;
 };
 }  // namespace requirement
 
@@ -71,7 +71,7 @@ consteval void check_parameter_distributions() {
   static_assert(requirement::NamesValues<Set, Params>,
                 "a distribution set must provide `std::vector<NamedValue> values(const Params&) const` naming its fields");
   static_assert(requirement::CountsFields<Set>,
-                "a distribution set must provide `static constexpr std::size_t size()`, the number of bound fields");
+                "a distribution set must provide `std::size_t size() const`, the number of bound fields");
 }
 
 }  // namespace partrace::sampling

@@ -1,0 +1,650 @@
+// The MJCF loader against MuJoCo 2.2.2's own compiler (mj_loadXML), field by field, on MuJoCo's
+// sample models that partrace supports and on the project's benchmark scenes: body masses and
+// inertias, body and joint frames at qpos0 and at random configurations, joint and actuator
+// properties, which geom pairs may collide, and the smooth dynamics (qacc with contact and limits
+// off). Then every refused feature and malformed file of the bad-input table, each with its error.
+// The MuJoCo cases skip with a message when MuJoCo is not installed (PARTRACE_WITH_MUJOCO unset).
+
+#include <partrace/mjcf.hpp>
+#include <partrace/sampling/normal.hpp>
+#include <partrace/sampling/runtime_fields.hpp>
+#include <partrace/multibody/configuration.hpp>
+#include <partrace/multibody/forward_dynamics.hpp>
+#include <partrace/multibody/kinematics.hpp>
+#include <partrace/sim/time_stepper.hpp>
+
+#include <doctest/doctest.h>
+
+#ifdef PARTRACE_WITH_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace partrace;
+
+namespace {
+
+const std::string fixtures = PARTRACE_MJCF_FIXTURES;
+
+std::vector<std::string> project_models() {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(PARTRACE_BENCHMARK_MJCF)) {
+    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+// Writes `text` to a scratch file and returns its path.
+std::string scratch_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "partrace_test_mjcf";
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path path = folder / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+struct BadInput {
+  const char* what;      // the case
+  const char* body;      // the model, wrapped in <mujoco> unless it starts with '<?' or has no <mujoco
+  const char* expected;  // part of the error message
+  int line;              // line the error must name (0: not checked)
+};
+
+}  // namespace
+
+TEST_CASE("mjcf: every refused feature and malformed file gets an error naming file, line and element") {
+  const BadInput table[] = {
+      {"malformed XML", "<mujoco>\n<worldbody>\n<body>\n</worldbody>\n</mujoco>", "malformed", 3},
+      {"root is not mujoco", "<robot/>", "the root element must be <mujoco>", 1},
+      {"unknown section", "<mujoco>\n<robot/>\n</mujoco>", "robot: is not an MJCF section", 2},
+      {"tendon", "<mujoco>\n<tendon>\n<fixed name='t'/>\n</tendon>\n</mujoco>", "fixed 't': (tendon) is physics partrace does not simulate", 3},
+      {"equality", "<mujoco>\n<equality>\n<weld name='w' body1='a'/>\n</equality>\n</mujoco>", "(equality) is physics partrace does not simulate", 3},
+      {"flex", "<mujoco>\n<deformable>\n<flex name='f'/>\n</deformable>\n</mujoco>", "(deformable) is physics", 3},
+      {"composite", "<mujoco><worldbody>\n<body>\n<composite type='grid' count='2 2 1'/>\n</body></worldbody></mujoco>", "composite: is not supported", 3},
+      {"ball joint", "<mujoco><worldbody><body>\n<joint name='hip' type='ball'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': type=\"ball\" is not supported", 2},
+      {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "frictionloss=\"0.1\" is not supported", 1},
+      {"joint ref", "<mujoco><worldbody><body><joint name='k' ref='5'/><geom size='1'/></body></worldbody></mujoco>", "ref=\"5\" is not supported", 1},
+      {"mesh asset", "<mujoco>\n<asset>\n<mesh name='m' file='m.stl'/>\n</asset></mujoco>", "mesh 'm': is not supported yet", 3},
+      {"mesh geom", "<mujoco><worldbody><body><geom name='g' type='mesh' mesh='m'/></body></worldbody></mujoco>", "type=\"mesh\" is not supported yet", 1},
+      {"unknown attribute", "<mujoco><worldbody><body><geom name='g' size='1' wobble='2'/></body></worldbody></mujoco>", "geom 'g': attribute wobble is not supported", 1},
+      {"bad number", "<mujoco><worldbody><body><geom name='g' size='one'/></body></worldbody></mujoco>", "size=\"one\" must be 1 to 3 finite numbers", 1},
+      {"range without limited", "<mujoco><worldbody><body><joint name='k' range='0 1'/><geom size='1'/></body></worldbody></mujoco>", "has range but not limited", 1},
+      {"ctrlrange without ctrllimited", "<mujoco><worldbody><body><joint name='k'/><geom size='1'/></body></worldbody>\n<actuator><motor joint='k' ctrlrange='-1 1'/></actuator></mujoco>", "has ctrlrange but not ctrllimited", 2},
+      {"undefined class", "<mujoco><worldbody><body><geom class='nope' size='1'/></body></worldbody></mujoco>", "the default class 'nope', which is not defined", 1},
+      {"fromto on a sphere", "<mujoco><worldbody><body><geom fromto='0 0 0 1 0 0' size='1'/></body></worldbody></mujoco>", "fromto needs a capsule", 1},
+      {"pos and fromto", "<mujoco><worldbody><body><geom type='capsule' pos='1 0 0' fromto='0 0 0 1 0 0' size='1'/></body></worldbody></mujoco>", "has both pos and fromto", 1},
+      {"two orientations", "<mujoco><worldbody>\n<body name='b' quat='1 0 0 0' euler='0 0 1'><geom size='1'/></body></worldbody></mujoco>", "body 'b': has more than one of quat", 2},
+      {"zero size", "<mujoco><worldbody><body><geom name='g' type='box' size='1 0 1'/></body></worldbody></mujoco>", "size[1] must be positive for a box", 1},
+      {"plane on a body", "<mujoco><worldbody><body><geom type='plane' size='1 1 1'/></body></worldbody></mujoco>", "a plane must be in the world body", 1},
+      {"fluid forces", "<mujoco><option density='1.2'/></mujoco>", "fluid forces are not modelled", 1},
+      {"joint in the world", "<mujoco><worldbody><joint name='j'/></worldbody></mujoco>", "the world body cannot have joints", 1},
+      {"nested free joint", "<mujoco><worldbody><body><geom size='1'/><body><freejoint/><geom size='1'/></body></body></worldbody></mujoco>", "a free joint is supported only on a child of the world body", 1},
+      {"global coordinates", "<mujoco><compiler coordinate='global'/></mujoco>", "coordinate=\"global\" is not supported", 1},
+      {"unknown body child", "<mujoco><worldbody><body><wheel/></body></worldbody></mujoco>", "wheel: is not a body child partrace knows", 1},
+      {"exclude of a missing body", "<mujoco><contact><exclude body1='a' body2='b'/></contact></mujoco>", "has no body named 'a'", 1},
+      {"tendon actuator", "<mujoco><actuator><motor tendon='t'/></actuator></mujoco>", "transmission 'tendon' is not supported", 1},
+      {"general actuator", "<mujoco><actuator><general joint='j'/></actuator></mujoco>", "partrace applies motor, position and velocity actuators", 1},
+      {"keyframe of the wrong size", "<mujoco><worldbody><body><joint name='k'/><geom size='1'/></body></worldbody>\n<keyframe><key qpos='1 2'/></keyframe></mujoco>", "qpos has 2 numbers, the model needs 1", 2},
+      {"missing include", "<mujoco>\n<include file='missing_part.xml'/>\n</mujoco>", "missing_part.xml': cannot be read", 2},
+      {"bad eulerseq", "<mujoco><compiler eulerseq='xyw'/></mujoco>", "eulerseq may contain only x, y, z", 1},
+      {"negative mass", "<mujoco><worldbody><body><geom size='1' mass='-1'/></body></worldbody></mujoco>", "mass and density must not be negative", 1},
+  };
+  int refused = 0;
+  for (const BadInput& bad : table) {
+    INFO("case: " << std::string(bad.what));
+    const std::string path = scratch_file("bad_input.xml", bad.body);
+    std::string message;
+    int line = -1;
+    try {
+      mjcf::load_model(path);
+    } catch (const mjcf::LoadError& error) {
+      message = error.what();
+      line = error.where().line;
+    }
+    CHECK_MESSAGE(message.find(bad.expected) != std::string::npos, "got: " << message);
+    CHECK_MESSAGE(message.find(path + ":") == 0, "got: " << message);
+    if (bad.line > 0) CHECK_MESSAGE(line == bad.line, "got: " << message);
+    refused += message.find(bad.expected) != std::string::npos ? 1 : 0;
+  }
+  CHECK(refused == static_cast<int>(std::size(table)));
+  MESSAGE(refused << " bad inputs refused, each with its own error");
+  CHECK_THROWS_WITH_AS(mjcf::load_model("/nonexistent/robot.xml"), doctest::Contains("/nonexistent/robot.xml': cannot be read"), mjcf::LoadError);
+}
+
+TEST_CASE("mjcf: names resolve, keyframes fill MuJoCo's defaults, and a massless moving body is refused by the builder") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  CHECK(description.joints[description.joint_index("shoulder_x")].stiffness == 5.0);  // class heavy over limb
+  CHECK(description.actuators[description.actuator_index("actuator3")].gear == 50.0);  // class strong, from the included file
+  const mjcf::KeyframeDescription& key = description.keyframes[description.keyframe_index("bent")];
+  CHECK(key.qvel.size() == description.nv());
+  CHECK(key.qvel.isZero());
+  CHECK_THROWS_WITH(description.joint_index("elbow"), doctest::Contains("no joint named 'elbow' (it has: root, shoulder_y"));
+  const std::string massless = scratch_file("massless.xml", "<mujoco><worldbody><body name='ghost'><joint name='j'/></body></worldbody></mujoco>");
+  CHECK_THROWS_WITH(mjcf::build_world(mjcf::load_model(massless)), doctest::Contains("body 'ghost' is massless, has a moving joint"));
+}
+
+TEST_CASE("mjcf: named parameters reach the built World; unknown names list the nearest; inertias stay physical") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  mjcf::Params params(description);
+  CHECK(params.value("arm.mass") == doctest::Approx(description.bodies[description.body_index("arm")].inertia.mass()).epsilon(1e-15));
+  params.set(params.index_of("arm.mass"), 2.5);
+  params.set(params.index_of("shoulder_y.damping"), 0.7);
+  params.set(params.index_of("palm.friction"), 0.25);
+  params.set(params.index_of("shoulder_y.gear"), 9.0);
+  params.set(params.index_of("gravity[2]"), -3.0);
+  const mjcf::ImportedWorld imported = mjcf::build_world(params.description());
+  const Model& model = imported.world.model();
+  CHECK(model.bodies[imported.bodies[description.body_index("arm")].body].inertia.mass() == doctest::Approx(2.5).epsilon(1e-15));
+  CHECK(model.damping(description.joints[description.joint_index("shoulder_y")].dof_index) == 0.7);
+  CHECK(imported.world.collision().geoms()[imported.geoms[description.geom_index("palm")]].material.friction == 0.25);
+  CHECK(model.gravity.z() == -3.0);
+  CHECK(params.description().actuators[0].gear == 9.0);
+  CHECK_THROWS_WITH(params.index_of("arm.mas"), doctest::Contains("no parameter named 'arm.mas'; nearest: arm.mass"));
+  CHECK_THROWS_WITH(params.set(params.index_of("arm.mass"), -1.0), doctest::Contains("arm.mass must be >= 0"));
+  // Principal moments that break the triangle inequality: the smallest is raised until it holds.
+  params.set(params.index_of("arm.inertia[0]"), 1.0);
+  params.set(params.index_of("arm.inertia[1]"), 0.1);
+  params.set(params.index_of("arm.inertia[2]"), 0.1);
+  const SpatialInertia& arm = params.description().bodies[description.body_index("arm")].inertia;
+  CHECK_NOTHROW(validate_rotational_inertia(arm.inertia_about_com(), "arm"));
+
+  // Bound by name, a distribution reaches the particle's true Params; the nominal ones keep the file's values.
+  RuntimeFields uncertainty;
+  uncertainty.bind("arm.com", parse_distribution("offset_uniform(0.01)")).bind("pendulum.mass", normal_relative(0.1));
+  const mjcf::Params nominal(description);
+  uncertainty.validate(nominal);
+  sampling::RandomStream stream(7, 3, sampling::StreamId::parameters);
+  const mjcf::Params truth = uncertainty.sample(stream, nominal);
+  const std::vector<NamedValue> drawn = uncertainty.values(truth);
+  REQUIRE(drawn.size() == 4);
+  CHECK(drawn[0].name == "arm.com[0]");
+  CHECK(drawn[3].name == "pendulum.mass");
+  const int pendulum = description.body_index("pendulum");
+  CHECK(truth.description().bodies[pendulum].inertia.mass() == drawn[3].value);
+  CHECK(drawn[3].value != nominal.description().bodies[pendulum].inertia.mass());
+  CHECK(nominal.value("pendulum.mass") == 1.5);
+  RuntimeFields misspelt;
+  misspelt.bind("pendulum.masss", normal_relative(0.1));
+  CHECK_THROWS_WITH(misspelt.validate(nominal), doctest::Contains("nearest: pendulum.mass"));
+  CHECK_THROWS_WITH(parse_distribution("gaussian(1, 2)"), doctest::Contains("is unknown; write one of normal(mean, sigma)"));
+}
+
+TEST_CASE("mjcf: the controller's nominal actuators and the particle's true ones differ only where perturbed") {
+  const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
+  mjcf::MjcfModel::Params nominal(description);
+  mjcf::MjcfModel::Params truth = nominal;
+  truth.set(truth.index_of("shoulder_y.gear"), 6.0);  // the file says 3
+  const World world = mjcf::MjcfModel::build_world(truth);
+  const State state = mjcf::MjcfModel::initial_state(truth, world);
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(description.nv());
+  command(0) = 0.5;  // shoulder_y's motor
+  Eigen::VectorXd true_tau(description.nv()), nominal_tau(description.nv());
+  mjcf::MjcfModel::apply_command(truth, world, state, command, true_tau);
+  mjcf::MjcfModel::apply_command(nominal, world, state, command, nominal_tau);
+  const int dof = description.joints[description.joint_index("shoulder_y")].dof_index;
+  CHECK(true_tau(dof) == doctest::Approx(3.0).epsilon(1e-15));
+  CHECK(nominal_tau(dof) == doctest::Approx(1.5).epsilon(1e-15));
+  CHECK(nominal.description().actuators[0].gear == 3.0);
+  // The report lists soft-constraint attributes a default class gives (humanoid-style solimp).
+  const std::string soft = scratch_file("soft.xml", "<mujoco><default><geom solimp='0.9 0.95 0.001'/></default>"
+                                                    "<worldbody><body><geom size='0.1'/></body></worldbody></mujoco>");
+  CHECK(mjcf::load_model(soft).report.ignored_attributes.at("geom.solimp") == 1);
+}
+
+TEST_CASE("mjcf: MJCF orientations become MuJoCo's quaternions") {
+  // euler 90 degrees about x then moving y: R = Rx(90) Ry(90); extrinsic XYZ = Rz Ry Rx.
+  const Quaternion intrinsic = mjcf::quaternion_from_euler({M_PI / 2, M_PI / 2, 0.0}, "xyz");
+  const Matrix3 expected_intrinsic = rotation_x(M_PI / 2) * rotation_y(M_PI / 2);
+  CHECK((intrinsic.toRotationMatrix() - expected_intrinsic).cwiseAbs().maxCoeff() < 1e-15);
+  const Quaternion extrinsic = mjcf::quaternion_from_euler({0.3, -0.2, 1.1}, "XYZ");
+  const Matrix3 expected_extrinsic = rotation_z(1.1) * rotation_y(-0.2) * rotation_x(0.3);
+  CHECK((extrinsic.toRotationMatrix() - expected_extrinsic).cwiseAbs().maxCoeff() < 1e-15);
+  // zaxis along -z is a half turn about x; xyaxes (0 1 0, -1 0 0) is a quarter turn about z.
+  CHECK((mjcf::quaternion_from_z_axis({0, 0, -2}).toRotationMatrix() - rotation_x(M_PI)).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK((mjcf::quaternion_from_xy_axes({0, 1, 0}, {-1, 0, 0}).toRotationMatrix() - rotation_z(M_PI / 2)).cwiseAbs().maxCoeff() < 1e-15);
+  CHECK_THROWS_WITH(mjcf::quaternion_from_euler({0, 0, 0}, "xyw"), doctest::Contains("eulerseq"));
+}
+
+TEST_CASE("mjcf: a capsule's inertia is MuJoCo's cylinder plus shifted hemispheres, a box's the closed form") {
+  // Box of half sizes (a, b, c), mass m: I_x = m (b^2 + c^2) / 3.
+  const Vector3 box = mjcf::geom_principal_inertia(mjcf::GeomKind::box, {0.1, 0.2, 0.3}, 2.0);
+  CHECK(box.x() == doctest::Approx(2.0 * (0.04 + 0.09) / 3.0).epsilon(1e-14));
+  CHECK(mjcf::geom_volume(mjcf::GeomKind::box, {0.1, 0.2, 0.3}) == doctest::Approx(0.048).epsilon(1e-14));
+  // A capsule of zero half-length is a sphere.
+  const Vector3 ball = mjcf::geom_principal_inertia(mjcf::GeomKind::capsule, {0.2, 1e-12, 0.0}, 3.0);
+  CHECK(ball.x() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
+  CHECK(ball.z() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
+}
+
+#ifdef PARTRACE_WITH_MUJOCO
+
+namespace {
+
+// Every .xml under MuJoCo's sample folder (found through the libmujoco-samples package), or none.
+std::vector<std::string> sample_models() {
+  std::vector<std::string> paths;
+  const std::filesystem::path folder = PARTRACE_MUJOCO_MODEL_DIR;
+  if (folder.empty() || !std::filesystem::is_directory(folder)) return paths;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+struct MujocoModel {
+  mjModel* model = nullptr;
+  mjData* data = nullptr;
+  explicit MujocoModel(const std::string& path) {
+    char error[1000] = "";
+    model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
+    if (model == nullptr) FAIL("MuJoCo cannot load " << path << ": " << error);
+    data = mj_makeData(model);
+  }
+  ~MujocoModel() {
+    mj_deleteData(data);
+    mj_deleteModel(model);
+  }
+  MujocoModel(const MujocoModel&) = delete;
+  MujocoModel& operator=(const MujocoModel&) = delete;
+};
+
+Vector3 vector_at(const mjtNum* values) { return {values[0], values[1], values[2]}; }
+Matrix3 matrix_at(const mjtNum* values) { return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(values); }
+Matrix3 rotation_of_quaternion(const mjtNum* q) { return Quaternion(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix(); }
+
+double relative_error(double a, double b) { return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300}); }
+
+// MuJoCo's broad-phase filters, read from the compiled mjModel alone.
+std::set<std::pair<int, int>> mujoco_collidable_pairs(const mjModel* m) {
+  std::set<std::pair<int, int>> pairs;
+  std::set<std::pair<int, int>> excluded;
+  for (int e = 0; e < m->nexclude; ++e) {
+    const int signature = m->exclude_signature[e];
+    excluded.insert({(signature >> 16) - 1, (signature & 0xFFFF) - 1});  // body ids + 1, as mj_collision writes them
+  }
+  for (int a = 0; a < m->ngeom; ++a) {
+    for (int b = a + 1; b < m->ngeom; ++b) {
+      const int body_a = m->geom_bodyid[a];
+      const int body_b = m->geom_bodyid[b];
+      const int weld_a = m->body_weldid[body_a];
+      const int weld_b = m->body_weldid[body_b];
+      if (weld_a == weld_b) continue;
+      const int weld_parent_a = m->body_weldid[m->body_parentid[weld_a]];
+      const int weld_parent_b = m->body_weldid[m->body_parentid[weld_b]];
+      if (weld_a != 0 && weld_b != 0 && (weld_a == weld_parent_b || weld_b == weld_parent_a)) continue;
+      if (m->geom_type[a] == mjGEOM_PLANE && m->geom_type[b] == mjGEOM_PLANE) continue;
+      const std::pair<int, int> bodies{std::min(body_a, body_b), std::max(body_a, body_b)};
+      if (excluded.count(bodies) > 0) continue;
+      if ((m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a])) pairs.insert({a, b});
+    }
+  }
+  for (int p = 0; p < m->npair; ++p) {
+    pairs.insert({std::min(m->pair_geom1[p], m->pair_geom2[p]), std::max(m->pair_geom1[p], m->pair_geom2[p])});
+  }
+  return pairs;
+}
+
+// A random configuration in MuJoCo's layout: hinges and slides within their limits (or +-1),
+// free joints displaced and turned at random.
+Eigen::VectorXd random_qpos(const mjcf::ModelDescription& description, std::mt19937_64& random) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd qpos = description.default_qpos();
+  for (const mjcf::JointDescription& joint : description.joints) {
+    if (joint.kind == mjcf::JointKind::free) {
+      qpos.segment<3>(joint.qpos_index) += Vector3(unit(random), unit(random), unit(random));
+      const Eigen::Vector4d quaternion(unit(random), unit(random), unit(random), unit(random));
+      qpos.segment<4>(joint.qpos_index + 3) = quaternion.normalized();
+    } else if (joint.limited) {
+      qpos(joint.qpos_index) = joint.lower + (joint.upper - joint.lower) * 0.5 * (1.0 + unit(random));
+    } else {
+      qpos(joint.qpos_index) = unit(random);
+    }
+  }
+  return qpos;
+}
+
+// Every body and joint frame of partrace's World agrees with MuJoCo's kinematics at `qpos`.
+void check_frames(const mjcf::ModelDescription& description, const mjcf::ImportedWorld& imported, MujocoModel& mujoco,
+                  const Eigen::VectorXd& qpos, Data& data) {
+  const mjModel* m = mujoco.model;
+  mjData* d = mujoco.data;
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
+  mj_kinematics(m, d);
+  const Model& model = imported.world.model();
+  forward_kinematics(model, data, qpos, Eigen::VectorXd::Zero(model.nv));
+  double worst = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    const Transform pose = imported.body_pose(b, data.X_world);
+    worst = std::max(worst, (pose.translation - vector_at(d->xpos + 3 * b)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (pose.rotation - matrix_at(d->xmat + 9 * b)).cwiseAbs().maxCoeff());
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    const mjcf::JointDescription& joint = description.joints[j];
+    if (joint.kind == mjcf::JointKind::free) continue;
+    const Transform& frame = data.X_world[imported.joint_bodies[j]];
+    const Vector3 axis = frame.rotation * model.bodies[imported.joint_bodies[j]].joint_axis;
+    Vector3 anchor = frame.translation;
+    if (joint.kind == mjcf::JointKind::slide) anchor -= axis * qpos(joint.qpos_index);
+    worst = std::max(worst, (anchor - vector_at(d->xanchor + 3 * j)).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (axis - vector_at(d->xaxis + 3 * j)).cwiseAbs().maxCoeff());
+  }
+  CHECK_MESSAGE(worst < 1e-9, "largest frame difference " << worst << " m or rad");
+}
+
+// The compiled model, field by field; then frames and smooth dynamics at random states.
+void compare_with_mujoco(const std::string& path) {
+  INFO("model: " << path);
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  MujocoModel mujoco(path);
+  mjModel* m = mujoco.model;
+  mjData* d = mujoco.data;
+  REQUIRE(m->nbody == static_cast<int>(description.bodies.size()));
+  REQUIRE(m->njnt == static_cast<int>(description.joints.size()));
+  REQUIRE(m->ngeom == static_cast<int>(description.geoms.size()));
+  REQUIRE(m->nu == description.nu());
+  REQUIRE(m->nq == imported.world.model().nq);
+  REQUIRE(m->nv == imported.world.model().nv);
+  CHECK((vector_at(m->opt.gravity) - description.gravity).norm() == 0.0);
+  CHECK(m->opt.timestep == description.timestep);
+  // The load report lists each visual-only element MuJoCo compiled.
+  auto reported = [&](const char* tag) {
+    const auto found = description.report.ignored_elements.find(tag);
+    return found == description.report.ignored_elements.end() ? 0 : found->second;
+  };
+  CHECK(reported("light") == m->nlight);
+  CHECK(reported("camera") == m->ncam);
+  CHECK(reported("material") == m->nmat);
+
+  // Masses and inertias (about the body frame) to 1e-9 relative.
+  double worst_mass = 0.0, worst_inertia = 0.0, worst_com = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    const SpatialInertia& inertia = description.bodies[b].inertia;
+    worst_mass = std::max(worst_mass, relative_error(inertia.mass(), m->body_mass[b]));
+    if (m->body_mass[b] == 0.0) continue;
+    const Matrix3 rotation = rotation_of_quaternion(m->body_iquat + 4 * b);
+    const Matrix3 mujoco_inertia = rotation * vector_at(m->body_inertia + 3 * b).asDiagonal() * rotation.transpose();
+    worst_com = std::max(worst_com, (inertia.com() - vector_at(m->body_ipos + 3 * b)).cwiseAbs().maxCoeff());
+    worst_inertia = std::max(worst_inertia, (inertia.inertia_about_com() - mujoco_inertia).cwiseAbs().maxCoeff() / mujoco_inertia.norm());
+    const Transform mujoco_pose{rotation_of_quaternion(m->body_quat + 4 * b), vector_at(m->body_pos + 3 * b)};
+    CHECK((description.bodies[b].pose.rotation - mujoco_pose.rotation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((description.bodies[b].pose.translation - mujoco_pose.translation).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(description.bodies[b].parent == m->body_parentid[b]);
+  }
+  CHECK_MESSAGE(worst_mass < 1e-9, "mass relative error " << worst_mass);
+  CHECK_MESSAGE(worst_inertia < 1e-9, "inertia relative error " << worst_inertia);
+  CHECK_MESSAGE(worst_com < 1e-9, "centre of mass error " << worst_com << " m");
+
+  // Joints: type, axis, anchor, limits, damping, armature, stiffness, spring reference.
+  for (int j = 0; j < m->njnt; ++j) {
+    const mjcf::JointDescription& joint = description.joints[j];
+    INFO("joint " << joint.name);
+    const int expected_type = joint.kind == mjcf::JointKind::free ? mjJNT_FREE : joint.kind == mjcf::JointKind::hinge ? mjJNT_HINGE : mjJNT_SLIDE;
+    CHECK(m->jnt_type[j] == expected_type);
+    CHECK(m->jnt_bodyid[j] == joint.body);
+    CHECK(m->jnt_qposadr[j] == joint.qpos_index);
+    CHECK(m->jnt_dofadr[j] == joint.dof_index);
+    if (joint.kind == mjcf::JointKind::free) continue;
+    CHECK((vector_at(m->jnt_axis + 3 * j) - joint.axis).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((vector_at(m->jnt_pos + 3 * j) - joint.position).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK(static_cast<bool>(m->jnt_limited[j]) == joint.limited);
+    if (joint.limited) {
+      CHECK(std::abs(m->jnt_range[2 * j] - joint.lower) < 1e-12);
+      CHECK(std::abs(m->jnt_range[2 * j + 1] - joint.upper) < 1e-12);
+    }
+    const int dof = joint.dof_index;
+    CHECK(m->dof_damping[dof] == doctest::Approx(joint.damping).epsilon(1e-12));
+    CHECK(m->dof_armature[dof] == doctest::Approx(joint.armature).epsilon(1e-12));
+    CHECK(m->jnt_stiffness[j] == doctest::Approx(joint.stiffness).epsilon(1e-12));
+    CHECK(m->qpos_spring[joint.qpos_index] == doctest::Approx(joint.spring_reference).epsilon(1e-12));
+    const Model& model = imported.world.model();
+    CHECK(model.damping(dof) == joint.damping);
+    CHECK(model.armature(dof) == joint.armature);
+    CHECK(model.stiffness(dof) == joint.stiffness);
+    CHECK(model.lower_limit(dof) == (joint.limited ? joint.lower : -std::numeric_limits<double>::infinity()));
+  }
+
+  // Actuators: joint, gear, ranges, gains.
+  for (int u = 0; u < m->nu; ++u) {
+    const mjcf::ActuatorDescription& actuator = description.actuators[u];
+    INFO("actuator " << actuator.name);
+    CHECK(m->actuator_trnid[2 * u] == actuator.joint);
+    CHECK(m->actuator_gear[6 * u] == actuator.gear);
+    CHECK(static_cast<bool>(m->actuator_ctrllimited[u]) == actuator.ctrl_limited);
+    if (actuator.ctrl_limited) {
+      CHECK(m->actuator_ctrlrange[2 * u] == actuator.ctrl_lower);
+      CHECK(m->actuator_ctrlrange[2 * u + 1] == actuator.ctrl_upper);
+    }
+    CHECK(static_cast<bool>(m->actuator_forcelimited[u]) == actuator.force_limited);
+    const double gain = actuator.kind == mjcf::ActuatorKind::motor ? 1.0 : actuator.kind == mjcf::ActuatorKind::position ? actuator.kp : actuator.kv;
+    CHECK(m->actuator_gainprm[mjNGAIN * u] == gain);
+  }
+
+  // Geoms (kind, body, size, pose, friction, filters) and sites (body, pose).
+  REQUIRE(m->nsite == static_cast<int>(description.sites.size()));
+  double worst_geom = 0.0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const mjcf::GeomDescription& geom = description.geoms[g];
+    INFO("geom " << geom.name);
+    static constexpr int mujoco_type[] = {mjGEOM_PLANE, mjGEOM_SPHERE, mjGEOM_CAPSULE, mjGEOM_CYLINDER, mjGEOM_BOX, mjGEOM_ELLIPSOID};
+    CHECK(m->geom_type[g] == mujoco_type[static_cast<int>(geom.kind)]);
+    CHECK(m->geom_bodyid[g] == geom.body);
+    CHECK(m->geom_condim[g] == geom.condim);
+    CHECK(m->geom_contype[g] == geom.contype);
+    CHECK(m->geom_conaffinity[g] == geom.conaffinity);
+    CHECK(m->geom_friction[3 * g] == geom.friction[0]);
+    if (geom.kind != mjcf::GeomKind::plane) worst_geom = std::max(worst_geom, (vector_at(m->geom_size + 3 * g) - geom.size).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (vector_at(m->geom_pos + 3 * g) - geom.pose.translation).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (rotation_of_quaternion(m->geom_quat + 4 * g) - geom.pose.rotation).cwiseAbs().maxCoeff());
+  }
+  for (int site = 0; site < m->nsite; ++site) {
+    CHECK(m->site_bodyid[site] == description.sites[site].body);
+    worst_geom = std::max(worst_geom, (vector_at(m->site_pos + 3 * site) - description.sites[site].pose.translation).cwiseAbs().maxCoeff());
+    worst_geom = std::max(worst_geom, (rotation_of_quaternion(m->site_quat + 4 * site) - description.sites[site].pose.rotation).cwiseAbs().maxCoeff());
+  }
+  CHECK_MESSAGE(worst_geom < 1e-9, "largest geom or site size or pose difference " << worst_geom);
+
+  // Which geom pairs may collide.
+  std::set<std::pair<int, int>> partrace_pairs;
+  std::vector<int> mujoco_of_partrace(imported.geoms.size());
+  for (std::size_t g = 0; g < imported.geoms.size(); ++g) mujoco_of_partrace[imported.geoms[g]] = static_cast<int>(g);
+  for (const geometry::GeomPair& pair : imported.world.collision().candidate_pairs()) {
+    const int a = mujoco_of_partrace[pair.a];
+    const int b = mujoco_of_partrace[pair.b];
+    partrace_pairs.insert({std::min(a, b), std::max(a, b)});
+  }
+  const std::set<std::pair<int, int>> mujoco_pairs = mujoco_collidable_pairs(m);
+  CHECK(partrace_pairs == mujoco_pairs);
+  for (const auto& pr : partrace_pairs) if (!mujoco_pairs.count(pr)) MESSAGE("partrace only " << description.geoms[pr.first].name << " " << description.geoms[pr.second].name);
+  for (const auto& pr : mujoco_pairs) if (!partrace_pairs.count(pr)) MESSAGE("mujoco only " << description.geoms[pr.first].name << " " << description.geoms[pr.second].name);
+  MESSAGE(path << ": " << m->nbody - 1 << " bodies, " << m->nv << " dofs, " << mujoco_pairs.size() << " collidable geom pairs agree");
+
+  // Frames at qpos0 and at random configurations; qacc at random states, contact and limits off.
+  std::mt19937_64 random(13);
+  const Model& model = imported.world.model();
+  Data data(model);
+  check_frames(description, imported, mujoco, description.default_qpos(), data);
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_qacc = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::VectorXd qpos = random_qpos(description, random);
+    check_frames(description, imported, mujoco, qpos, data);
+    Eigen::VectorXd qvel(m->nv), ctrl(m->nu);
+    for (int i = 0; i < m->nv; ++i) qvel(i) = 2.0 * unit(random);
+    for (int u = 0; u < m->nu; ++u) ctrl(u) = 1.2 * unit(random);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = qpos(i);
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = qvel(i);
+    for (int u = 0; u < m->nu; ++u) d->ctrl[u] = ctrl(u);
+    mj_forward(m, d);
+    const Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
+    Eigen::VectorXd tau(model.nv);
+    mjcf::actuator_forces(description, qpos, v, ctrl, tau);
+    const Eigen::VectorXd mujoco_actuation = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(d->qfrc_actuator, m->nv));
+    CHECK((tau - mujoco_actuation).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, mujoco_actuation.cwiseAbs().maxCoeff()));
+    const Eigen::VectorXd qacc = forward_dynamics(model, data, qpos, v, tau);
+    const Eigen::VectorXd mujoco_qacc = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(d->qacc, m->nv));
+    worst_qacc = std::max(worst_qacc, (qacc - mujoco_qacc).cwiseAbs().maxCoeff() / std::max(1.0, mujoco_qacc.cwiseAbs().maxCoeff()));
+  }
+  CHECK_MESSAGE(worst_qacc < 1e-6, "qacc relative difference " << worst_qacc);
+  MESSAGE(path << ": qacc agrees with MuJoCo's to " << worst_qacc << " relative");
+}
+
+}  // namespace
+
+TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo compiles them") {
+  for (const std::string& path : project_models()) compare_with_mujoco(path);
+  for (const char* fixture : {"frames_and_defaults.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
+}
+
+TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them; the others are refused clearly") {
+  const std::vector<std::string> samples = sample_models();
+  if (samples.empty()) {
+    MESSAGE("skipped: MuJoCo's sample models (libmujoco-samples) are not installed");
+    return;
+  }
+  int supported = 0;
+  for (const std::string& path : samples) {
+    std::string refusal;
+    try {
+      mjcf::load_model(path);
+    } catch (const mjcf::LoadError& error) {
+      refusal = error.what();
+    }
+    if (!refusal.empty()) {
+      MESSAGE("refused: " << refusal);
+      CHECK(refusal.find(".xml:") != std::string::npos);
+      continue;
+    }
+    ++supported;
+    compare_with_mujoco(path);
+  }
+  CHECK(supported >= 3);  // humanoid.xml, 22_humanoids.xml, humanoid100.xml
+}
+
+TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the floor with each foot when MuJoCo's does") {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+    MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
+    return;
+  }
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const double dt = 1e-3;      // both engines
+  const double duration = 0.4;  // the feet land at about 0.2 s
+  const int floor = description.geom_index("floor");
+  // partrace: the first "begin" event of each body with the floor.
+  struct Recorder {
+    const mjcf::ImportedWorld& imported;
+    std::vector<double> first_touch;  // per MuJoCo body, s (or -1)
+    int floor;
+    void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
+    void on_contact_event(const contact::ContactEvent& event) {
+      if (event.kind != contact::ContactEventKind::begin) return;
+      const int floor_geom = imported.geoms[floor];
+      if (event.geom_a != floor_geom && event.geom_b != floor_geom) return;
+      const int other = event.geom_a == floor_geom ? event.geom_b : event.geom_a;
+      for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
+        if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
+      }
+    }
+  } recorder{imported, std::vector<double>(description.bodies.size(), -1.0), floor};
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
+  // MuJoCo: the first step after which the body has a contact with the floor.
+  MujocoModel mujoco(path);
+  mujoco.model->opt.timestep = dt;
+  std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
+  for (int step = 0; step * dt < duration; ++step) {
+    const double time = mujoco.data->time;
+    mj_step(mujoco.model, mujoco.data);
+    for (int c = 0; c < mujoco.data->ncon; ++c) {
+      const mjContact& contact = mujoco.data->contact[c];
+      if (contact.geom1 != floor && contact.geom2 != floor) continue;
+      const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
+      if (mujoco_touch[body] < 0.0) mujoco_touch[body] = time;
+    }
+  }
+  int compared = 0;
+  for (std::size_t b = 1; b < description.bodies.size(); ++b) {
+    if (mujoco_touch[b] < 0.0 && recorder.first_touch[b] < 0.0) continue;
+    INFO("body " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+    CHECK(recorder.first_touch[b] >= 0.0);
+    CHECK(mujoco_touch[b] >= 0.0);
+    CHECK(std::abs(recorder.first_touch[b] - mujoco_touch[b]) <= 2.0 * dt);
+    MESSAGE("first floor contact of " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+    ++compared;
+  }
+  CHECK(compared >= 2);  // both feet
+}
+
+TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's RK4 does agrees with MuJoCo's") {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+    MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
+    return;
+  }
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const Model& model = imported.world.model();
+  Data data(model);
+  MujocoModel mujoco(path);
+  mjModel* m = mujoco.model;
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  m->opt.integrator = mjINT_RK4;
+  const double dt = m->opt.timestep;  // the file's 5 ms
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd qvel(m->nv);
+  for (int i = 0; i < m->nv; ++i) qvel(i) = unit(random);
+  Eigen::VectorXd q = description.default_qpos();
+  Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
+  for (int i = 0; i < m->nq; ++i) mujoco.data->qpos[i] = q(i);
+  for (int i = 0; i < m->nv; ++i) mujoco.data->qvel[i] = qvel(i);
+  const Eigen::VectorXd zero_tau = Eigen::VectorXd::Zero(model.nv);
+  // MuJoCo's RK4 (mj_RungeKutta): stages moved from the start along the weighted velocities
+  // (configurations by integrate_configuration, as mj_integratePos), then one combined step.
+  auto acceleration = [&](const Eigen::VectorXd& stage_q, const Eigen::VectorXd& stage_v) {
+    return Eigen::VectorXd(forward_dynamics(model, data, stage_q, stage_v, zero_tau));
+  };
+  const int steps = static_cast<int>(std::lround(0.5 / dt));
+  for (int step = 0; step < steps; ++step) {
+    const Eigen::VectorXd k1v = v, k1a = acceleration(q, v);
+    Eigen::VectorXd stage_q(model.nq);
+    integrate_configuration(model, q, k1v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k2v = v + 0.5 * dt * k1a, k2a = acceleration(stage_q, k2v);
+    integrate_configuration(model, q, k2v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k3v = v + 0.5 * dt * k2a, k3a = acceleration(stage_q, k3v);
+    integrate_configuration(model, q, k3v, dt, stage_q);
+    const Eigen::VectorXd k4v = v + dt * k3a, k4a = acceleration(stage_q, k4v);
+    integrate_configuration(model, q, Eigen::VectorXd((k1v + 2.0 * k2v + 2.0 * k3v + k4v) / 6.0), dt, q);
+    v += dt * (k1a + 2.0 * k2a + 2.0 * k3a + k4a) / 6.0;
+    mj_step(m, mujoco.data);
+  }
+  const Eigen::VectorXd mujoco_q = Eigen::Map<const Eigen::VectorXd>(mujoco.data->qpos, m->nq);
+  const Eigen::VectorXd mujoco_v = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(mujoco.data->qvel, m->nv));
+  const double position_difference = (q - mujoco_q).cwiseAbs().maxCoeff();
+  const double velocity_difference = (v - mujoco_v).cwiseAbs().maxCoeff();
+  MESSAGE("after 0.5 s (" << steps << " RK4 steps of " << dt << " s): largest q difference " << position_difference
+                          << " (m or rad, quaternion parts), largest v difference " << velocity_difference);
+  CHECK(position_difference < 1e-12);
+  CHECK(velocity_difference < 1e-10);
+}
+
+#else
+
+TEST_CASE("mjcf: comparisons with MuJoCo") { MESSAGE("skipped: MuJoCo is not installed (libmujoco-dev), so there is no oracle"); }
+
+#endif
