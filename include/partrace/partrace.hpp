@@ -12,4 +12,5 @@
 #include <partrace/multibody.hpp>
 #include <partrace/particle.hpp>
 #include <partrace/sampling.hpp>
+#include <partrace/search.hpp>
 #include <partrace/sim.hpp>

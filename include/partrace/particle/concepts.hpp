@@ -21,6 +21,10 @@
 ///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (if it throws, the
 ///     trace ends as a numerical failure with the message);
+///   - optionally `static double margin(const Params& nominal, const Trace&)`: the finished trace's
+///     distance to failure in the model's own unit, negative when it failed (the walker's lowest
+///     hip height above the fall threshold); what the rare-event searches of `search/` estimate
+///     P(margin < 0) of;
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
 ///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
 ///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
@@ -120,6 +124,12 @@ void classify_failure(const typename M::Params& nominal, Trace& trace) {
 
 }  // namespace detail
 
+/// A model that declares a margin (see the file comment).
+template <class M>
+concept HasMargin = requires(const typename M::Params& nominal, const Trace& trace) {
+  { M::margin(nominal, trace) } -> std::same_as<double>;
+};
+
 /// A controller for model M: made from the nominal Params, with a period and a control law.
 template <class C, class M>
 concept ParticleController = std::constructible_from<C, const typename M::Params&> &&
@@ -154,6 +164,9 @@ consteval bool check_particle_model() {
     };
   }, "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const State&, "
      "double time)`; return std::nullopt while the task goes on");
+  static_assert(!requires { &M::margin; } || HasMargin<M>,
+                "a particle model's optional margin must be `static double margin(const Params& nominal, const Trace&)`: the "
+                "distance to failure, negative when the trace failed");
   return ParticleModel<M>;
 }
 

@@ -63,6 +63,15 @@ class ConicalAxisError {
   /// A tilted unit axis around `nominal` (two normal draws, e_u then e_w); throws if the nominal
   /// is zero or not finite.
   Vector3 sample(RandomStream& stream, const Vector3& nominal) const {
+    const double along_first = sigma_ * stream.normal();
+    const double along_second = sigma_ * stream.normal();
+    return tilted(nominal, along_first, along_second);
+  }
+
+  /// `unit(a + e_u u + e_w w)` for the given off-axis components e_u, e_w (rad), a being
+  /// `nominal` normalised and (u, w) the basis of the file comment: `sample` with its two draws
+  /// given. Throws if the nominal is zero or not finite.
+  Vector3 tilted(const Vector3& nominal, double along_first, double along_second) const {
     const double length_squared = detail::dot(nominal, nominal);
     if (!(length_squared > 0.0 && detail::is_finite(length_squared))) {
       detail::invalid_argument("conical_axis_error", "the nominal axis must be non-zero and finite; its squared norm",
@@ -76,8 +85,6 @@ class ConicalAxisError {
                                                                                                   : Vector3::UnitZ();
     const Vector3 first = detail::unit_vector(detail::cross(axis, least_aligned));
     const Vector3 second = detail::cross(axis, first);
-    const double along_first = sigma_ * stream.normal();
-    const double along_second = sigma_ * stream.normal();
     return detail::unit_vector(detail::add_scaled(axis, along_first, first, along_second, second));
   }
 

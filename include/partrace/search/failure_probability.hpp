@@ -1,0 +1,76 @@
+#pragma once
+/// \file
+/// `FailureProbability`: what a rare-event estimator reports — the estimate of P(margin < 0), its
+/// coefficient of variation, a 95 % interval, the simulations spent, the failing samples found
+/// (each replayable from its point and evaluation index) and the estimate's convergence.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace partrace::search {
+
+/// One evaluated sample: its standard-normal point, evaluation index and margin. For a
+/// ParticleLimitState, `limit_state.params(z)` are its true parameters and
+/// `particle.run(params, seed, index)` replays it.
+struct Sample {
+  std::vector<double> z;  ///< the point in the standard-normal space
+  std::size_t index = 0;  ///< the evaluation index (the particle index of its noise streams)
+  double margin = 0.0;    ///< the limit state's value there
+};
+
+/// The estimate after a number of simulations, for the convergence plot.
+struct ConvergencePoint {
+  std::size_t simulations = 0;  ///< evaluations spent so far
+  double estimate = 0.0;        ///< the estimate of P(margin < 0) then
+};
+
+/// A 95 % interval of a probability.
+struct ProbabilityInterval {
+  double low = 0.0;   ///< lower end
+  double high = 0.0;  ///< upper end
+};
+
+/// The report of a rare-event estimator.
+struct FailureProbability {
+  std::string method;                         ///< "subset" or "cross-entropy"
+  double estimate = 0.0;                      ///< P(margin < 0)
+  double cv = std::numeric_limits<double>::infinity();  ///< coefficient of variation of the estimate
+  ProbabilityInterval ci95;                   ///< 95 % interval
+  std::size_t simulations = 0;                ///< evaluations of the limit state spent
+  std::vector<double> thresholds;             ///< the intermediate levels of the margin, in order
+  std::vector<Sample> failing;                ///< failing samples found (margin < 0), by index, at most the kept number
+  std::size_t numerical_failures = 0;         ///< evaluations whose simulation failed numerically (counted as failed)
+  std::vector<ConvergencePoint> convergence;  ///< the estimate after each level
+};
+
+namespace detail {
+
+/// z of a standard normal quantile at 97.5 %.
+inline constexpr double z_975 = 1.959963984540054;
+
+/// The 95 % interval of a positive estimate with coefficient of variation cv under a log-normal
+/// approximation, estimate exp(-+1.96 sqrt(ln(1 + cv^2))): the product of level probabilities is
+/// skewed, and the interval stays within (0, infinity).
+inline ProbabilityInterval log_normal_interval(double estimate, double cv) {
+  if (!(estimate > 0.0) || !std::isfinite(cv)) return {0.0, std::numeric_limits<double>::quiet_NaN()};
+  const double spread = z_975 * std::sqrt(std::log1p(cv * cv));
+  return {estimate * std::exp(-spread), std::min(1.0, estimate * std::exp(spread))};
+}
+
+/// Keeps the failing samples among `samples`, at most `capacity` in all, in evaluation order.
+inline void keep_failing(const std::vector<Sample>& samples, std::size_t capacity, std::vector<Sample>& failing) {
+  for (const Sample& sample : samples) {
+    if (failing.size() >= capacity) return;
+    if (!(sample.margin < 0.0)) continue;
+    const bool known = std::any_of(failing.begin(), failing.end(), [&](const Sample& kept) { return kept.index == sample.index; });
+    if (!known) failing.push_back(sample);
+  }
+}
+
+}  // namespace detail
+
+}  // namespace partrace::search

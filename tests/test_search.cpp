@@ -1,0 +1,248 @@
+// The search layer on problems with known answers: the standard-normal maps against closed forms,
+// subset simulation and cross-entropy importance sampling against exact tail probabilities
+// (interval coverage over 30 seeds), boundary search against a plane and a circle, and
+// bit-reproducibility over thread counts.
+#include <partrace/search/boundary_search.hpp>
+#include <partrace/search/cross_entropy.hpp>
+#include <partrace/search/standard_normal_space.hpp>
+#include <partrace/search/subset_simulation.hpp>
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <vector>
+
+using namespace partrace;
+using namespace partrace::search;
+
+namespace {
+
+// P(Z > 3.5) in one dimension.
+const double gaussian_tail_truth = 0.5 * std::erfc(3.5 / std::numbers::sqrt2);
+auto gaussian_tail() {
+  return function_limit_state(1, [](std::span<const double> z) { return 3.5 - z[0]; });
+}
+
+// A linear limit state in 15 dimensions: beta - sum z / sqrt(15), P = Phi(-beta) = 1e-5.
+constexpr std::size_t linear_dimensions = 15;
+constexpr double linear_truth = 1e-5;
+auto linear_15() {
+  const double beta = -normal_quantile(linear_truth);
+  return function_limit_state(linear_dimensions, [beta](std::span<const double> z) {
+    double sum = 0.0;
+    for (double value : z) sum += value;
+    return beta - sum / std::sqrt(static_cast<double>(linear_dimensions));
+  });
+}
+
+// A parabolic limit state in 2 dimensions: fails when z1 > 3 + z2^2 / 2. Its probability,
+// the integral of phi(z2) Phi(-(3 + z2^2 / 2)) over z2, by the trapezoid rule as the oracle.
+auto parabola() {
+  return function_limit_state(2, [](std::span<const double> z) { return 3.0 + 0.5 * z[1] * z[1] - z[0]; });
+}
+double parabola_truth() {
+  const double step = 1e-3;
+  double sum = 0.0;
+  for (double z2 = -12.0; z2 <= 12.0; z2 += step) sum += normal_density(z2) * normal_cdf(-(3.0 + 0.5 * z2 * z2));
+  return sum * step;
+}
+
+// How many of `seeds` runs of `estimator(seed)` have a 95 % interval covering `truth`.
+template <class Estimator>
+int covering_runs(int seeds, double truth, Estimator estimator) {
+  int covering = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const FailureProbability result = estimator(static_cast<std::uint64_t>(seed));
+    covering += result.ci95.low <= truth && truth <= result.ci95.high;
+  }
+  return covering;
+}
+
+}  // namespace
+
+TEST_CASE("search: normal quantile inverts the normal cdf to 1e-13 relative in both tails") {
+  for (double z : {-8.0, -5.0, -3.5, -1.0, -0.1, 0.0, 0.3, 2.0, 4.0}) {
+    const double p = normal_cdf(z);
+    CHECK(normal_quantile(p) == doctest::Approx(z).epsilon(1e-12));
+  }
+  CHECK(normal_quantile(0.975) == doctest::Approx(1.959963984540054).epsilon(1e-14));
+  CHECK_THROWS_AS(normal_quantile(1.5), std::invalid_argument);
+}
+
+TEST_CASE("search: the standard-normal space maps z to each distribution's quantile at Phi(z)") {
+  struct Params {
+    double a = 2.0;
+    double b = 0.0;
+    double c = 0.0;
+    double d = 0.0;
+  };
+  const auto set = distributions(field<&Params::a>("a", normal_relative(0.1)), field<&Params::b>("b", uniform(-1.0, 3.0)),
+                                 field<&Params::c>("c", truncated_normal(1.0, 0.5, 2.0)), field<&Params::d>("d", log_normal(0.0, 0.5)));
+  const StandardNormalSpace space(set, Params{});
+  CHECK(space.dimensions() == 4);
+  const std::vector<double> median{0.0, 0.0, 0.0, 0.0};
+  const Params at_median = space.params(median);
+  CHECK(at_median.a == doctest::Approx(2.0));
+  CHECK(at_median.b == doctest::Approx(1.0));
+  CHECK(at_median.c == doctest::Approx(1.0));
+  CHECK(at_median.d == doctest::Approx(1.0));
+  // z = 1: N(2, 0.2) cut at 3 sigma has its quantile at Phi(-3) + Phi(1) (1 - 2 Phi(-3)).
+  const std::vector<double> one{1.0, 1.0, 1.0, 1.0};
+  const Params at_one = space.params(one);
+  const double cut_3 = normal_cdf(-3.0);
+  CHECK(at_one.a == doctest::Approx(2.0 + 0.2 * normal_quantile(cut_3 + normal_cdf(1.0) * (1.0 - 2.0 * cut_3))).epsilon(1e-12));
+  CHECK(at_one.b == doctest::Approx(-1.0 + 4.0 * normal_cdf(1.0)));
+  CHECK(at_one.d == doctest::Approx(std::exp(0.5)));
+  // Far tails stay inside the cut.
+  const std::vector<double> far{40.0, -40.0, -40.0, 0.0};
+  const Params at_far = space.params(far);
+  CHECK(at_far.a <= 2.0 + 3.0 * 0.2);
+  CHECK(at_far.a == doctest::Approx(2.6));
+  CHECK(at_far.c == doctest::Approx(0.0));
+  CHECK_THROWS_AS(space.params(std::vector<double>{0.0}), std::invalid_argument);
+}
+
+TEST_CASE("search: subset simulation's 95 % intervals cover P(Z > 3.5), a 15-d linear 1e-5 and a parabola in >= 90 % of 30 seeds") {
+  SubsetSimulationOptions options;
+  options.samples_per_level = 1000;
+  auto run = [&](const auto& limit_state) {
+    return [&, limit_state](std::uint64_t seed) {
+      SubsetSimulationOptions seeded = options;
+      seeded.seed = seed;
+      return subset_simulation(limit_state, seeded);
+    };
+  };
+  CHECK(covering_runs(30, gaussian_tail_truth, run(gaussian_tail())) >= 27);
+  CHECK(covering_runs(30, linear_truth, run(linear_15())) >= 27);
+  CHECK(covering_runs(30, parabola_truth(), run(parabola())) >= 27);
+  const FailureProbability linear = subset_simulation(linear_15(), options);
+  // Levels 1e-1 .. 1e-4 (and 1e-5 when the last conditional level holds fewer than p0 N failures).
+  CHECK(linear.thresholds.size() >= 4);
+  CHECK(linear.thresholds.size() <= 5);
+  CHECK(linear.simulations <= 1000 + linear.thresholds.size() * 900);  // unmoved candidates cost nothing
+  CHECK(linear.cv < 0.6);
+  CHECK(!linear.failing.empty());
+  for (const Sample& sample : linear.failing) CHECK(sample.margin < 0.0);
+}
+
+TEST_CASE("search: cross-entropy importance sampling's 95 % intervals cover the same three truths in >= 90 % of 30 seeds") {
+  CrossEntropyOptions options;
+  auto run = [&](const auto& limit_state) {
+    return [&, limit_state](std::uint64_t seed) {
+      CrossEntropyOptions seeded = options;
+      seeded.seed = seed;
+      return cross_entropy(limit_state, seeded);
+    };
+  };
+  CHECK(covering_runs(30, gaussian_tail_truth, run(gaussian_tail())) >= 27);
+  CHECK(covering_runs(30, linear_truth, run(linear_15())) >= 27);
+  CHECK(covering_runs(30, parabola_truth(), run(parabola())) >= 27);
+  const FailureProbability linear = cross_entropy(linear_15(), options);
+  CHECK(linear.estimate == doctest::Approx(linear_truth).epsilon(0.2));
+  CHECK(linear.cv < 0.1);
+}
+
+TEST_CASE("search: estimates are bit-identical on 1 and 2 threads") {
+  SubsetSimulationOptions subset;
+  CrossEntropyOptions entropy;
+  const FailureProbability subset_1 = subset_simulation(linear_15(), subset);
+  subset.threads = 2;
+  const FailureProbability subset_2 = subset_simulation(linear_15(), subset);
+  CHECK(subset_1.estimate == subset_2.estimate);
+  CHECK(subset_1.cv == subset_2.cv);
+  CHECK(subset_1.simulations == subset_2.simulations);
+  REQUIRE(subset_1.failing.size() == subset_2.failing.size());
+  for (std::size_t k = 0; k < subset_1.failing.size(); ++k) CHECK(subset_1.failing[k].z == subset_2.failing[k].z);
+  const FailureProbability entropy_1 = cross_entropy(linear_15(), entropy);
+  entropy.threads = 2;
+  const FailureProbability entropy_2 = cross_entropy(linear_15(), entropy);
+  CHECK(entropy_1.estimate == entropy_2.estimate);
+  CHECK(entropy_1.simulations == entropy_2.simulations);
+}
+
+TEST_CASE("search: bad estimator options throw naming the field") {
+  SubsetSimulationOptions subset;
+  subset.level_probability = 0.3;
+  CHECK_THROWS_WITH_AS(subset_simulation(gaussian_tail(), subset), doctest::Contains("samples_per_level * level_probability"), std::invalid_argument);
+  CrossEntropyOptions entropy;
+  entropy.elite_fraction = 1.5;
+  CHECK_THROWS_WITH_AS(cross_entropy(gaussian_tail(), entropy), doctest::Contains("elite_fraction"), std::invalid_argument);
+}
+
+namespace {
+
+// Labels by a margin function: "inside" where it is positive.
+template <class Margin>
+struct SignProblem {
+  std::size_t d;
+  Margin margin;
+  std::size_t dimensions() const { return d; }
+  std::string label(std::span<const double> x, std::size_t) const { return margin(x) > 0.0 ? "inside" : "outside"; }
+};
+template <class Margin>
+SignProblem<Margin> sign_problem(std::size_t d, Margin margin) {
+  return {d, margin};
+}
+
+// A lattice of labelled points over [-3, 3]^d (scaled coordinates times `scales`).
+template <class Problem>
+std::vector<LabelledPoint> lattice(const Problem& problem, const std::vector<double>& scales) {
+  std::vector<LabelledPoint> points;
+  const std::size_t d = scales.size();
+  std::vector<int> counter(d, 0);
+  for (std::size_t n = 0;; ++n) {
+    std::vector<double> x(d);
+    for (std::size_t i = 0; i < d; ++i) x[i] = (-3.0 + 1.5 * counter[i]) * scales[i];
+    points.push_back({x, problem.label(x, 0), n});
+    std::size_t i = 0;
+    while (i < d && ++counter[i] == 5) counter[i++] = 0;
+    if (i == d) break;
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("search: boundary search finds a plane in 3 scaled dimensions to tolerance, with its normal") {
+  // 2 x0 / 0.5 - x1 / 2 + x2 / 10 = 1 in raw coordinates: the plane n . y = 1 / |(2, -1, 1)| in scaled ones.
+  const std::vector<double> scales{0.5, 2.0, 10.0};
+  const std::vector<double> unit_normal{2.0 / std::sqrt(6.0), -1.0 / std::sqrt(6.0), 1.0 / std::sqrt(6.0)};
+  const auto problem = sign_problem(3, [&](std::span<const double> x) { return 1.0 - (2.0 * x[0] / 0.5 - x[1] / 2.0 + x[2] / 10.0); });
+  BoundaryOptions options;
+  options.tolerance = 1e-3;
+  const std::vector<BoundaryPoint> boundaries = find_boundaries(problem, lattice(problem, scales), scales, options);
+  REQUIRE(boundaries.size() == options.max_pairs);
+  for (const BoundaryPoint& boundary : boundaries) {
+    const double level = 2.0 * boundary.point[0] / 0.5 - boundary.point[1] / 2.0 + boundary.point[2] / 10.0;
+    CHECK(std::abs(level - 1.0) / std::sqrt(6.0) <= options.tolerance);  // distance to the plane, scaled units
+    REQUIRE(boundary.normal.size() == 3);
+    // From inside toward outside: along +n when inside is where n . y < 1.
+    const double sign = boundary.inside_label == "inside" ? 1.0 : -1.0;
+    for (std::size_t i = 0; i < 3; ++i) CHECK(boundary.normal[i] == doctest::Approx(sign * unit_normal[i]).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("search: boundary search finds a circle of radius 2 to tolerance, with radial normals to 1e-3") {
+  const std::vector<double> scales{1.0, 1.0};
+  const auto problem = sign_problem(2, [](std::span<const double> x) { return 2.0 - std::hypot(x[0], x[1]); });
+  BoundaryOptions options;
+  options.tolerance = 1e-4;
+  options.normal_step = 0.05;
+  options.max_pairs = 5;  // the lattice has 5 points inside the circle
+  options.threads = 2;
+  const std::vector<BoundaryPoint> boundaries = find_boundaries(problem, lattice(problem, scales), scales, options);
+  REQUIRE(boundaries.size() == options.max_pairs);
+  for (const BoundaryPoint& boundary : boundaries) {
+    const double radius = std::hypot(boundary.point[0], boundary.point[1]);
+    CHECK(std::abs(radius - 2.0) <= options.tolerance);
+    const double sign = boundary.inside_label == "inside" ? 1.0 : -1.0;
+    CHECK(boundary.normal[0] == doctest::Approx(sign * boundary.point[0] / radius).epsilon(1e-3));
+    CHECK(boundary.normal[1] == doctest::Approx(sign * boundary.point[1] / radius).epsilon(1e-3));
+  }
+  options.threads = 1;
+  const std::vector<BoundaryPoint> serial = find_boundaries(problem, lattice(problem, scales), scales, options);
+  REQUIRE(serial.size() == boundaries.size());
+  for (std::size_t k = 0; k < serial.size(); ++k) CHECK(serial[k].point == boundaries[k].point);
+}
