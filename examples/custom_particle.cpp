@@ -45,6 +45,13 @@ struct CartPole {
     if (std::abs(x.q(1)) > 1.4) return "the pole fell";
     return std::nullopt;
   }
+  // Optional: the distance to failure (rad), negative exactly when the pole fell; it lets
+  // --search estimate rare falls. The final state [q; v] holds the angle that ended a fall.
+  static double margin(const Params&, const Trace& trace) {
+    double largest = std::abs(trace.final_state[1]);
+    for (std::size_t i = 0; i < trace.telemetry.sample_count(); ++i) largest = std::max(largest, std::abs(trace.telemetry.at(i, 0)));
+    return 1.4 - largest;
+  }
 };
 
 // 2. The controller: made from the nominal parameters only; it sees noisy sensors, every 10 ms.

@@ -296,4 +296,37 @@ class CommandLine {
   std::vector<Option> options_list_;
 };
 
+/// The options of the adaptive studies (search/) that run_experiment adds to every binary.
+struct SearchOptions {
+  std::string method = "none";  ///< --search: none, subset, cross-entropy or boundary
+  double until_ci = 0.0;        ///< --until-ci: success-rate interval width to reach by adding particles (0: off)
+  std::size_t budget = 0;       ///< --budget: simulations per group at most for --until-ci and --search (0: their defaults)
+};
+
+/// Registers --search METHOD, --until-ci WIDTH and --budget N, writing into `search`.
+inline void add_search_options(CommandLine& command_line, SearchOptions& search) {
+  command_line.add_option("--search", "METHOD",
+                          "after the run, per group: none, subset or cross-entropy (estimate P(margin < 0)), or boundary "
+                          "(bisect between particles with different outcomes)",
+                          &search.method);
+  command_line.add_option("--until-ci", "WIDTH", "add particles in batches until each group's success-rate 95 % interval is narrower (0: off)",
+                          &search.until_ci);
+  command_line.add_option("--budget", "N", "simulations per group at most for --until-ci and --search (0: 100 batches, or the search's own)",
+                          &search.budget);
+}
+
+/// A usage error naming the option of `search` that is out of range, or nothing when all are good.
+inline std::optional<ParseResult> search_options_error(const CommandLine& command_line, const SearchOptions& search) {
+  if (search.method != "none" && search.method != "subset" && search.method != "cross-entropy" && search.method != "boundary") {
+    return command_line.usage_error("--search", "--search: expected none, subset, cross-entropy or boundary, got \"" + search.method + "\"");
+  }
+  if (!(search.until_ci >= 0.0 && search.until_ci < 1.0)) {
+    return command_line.usage_error("--until-ci", "--until-ci: expected a width in [0, 1), got " + std::to_string(search.until_ci));
+  }
+  if (search.until_ci > 0.0 && command_line.options().shard.count > 1) {
+    return command_line.usage_error("--until-ci", "--until-ci needs every group's count: it cannot be combined with --shard");
+  }
+  return std::nullopt;
+}
+
 }  // namespace partrace::io

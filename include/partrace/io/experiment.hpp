@@ -18,7 +18,9 @@
 #include <partrace/io/command_line.hpp>
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/progress.hpp>
+#include <partrace/io/search_run.hpp>
 #include <partrace/particle/ensemble.hpp>
+#include <partrace/search/stopping_rule.hpp>
 #ifdef PARTRACE_WITH_MPI
 #include <partrace/io/mpi_ensemble.hpp>
 #endif
@@ -59,14 +61,19 @@ extern "C" inline void on_interrupt(int) { interrupted().store(true); }
 /// appends the other ranks' traces when they arrive at the end; --shard and --resume are then
 /// refused). `add_options(CommandLine&)` registers the experiment's own options;
 /// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and may throw
-/// std::invalid_argument for a bad configuration.
+/// std::invalid_argument for a bad configuration. `--until-ci WIDTH` grows the groups in batches
+/// (search/stopping_rule.hpp) and `--search METHOD` runs an adaptive study per group after the
+/// analysis, adding to summary.json and the plots (io/search_run.hpp, io/search_output.hpp).
 template <typename AddOptions, typename MakeEnsemble>
 int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptions&& add_options, MakeEnsemble&& make_ensemble) {
   CommandLine command_line(argc > 0 ? argv[0] : experiment.name, experiment.summary, experiment.defaults);
   bool resume = false;
   command_line.add_flag("--resume", "keep the finished particles of an interrupted run in --out and run the rest", &resume);
+  SearchOptions search;
+  add_search_options(command_line, search);
   add_options(command_line);
   if (std::optional<int> status = command_line.handle(command_line.parse(argc, argv))) return *status;
+  if (const std::optional<ParseResult> error = search_options_error(command_line, search)) return *command_line.handle(*error);
   const CommonOptions& options = command_line.options();
   const std::string program = experiment.name;
 #ifdef PARTRACE_WITH_MPI
@@ -77,8 +84,8 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     ~Finalize() { MPI_Finalize(); }
   } finalize;
   const MpiLayout layout = MpiLayout::world();
-  if (layout.size > 1 && (options.shard.count > 1 || resume)) {
-    std::cerr << program << ": --shard and --resume cannot be combined with several MPI ranks\n";
+  if (layout.size > 1 && (options.shard.count > 1 || resume || search.until_ci > 0.0)) {
+    std::cerr << program << ": --shard, --resume and --until-ci cannot be combined with several MPI ranks\n";
     return 2;
   }
   const bool writer = layout.rank == 0;
@@ -92,6 +99,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     configuration["duration"] = options.duration;
     configuration["groups"] = nlohmann::ordered_json::array();
     for (const auto& group : ensemble.groups()) configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
+    configuration["search"] = {{"method", search.method}, {"until_ci", search.until_ci}, {"budget", search.budget}};
     if (!writer) {
 #ifdef PARTRACE_WITH_MPI
       Execution execution;
@@ -107,6 +115,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     for (const Trace& trace : folder.resumed()) execution.finished.insert(trace.index);
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < ensemble.size(); ++i) remaining += options.shard.owns(i) && !execution.finished.contains(i);
+    const search::StoppingRule stopping_rule{search.until_ci, search.budget};
     ProgressReporter progress(remaining, options.quiet);
     execution.on_finished = [&](const Trace& trace) {
       folder.append(trace);
@@ -127,10 +136,11 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
         }
       }
     } else {
-      traces = ensemble.run(execution);
+      traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed()) : ensemble.run(execution);
     }
 #else
-    std::vector<Trace> traces = ensemble.run(execution);
+    std::vector<Trace> traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed())
+                                                      : ensemble.run(execution);
 #endif
     std::signal(SIGINT, previous_handler);
     progress.finish();
@@ -149,6 +159,23 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
                   << " failure, " << report.outcomes.numerical_failure << " numerical failure\n";
       }
       std::cerr << program << ": wrote " << finished.summary.string() << "\n";
+    }
+    if (search.method != "none") {
+      const std::vector<GroupSearch> searches = run_searches(ensemble, traces, search, options);
+      add_search_results(options.out, searches);
+      write_search_plots(options.out, traces, searches, experiment.plots.render);
+      if (!options.quiet) {
+        for (const GroupSearch& result : searches) {
+          const std::string& name = ensemble.groups()[result.group].name;
+          if (result.failure_probability) {
+            const search::FailureProbability& p = *result.failure_probability;
+            std::cerr << program << ": " << name << ": P(margin < 0) = " << p.estimate << " (cv " << p.cv << ", 95 % " << p.ci95.low << " to "
+                      << p.ci95.high << ") from " << p.simulations << " simulations (" << p.method << ")\n";
+          } else {
+            std::cerr << program << ": " << name << ": " << result.boundaries.size() << " boundary points\n";
+          }
+        }
+      }
     }
     return 0;
   } catch (const std::invalid_argument& error) {

@@ -21,10 +21,10 @@
 ///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (if it throws, the
 ///     trace ends as a numerical failure with the message);
-///   - optionally `static double margin(const Params& nominal, const Trace&)`: the finished trace's
-///     distance to failure in the model's own unit, negative when it failed (the walker's lowest
-///     hip height above the fall threshold); what the rare-event searches of `search/` estimate
-///     P(margin < 0) of;
+///   - optionally `static double margin(const Params& truth, const Trace&)`: the finished trace's
+///     distance to failure in the model's own unit, negative exactly when it failed (the walker's
+///     lowest hip height above the fall threshold), given the particle's true parameters; what
+///     the rare-event searches of `search/` estimate P(margin < 0) of;
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
 ///   when they need its dimensions; and, optionally, `static void apply_command(const World&, const State&,
 ///     const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the controller's
@@ -126,8 +126,8 @@ void classify_failure(const typename M::Params& nominal, Trace& trace) {
 
 /// A model that declares a margin (see the file comment).
 template <class M>
-concept HasMargin = requires(const typename M::Params& nominal, const Trace& trace) {
-  { M::margin(nominal, trace) } -> std::same_as<double>;
+concept HasMargin = requires(const typename M::Params& truth, const Trace& trace) {
+  { M::margin(truth, trace) } -> std::same_as<double>;
 };
 
 /// A controller for model M: made from the nominal Params, with a period and a control law.
@@ -165,7 +165,7 @@ consteval bool check_particle_model() {
   }, "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const State&, "
      "double time)`; return std::nullopt while the task goes on");
   static_assert(!requires { &M::margin; } || HasMargin<M>,
-                "a particle model's optional margin must be `static double margin(const Params& nominal, const Trace&)`: the "
+                "a particle model's optional margin must be `static double margin(const Params& truth, const Trace&)`: the "
                 "distance to failure, negative when the trace failed");
   return ParticleModel<M>;
 }

@@ -59,12 +59,12 @@ FunctionLimitState<Function> function_limit_state(std::size_t dimensions, Functi
   return {dimensions, std::move(function)};
 }
 
-/// The margin of a finished trace of model M: M::margin(nominal, trace), or
-/// numerical_failure_margin when the simulation failed numerically.
+/// The margin of a finished trace of model M with true parameters `truth`: M::margin(truth,
+/// trace), or numerical_failure_margin when the simulation failed numerically.
 template <HasMargin M>
-double trace_margin(const typename M::Params& nominal, const Trace& trace) {
+double trace_margin(const typename M::Params& truth, const Trace& trace) {
   if (trace.outcome == Outcome::numerical_failure) return numerical_failure_margin;
-  return M::margin(nominal, trace);
+  return M::margin(truth, trace);
 }
 
 /// A particle type as a limit state (see the file comment). Holds a reference to the particle:
@@ -73,7 +73,7 @@ template <class P>
 class ParticleLimitState {
   using Model = typename P::model_type;
   static_assert(HasMargin<Model>,
-                "search: the particle's model must declare `static double margin(const Params& nominal, const Trace&)`, the "
+                "search: the particle's model must declare `static double margin(const Params& truth, const Trace&)`, the "
                 "distance to failure (negative = failed), for a rare-event search");
 
  public:
@@ -90,7 +90,10 @@ class ParticleLimitState {
   /// The trace of evaluation `index` at z.
   Trace trace(std::span<const double> z, std::size_t index) const { return particle_->run(params(z), seed_, index); }
   /// The margin of evaluation `index` at z.
-  double margin(std::span<const double> z, std::size_t index) const { return trace_margin<Model>(particle_->nominal(), trace(z, index)); }
+  double margin(std::span<const double> z, std::size_t index) const {
+    const typename P::params_type truth = params(z);
+    return trace_margin<Model>(truth, particle_->run(truth, seed_, index));
+  }
 
  private:
   const P* particle_;

@@ -13,6 +13,7 @@
 #include <partrace/sampling/named_value.hpp>
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -104,6 +105,14 @@ struct Arm {
             {"ball_z", ball.z()},
             {"held", ball_held(world, x) ? 1.0 : 0.0},
             {"miss", miss_distance(params, x)}};
+  }
+
+  /// The grasp clearance of a trace (m): with the ball held at the end, how much closer to the
+  /// planned position it is than success_tolerance; a ball not held counts that tolerance and its
+  /// miss distance against it. Negative exactly when the pick failed.
+  static double margin(const Params&, const Trace& trace) {
+    const double miss = trace.metric("miss").value_or(std::numeric_limits<double>::infinity());
+    return trace.metric("held").value_or(0.0) == 1.0 ? success_tolerance - miss : -success_tolerance - miss;
   }
 
   /// The class of a failed pick (classify_pick against the plan of `nominal`), e.g. "finger_tap".

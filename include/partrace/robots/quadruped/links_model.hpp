@@ -146,6 +146,20 @@ struct Links {
     return std::abs(rotation(2, 1)) >= std::abs(rotation(2, 0)) ? "base roll beyond pi/2" : "base pitch beyond pi/2";
   }
 
+  /// The roll margin of a trace (dimensionless): the lowest height of the base's up axis, the
+  /// world z of its unit z axis, cos(roll) cos(pitch), over the telemetry samples and the final
+  /// state. Negative exactly when the base rolled or pitched beyond pi/2 (a fall).
+  static double margin(const Params&, const Trace& trace) {
+    const Quaternion attitude = Quaternion(trace.final_state[3], trace.final_state[4], trace.final_state[5], trace.final_state[6]).normalized();
+    double lowest = attitude.toRotationMatrix()(2, 2);
+    const std::size_t roll = *trace.telemetry.channel("roll");
+    const std::size_t pitch = *trace.telemetry.channel("pitch");
+    for (std::size_t i = 0; i < trace.telemetry.sample_count(); ++i) {
+      lowest = std::min(lowest, std::cos(trace.telemetry.at(i, roll)) * std::cos(trace.telemetry.at(i, pitch)));
+    }
+    return lowest;
+  }
+
   /// Final base position (m) and yaw (rad).
   static std::vector<NamedValue> metrics(const World&, const State& state, double) {
     const Vector3 angles = roll_pitch_yaw(detail::base_attitude(state).toRotationMatrix());

@@ -100,6 +100,25 @@ struct WalkerModel {
     return std::abs(pose.roll) > FallCriteria{}.max_roll ? "fell, roll beyond pi/2" : "fell, hip below 0.8 l";
   }
 
+  /// The margin of a trace (l; nondimensional, so the roll term in rad counts as l too): the
+  /// smaller of its lowest hip height above FallCriteria::min_hip_height and its smallest roll
+  /// clearance below max_roll, over the telemetry samples and the final state. Negative exactly
+  /// when the walker fell.
+  static double margin(const Params& params, const Trace& trace) {
+    const FallCriteria criteria;
+    auto clearance = [&](double roll, double hip_height) { return std::min(hip_height - criteria.min_hip_height, criteria.max_roll - std::abs(roll)); };
+    State final_state{Eigen::Map<const Eigen::VectorXd>(trace.final_state.data(), state_q_size),
+                      Eigen::Map<const Eigen::VectorXd>(trace.final_state.data() + state_q_size, state_v_size)};
+    const Posture last = posture(params, final_state);
+    double lowest = clearance(last.roll, last.hip_height);
+    const std::size_t roll = *trace.telemetry.channel("roll");
+    const std::size_t hip_height = *trace.telemetry.channel("hip_height");
+    for (std::size_t i = 0; i < trace.telemetry.sample_count(); ++i) {
+      lowest = std::min(lowest, clearance(trace.telemetry.at(i, roll), trace.telemetry.at(i, hip_height)));
+    }
+    return lowest;
+  }
+
   /// Distance walked down the ramp (l) and the final hip height (l).
   static std::vector<NamedValue> metrics(const Params& params, const World&, const State& state, double) {
     const Posture pose = posture(params, state);  // geometry only: r, w, l

@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// `run_searches`: the `--search` step of run_experiment, per group of an ensemble after its
+/// Monte Carlo run:
+///   - `subset` / `cross-entropy`: P(margin < 0) over the group's own distributions (the model
+///     must declare a margin), N = --particles (rounded up to a multiple of 10) samples per level,
+///     levels while the --budget allows; evaluation indices start after the ensemble's particles
+///     (group g at ensemble size + g 2^32), so they never share noise streams with them;
+///   - `boundary`: bisection between the nearest pairs of the group's traces with different
+///     outcomes (8 pairs, tolerance 0.02 standard deviations, one normal refinement).
+/// Every step is deterministic, so the results depend only on the seed and the options.
+
+#include <partrace/io/command_line.hpp>
+#include <partrace/io/search_output.hpp>
+#include <partrace/particle/ensemble.hpp>
+#include <partrace/search/cross_entropy.hpp>
+#include <partrace/search/limit_state.hpp>
+#include <partrace/search/particle_boundaries.hpp>
+#include <partrace/search/subset_simulation.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace partrace::io {
+
+/// Runs the search `search.method` on every group of `ensemble` (see the file comment), given the
+/// run's `traces`; throws std::invalid_argument when the method needs a margin the model lacks.
+template <class P>
+std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::vector<Trace>& traces, const SearchOptions& search,
+                                      const CommonOptions& options) {
+  using Model = typename P::model_type;
+  std::vector<GroupSearch> results;
+  if (search.method == "none") return results;
+  const std::size_t per_level = (options.particles + 9) / 10 * 10;
+  for (int g = 0; g < static_cast<int>(ensemble.groups().size()); ++g) {
+    const P& particle = ensemble.groups()[g].particle;
+    GroupSearch result;
+    result.group = g;
+    const std::size_t first_index = ensemble.size() + (static_cast<std::size_t>(g) << 32);
+    if (search.method == "boundary") {
+      std::vector<Trace> group_traces;
+      for (const Trace& trace : traces) {
+        if (trace.group == g) group_traces.push_back(trace);
+      }
+      search::BoundaryOptions boundary;
+      boundary.normal_iterations = 1;
+      boundary.threads = static_cast<int>(options.threads);
+      result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary);
+      for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
+    } else if constexpr (HasMargin<Model>) {
+      const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());
+      const std::size_t steps_per_level = per_level - per_level / 10;
+      const std::size_t levels = search.budget > per_level ? 1 + (search.budget - per_level) / steps_per_level : (search.budget > 0 ? 1 : 20);
+      if (search.method == "subset") {
+        search::SubsetSimulationOptions subset;
+        subset.samples_per_level = per_level;
+        subset.max_levels = levels;
+        subset.seed = ensemble.seed();
+        subset.first_index = first_index;
+        subset.threads = static_cast<int>(options.threads);
+        result.failure_probability = search::subset_simulation(limit_state, subset);
+      } else {
+        search::CrossEntropyOptions entropy;
+        entropy.samples_per_level = per_level;
+        entropy.final_samples = per_level;
+        entropy.max_levels = search.budget > 0 ? std::max<std::size_t>(1, search.budget / per_level - 1) : 20;
+        entropy.seed = ensemble.seed();
+        entropy.first_index = first_index;
+        entropy.threads = static_cast<int>(options.threads);
+        result.failure_probability = search::cross_entropy(limit_state, entropy);
+      }
+      for (const search::Sample& sample : result.failure_probability->failing) {
+        result.failing.push_back({sample.index, sample.margin, particle.distributions().values(limit_state.params(sample.z))});
+      }
+    } else {
+      throw std::invalid_argument("--search " + search.method + ": the model declares no margin; add `static double margin(const Params& truth, "
+                                  "const Trace&)` to it");
+    }
+    results.push_back(std::move(result));
+  }
+  return results;
+}
+
+}  // namespace partrace::io

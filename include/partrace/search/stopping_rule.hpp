@@ -1,0 +1,113 @@
+#pragma once
+/// \file
+/// The stopping rule on interval width (`--until-ci WIDTH`): an ensemble's groups grow in
+/// batches until each group's 95 % Wilson interval of its success rate is narrower than WIDTH,
+/// or the group has spent its budget of particles.
+///
+/// So that one group can grow without renumbering the others, particle k of group g (of G) is
+/// index k G + g here (an Ensemble numbers groups one after another). Round r gives every group
+/// that is still too wide its configured number of particles again; the decision to go on reads
+/// only the traces of earlier rounds, so the result depends only on the seed, WIDTH and the budget,
+/// never on the thread count, and particles already finished (a resumed run) are not run again.
+
+#include <partrace/analysis/statistics.hpp>
+#include <partrace/particle/ensemble.hpp>
+#include <partrace/search/detail/parallel_map.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace partrace::search {
+
+/// When the stopping rule stops.
+struct StoppingRule {
+  double interval_width = 0.1;  ///< stop a group once its success-rate 95 % interval is narrower than this
+  std::size_t budget = 0;       ///< particles per group at most; 0: 100 batches
+
+  /// Throws std::invalid_argument unless 0 < interval_width < 1.
+  void validate() const {
+    if (!(interval_width > 0.0 && interval_width < 1.0)) {
+      throw std::invalid_argument("until-ci: the interval width must be in (0, 1), got " + std::to_string(interval_width));
+    }
+  }
+};
+
+/// The width of the 95 % Wilson interval of the success rate of `traces` (numerical failures not
+/// counted); 1 with no trial.
+inline double success_interval_width(std::size_t successes, std::size_t failures) {
+  if (successes + failures == 0) return 1.0;
+  const analysis::ProportionInterval interval = analysis::wilson_interval(successes, successes + failures);
+  return interval.high - interval.low;
+}
+
+/// Runs the groups of `ensemble` under `rule` (see the file comment) with `execution`'s threads,
+/// sink and cancellation (its shard is not used: the rule needs every group's count), skipping the
+/// `finished` traces (indices as numbered here) but counting them; returns the traces it ran in index
+/// order.
+template <class P>
+std::vector<Trace> run_until_interval(const Ensemble<P>& ensemble, const StoppingRule& rule, const Execution& execution,
+                                      const std::vector<Trace>& finished = {}) {
+  rule.validate();
+  const auto& groups = ensemble.groups();
+  const std::size_t group_count = groups.size();
+  if (group_count == 0) throw std::invalid_argument("until-ci: the ensemble has no groups");
+  std::vector<std::size_t> successes(group_count, 0);
+  std::vector<std::size_t> failures(group_count, 0);
+  std::vector<std::size_t> planned(group_count, 0);
+  auto count = [&](const Trace& trace) {
+    const auto g = static_cast<std::size_t>(trace.group);
+    if (trace.outcome == Outcome::success) ++successes[g];
+    if (trace.outcome == Outcome::failure) ++failures[g];
+  };
+  std::map<std::size_t, const Trace*> known;
+  for (const Trace& trace : finished) known[trace.index] = &trace;
+  std::vector<Trace> traces;
+  std::mutex sink_mutex;
+  for (;;) {
+    std::vector<std::size_t> indices;
+    for (std::size_t g = 0; g < group_count; ++g) {
+      const std::size_t budget = rule.budget > 0 ? rule.budget : 100 * groups[g].particles;
+      if (planned[g] > 0 && success_interval_width(successes[g], failures[g]) < rule.interval_width) continue;
+      const std::size_t batch = std::min(groups[g].particles, budget - std::min(budget, planned[g]));
+      for (std::size_t k = planned[g]; k < planned[g] + batch; ++k) indices.push_back(k * group_count + g);
+      planned[g] += batch;
+    }
+    if (indices.empty()) break;
+    std::sort(indices.begin(), indices.end());
+    std::vector<std::optional<Trace>> slots(indices.size());
+    detail::parallel_for(indices.size(), execution.threads, [&](std::size_t k) {
+      if (execution.cancel != nullptr && execution.cancel->load()) return;
+      const std::size_t index = indices[k];
+      if (known.contains(index)) return;
+      const std::size_t g = index % group_count;
+      Trace trace = groups[g].particle.run(ensemble.seed(), index);
+      trace.group = static_cast<int>(g);
+      trace.group_name = groups[g].name;
+      if (execution.on_finished) {
+        const std::lock_guard<std::mutex> lock(sink_mutex);
+        execution.on_finished(trace);
+      }
+      slots[k] = std::move(trace);
+    });
+    if (execution.cancel != nullptr && execution.cancel->load()) break;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      if (slots[k]) {
+        count(*slots[k]);
+        traces.push_back(std::move(*slots[k]));
+      } else if (const auto found = known.find(indices[k]); found != known.end()) {
+        count(*found->second);
+      }
+    }
+  }
+  std::sort(traces.begin(), traces.end(), [](const Trace& a, const Trace& b) { return a.index < b.index; });
+  return traces;
+}
+
+}  // namespace partrace::search
