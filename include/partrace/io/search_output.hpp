@@ -115,9 +115,10 @@ inline void add_search_results(const std::filesystem::path& directory, const std
   if (!input) throw std::runtime_error("cannot read " + path.string());
   detail::Json summary = detail::Json::parse(input);
   for (const GroupSearch& search : searches) {
+    const detail::Json additions = search_json(search);
     for (detail::Json& group : summary["groups"]) {
       if (group["group"].get<int>() != search.group) continue;
-      for (const auto& [key, value] : search_json(search).items()) group[key] = value;
+      for (const auto& [key, value] : additions.items()) group[key] = value;
     }
   }
   write_summary(directory, summary);

@@ -12,9 +12,14 @@
 /// candidate is accepted when its margin is within the level, else the chain repeats its point.
 /// The chains leave N(0, I) conditioned on the level invariant, so every sample is a valid
 /// particle of the model's own distributions. The coefficient of variation follows Au & Beck's
-/// eq. 29: each level contributes (1 - p) / (N p) (1 + gamma), gamma from the correlation of the
-/// level indicator along the chains, and levels are taken as uncorrelated; the 95 % interval is
-/// log-normal (failure_probability.hpp).
+/// eq. 29: each level i contributes delta_i^2 = (1 - p) / (N p) (1 + gamma), gamma from the
+/// correlation of the level indicator along the chains. `cv` takes the levels as uncorrelated,
+/// sqrt(sum delta_i^2), as OpenTURNS and UQLab report it; but each level's chains start from the
+/// one before's samples, and where the margin depends on few coordinates the levels correlate, so
+/// that cv understates the scatter (a 2-d linear limit state at 1e-4: 0.44 measured over 100
+/// seeds, 0.31 reported; benchmarks/search_efficiency). The 95 % interval therefore uses Au &
+/// Beck's bound for fully correlated levels, sum delta_i, in the log-normal interval of
+/// failure_probability.hpp: conservative in many dimensions, about right in one or two.
 ///
 /// Deterministic: evaluation k of a run gets index `first_index + k` (level 0 first, then each
 /// level's chain steps in chain order), and its random draws come from the stream (seed, index,
@@ -144,6 +149,11 @@ FailureProbability subset_simulation(const L& limit_state, const SubsetSimulatio
   std::size_t level_chain_length = 1;  // level 0's samples are independent
   double product = 1.0;                // p0^level
   double cv_squared = 0.0;
+  double cv_bound = 0.0;  // sum of the levels' cvs
+  auto add_level = [&](double level_cv_squared) {
+    cv_squared += level_cv_squared;
+    cv_bound += std::sqrt(level_cv_squared);
+  };
   for (std::size_t level_number = 0;; ++level_number) {
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -156,14 +166,14 @@ FailureProbability subset_simulation(const L& limit_state, const SubsetSimulatio
       std::vector<char> failed(n);
       for (std::size_t k = 0; k < n; ++k) failed[k] = level[k].margin < 0.0;
       result.estimate = product * static_cast<double>(failures) / static_cast<double>(n);
-      cv_squared += detail::level_variance_factor(failed, level_chains, level_chain_length);
+      add_level(detail::level_variance_factor(failed, level_chains, level_chain_length));
       result.convergence.push_back({result.simulations, result.estimate});
       break;
     }
     const double threshold = 0.5 * (level[order[chains - 1]].margin + level[order[chains]].margin);
     std::vector<char> inside(n);
     for (std::size_t k = 0; k < n; ++k) inside[k] = level[k].margin <= threshold;
-    cv_squared += detail::level_variance_factor(inside, level_chains, level_chain_length);
+    add_level(detail::level_variance_factor(inside, level_chains, level_chain_length));
     result.thresholds.push_back(threshold);
     result.convergence.push_back({result.simulations, product * static_cast<double>(failures) / static_cast<double>(n)});
     product *= options.level_probability;
@@ -193,7 +203,7 @@ FailureProbability subset_simulation(const L& limit_state, const SubsetSimulatio
     level_chain_length = chain_length;
   }
   result.cv = std::sqrt(cv_squared);
-  result.ci95 = detail::log_normal_interval(result.estimate, result.cv);
+  result.ci95 = detail::log_normal_interval(result.estimate, cv_bound);
   std::sort(result.failing.begin(), result.failing.end(), [](const Sample& a, const Sample& b) { return a.index < b.index; });
   return result;
 }
