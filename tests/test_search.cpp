@@ -2,8 +2,12 @@
 // subset simulation and cross-entropy importance sampling against exact tail probabilities
 // (interval coverage over 30 seeds), boundary search against a plane and a circle, and
 // bit-reproducibility over thread counts.
+#include <partrace/multibody/model_builder.hpp>
+#include <partrace/particle/ensemble.hpp>
+#include <partrace/sampling/distribution_set.hpp>
 #include <partrace/search/boundary_search.hpp>
 #include <partrace/search/cross_entropy.hpp>
+#include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/standard_normal_space.hpp>
 #include <partrace/search/subset_simulation.hpp>
 
@@ -245,4 +249,97 @@ TEST_CASE("search: boundary search finds a circle of radius 2 to tolerance, with
   const std::vector<BoundaryPoint> serial = find_boundaries(problem, lattice(problem, scales), scales, options);
   REQUIRE(serial.size() == boundaries.size());
   for (std::size_t k = 0; k < serial.size(); ++k) CHECK(serial[k].point == boundaries[k].point);
+}
+
+namespace {
+
+// A block coasting on a frictionless rail (no force along it) for 1 s from an uncertain launch
+// speed v0 ~ N(1, 0.2^2) m/s: it ends at v0 metres, and fails once it passes `rail_end`, so
+// P(failure) = Phi(-(rail_end - 1) / 0.2) exactly, whatever the time step.
+struct Coaster {
+  struct Params {
+    double mass = 1.0;          ///< kg (irrelevant without force)
+    double launch_speed = 1.0;  ///< m/s
+  };
+  static inline double rail_end = 1.7;  ///< m
+  static World build_world(const Params& params) {
+    ModelBuilder builder;
+    builder.add_body("block", "world", JointSpec::prismatic("rail", Vector3::UnitX()), point_mass(params.mass, Vector3::Zero()));
+    Model model = builder.build();
+    geometry::CollisionModel collision(model);
+    return World(std::move(model), std::move(collision));
+  }
+  static State initial_state(const Params& params, const World& world) {
+    State state = State::neutral(world.model());
+    state.v(0) = params.launch_speed;
+    return state;
+  }
+  static std::vector<std::string> channel_names() { return {"position"}; }
+  static void record(const World&, const State& x, double, std::span<double> channels) { channels[0] = x.q(0); }
+  static std::optional<std::string> failure(const World&, const State& x, double) {
+    if (x.q(0) > rail_end) return "passed the end of the rail";
+    return std::nullopt;
+  }
+  static double margin(const Params&, const Trace& trace) {
+    double farthest = trace.final_state[0];
+    for (std::size_t i = 0; i < trace.telemetry.sample_count(); ++i) farthest = std::max(farthest, trace.telemetry.at(i, 0));
+    return rail_end - farthest;
+  }
+};
+
+constexpr auto coaster_uncertainty = distributions(field<&Coaster::Params::mass>("mass", normal_relative(0.1)),
+                                                   field<&Coaster::Params::launch_speed>("launch_speed", normal(1.0, 0.2)));
+using CoasterParticle = Particle<Coaster, decltype(coaster_uncertainty), PassiveController>;
+
+CoasterParticle coaster() {
+  ParticleOptions options;
+  options.duration = 1.0;
+  options.time_step = 0.01;
+  options.telemetry_period = 0.1;
+  return CoasterParticle(coaster_uncertainty, {}, options);
+}
+
+}  // namespace
+
+TEST_CASE("search: subset simulation on a particle brackets its exact failure probability, replays its failures, and is thread-independent") {
+  Coaster::rail_end = 1.7;
+  const double truth = normal_cdf(-(1.7 - 1.0) / 0.2);  // 2.3e-4
+  const CoasterParticle particle = coaster();
+  const ParticleLimitState<CoasterParticle> limit_state(particle, 11);
+  SubsetSimulationOptions options;
+  options.samples_per_level = 200;
+  const FailureProbability serial = subset_simulation(limit_state, options);
+  CHECK(serial.ci95.low <= truth);
+  CHECK(truth <= serial.ci95.high);
+  CHECK(serial.numerical_failures == 0);
+  REQUIRE(!serial.failing.empty());
+  for (const Sample& sample : serial.failing) {
+    const Trace replay = particle.run(limit_state.params(sample.z), limit_state.seed(), sample.index);
+    CHECK(replay.outcome == Outcome::failure);
+    CHECK(trace_margin<Coaster>(limit_state.params(sample.z), replay) == sample.margin);
+  }
+  options.threads = 2;
+  const FailureProbability parallel = subset_simulation(limit_state, options);
+  CHECK(parallel.estimate == serial.estimate);
+  CHECK(parallel.simulations == serial.simulations);
+}
+
+TEST_CASE("search: boundary search between particles finds the launch speed that reaches the rail's end, normal along the speed") {
+  Coaster::rail_end = 1.2;
+  const CoasterParticle particle = coaster();
+  const std::vector<Trace> traces = Ensemble<CoasterParticle>(particle, 60, 5).run();
+  BoundaryOptions options;
+  options.max_pairs = 3;
+  options.tolerance = 1e-3;
+  const std::vector<BoundaryPoint> boundaries = particle_boundaries(particle, 5, traces, options);
+  REQUIRE(boundaries.size() == 3);
+  for (const BoundaryPoint& boundary : boundaries) {
+    CHECK(boundary.point[1] == doctest::Approx(1.2).epsilon(0.2 * 1e-3 * 2));  // tolerance 1e-3 standard deviations of ~0.2 m/s
+    const double sign = boundary.inside_label == "success" ? 1.0 : -1.0;
+    // The offsets of the nearby boundary points are known to the tolerance, over a baseline of 2 h.
+    const double slope_error = options.tolerance / options.normal_step;
+    CHECK(std::abs(boundary.normal[0]) <= slope_error);
+    CHECK(boundary.normal[1] == doctest::Approx(sign).epsilon(slope_error * slope_error));
+    CHECK(boundary.differing_events.empty());
+  }
 }
