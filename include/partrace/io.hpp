@@ -12,4 +12,6 @@
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/plots.hpp>
 #include <partrace/io/progress.hpp>
+#include <partrace/io/search_output.hpp>
+#include <partrace/io/search_run.hpp>
 #include <partrace/io/summary.hpp>

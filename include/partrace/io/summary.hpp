@@ -26,7 +26,8 @@
 /// ```
 /// `mean` is the restricted mean time to failure up to `horizon` (successes censored at their end);
 /// `median` is null when fewer than half the group is seen to fail. An outlier's `cluster` is the
-/// position of its cluster in `sequence_clusters`.
+/// position of its cluster in `sequence_clusters`. A run with `--search` adds `failure_probability`
+/// and `boundaries` to each group (schema in io/search_output.hpp).
 
 #include <partrace/analysis/group_report.hpp>
 #include <partrace/io/detail/atomic_file.hpp>
