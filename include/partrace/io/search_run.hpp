@@ -4,8 +4,8 @@
 /// Monte Carlo run:
 ///   - `subset` / `cross-entropy`: P(margin < 0) over the group's own distributions (the model
 ///     must declare a margin), N = --particles (rounded up to a multiple of 10) samples per level,
-///     levels while the --budget allows; evaluation indices start after the ensemble's particles
-///     (group g at ensemble size + g 2^32), so they never share noise streams with them;
+///     levels while the --budget allows; the evaluations of group g are indices (g + 1) 2^32 on, so
+///     they never share noise streams with the run's own particles;
 ///   - `boundary`: bisection between the nearest pairs of the group's traces with different
 ///     outcomes (8 pairs, tolerance 0.02 standard deviations, one normal refinement).
 /// Every step is deterministic, so the results depend only on the seed and the options.
@@ -39,7 +39,7 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
     const P& particle = ensemble.groups()[g].particle;
     GroupSearch result;
     result.group = g;
-    const std::size_t first_index = ensemble.size() + (static_cast<std::size_t>(g) << 32);
+    const std::size_t first_index = static_cast<std::size_t>(g + 1) << 32;
     if (search.method == "boundary") {
       std::vector<Trace> group_traces;
       for (const Trace& trace : traces) {
