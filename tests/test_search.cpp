@@ -9,6 +9,7 @@
 #include <partrace/search/cross_entropy.hpp>
 #include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/standard_normal_space.hpp>
+#include <partrace/search/stopping_rule.hpp>
 #include <partrace/search/subset_simulation.hpp>
 
 #include <doctest/doctest.h>
@@ -342,4 +343,42 @@ TEST_CASE("search: boundary search between particles finds the launch speed that
     CHECK(boundary.normal[1] == doctest::Approx(sign).epsilon(slope_error * slope_error));
     CHECK(boundary.differing_events.empty());
   }
+}
+
+TEST_CASE("search: --until-ci grows each group in batches until its interval is narrow, the same on 2 threads and when resumed") {
+  Coaster::rail_end = 1.2;  // P(failure) = Phi(-1) = 0.16
+  Ensemble<CoasterParticle> ensemble(3);
+  ensemble.add_group("short_batches", 20, coaster());
+  ensemble.add_group("long_batches", 50, coaster());
+  const StoppingRule rule{0.15, 400};
+  const std::vector<Trace> serial = run_until_interval(ensemble, rule, {});
+  std::size_t counts[2] = {0, 0};
+  std::size_t successes[2] = {0, 0};
+  for (const Trace& trace : serial) {
+    CHECK(trace.index % 2 == static_cast<std::size_t>(trace.group));
+    ++counts[trace.group];
+    successes[trace.group] += trace.outcome == Outcome::success;
+  }
+  for (int g = 0; g < 2; ++g) {
+    CHECK(counts[g] % ensemble.groups()[g].particles == 0);
+    CHECK(success_interval_width(successes[g], counts[g] - successes[g]) < rule.interval_width);
+    // One batch fewer would not have been narrow enough: the rule stopped at the first round it could.
+    std::size_t earlier_successes = 0;
+    const std::size_t earlier = counts[g] - ensemble.groups()[g].particles;
+    for (const Trace& trace : serial) earlier_successes += trace.group == g && trace.index / 2 < earlier && trace.outcome == Outcome::success;
+    CHECK(success_interval_width(earlier_successes, earlier - earlier_successes) >= rule.interval_width);
+  }
+  Execution parallel;
+  parallel.threads = 2;
+  const std::vector<Trace> threaded = run_until_interval(ensemble, rule, parallel);
+  REQUIRE(threaded.size() == serial.size());
+  for (std::size_t k = 0; k < serial.size(); ++k) {
+    CHECK(threaded[k].index == serial[k].index);
+    CHECK(threaded[k].final_state == serial[k].final_state);
+  }
+  // A resumed run is given the finished traces, runs only the rest, and ends on the same set.
+  const std::vector<Trace> finished(serial.begin(), serial.begin() + static_cast<std::ptrdiff_t>(serial.size() / 2));
+  const std::vector<Trace> rest = run_until_interval(ensemble, rule, {}, finished);
+  CHECK(finished.size() + rest.size() == serial.size());
+  CHECK_THROWS_WITH_AS(run_until_interval(ensemble, StoppingRule{1.5, 0}, {}), doctest::Contains("1.5"), std::invalid_argument);
 }
