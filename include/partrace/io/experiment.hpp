@@ -18,7 +18,9 @@
 #include <partrace/io/command_line.hpp>
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/progress.hpp>
+#include <partrace/io/search_run.hpp>
 #include <partrace/particle/ensemble.hpp>
+#include <partrace/search/stopping_rule.hpp>
 #ifdef PARTRACE_WITH_MPI
 #include <partrace/io/mpi_ensemble.hpp>
 #endif
@@ -112,7 +114,9 @@ inline int report_rendering(const std::string& program, const RenderReport& rend
 /// refused); a rank that fails aborts the whole job with its message.
 /// `add_options(CommandLine&)` registers the experiment's own options;
 /// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and throws for a
-/// configuration it cannot run.
+/// configuration it cannot run. `--until-ci WIDTH` grows the groups in batches
+/// (search/stopping_rule.hpp) and `--search METHOD` runs an adaptive study per group after the
+/// analysis, adding to summary.json and the plots (io/search_run.hpp, io/search_output.hpp).
 template <typename AddOptions, typename MakeEnsemble>
 int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptions&& add_options, MakeEnsemble&& make_ensemble) {
   CommandLine command_line(argc > 0 ? argv[0] : experiment.name, experiment.summary, experiment.defaults);
@@ -121,11 +125,14 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
   command_line.add_flag("--resume", "keep the finished particles of an interrupted run in --out and run the rest", &resume);
   command_line.add_flag("--overwrite", "replace the results of an earlier run in --out", &overwrite);
   const std::size_t common_option_count = command_line.values().size();
+  SearchOptions search;
+  add_search_options(command_line, search);
   add_options(command_line);
   if (std::optional<int> status = command_line.handle(command_line.parse(argc, argv))) return *status;
   if (resume && overwrite) {
     return *command_line.handle(command_line.usage_error("--overwrite", "--resume and --overwrite exclude each other"));
   }
+  if (const std::optional<ParseResult> error = search_options_error(command_line, search)) return *command_line.handle(*error);
   const CommonOptions& options = command_line.options();
   const std::string program = experiment.name;
 #ifdef PARTRACE_WITH_MPI
@@ -136,8 +143,8 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     ~Finalize() { MPI_Finalize(); }
   } finalize;
   const MpiLayout layout = MpiLayout::world();
-  if (layout.size > 1 && (options.shard.count > 1 || resume)) {
-    std::cerr << program << ": --shard and --resume cannot be combined with several MPI ranks\n";
+  if (layout.size > 1 && (options.shard.count > 1 || resume || search.until_ci > 0.0)) {
+    std::cerr << program << ": --shard, --resume and --until-ci cannot be combined with several MPI ranks\n";
     return 2;
   }
   const bool writer = layout.rank == 0;
@@ -158,7 +165,14 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     configuration["particles"] = options.particles;
     configuration["duration"] = options.duration;
     configuration["groups"] = nlohmann::ordered_json::array();
-    for (const auto& group : ensemble.groups()) configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
+    // With --until-ci the groups grow until their intervals are narrow: their sizes are not known.
+    for (const auto& group : ensemble.groups()) {
+      if (search.until_ci > 0.0) {
+        configuration["groups"].push_back({{"name", group.name}});
+      } else {
+        configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
+      }
+    }
     configuration["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
     nlohmann::ordered_json own_options = nlohmann::ordered_json::object();
     const auto values = command_line.values();
@@ -180,6 +194,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     for (const Trace& trace : folder.resumed()) execution.finished.insert(trace.index);
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < ensemble.size(); ++i) remaining += options.shard.owns(i) && !execution.finished.contains(i);
+    const search::StoppingRule stopping_rule{search.until_ci, search.budget};
     ProgressReporter progress(remaining, options.quiet);
     execution.on_finished = [&](const Trace& trace) {
       folder.append(trace);
@@ -201,10 +216,12 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
           }
         }
       } else {
-        traces = ensemble.run(execution);
+        traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed())
+                                       : ensemble.run(execution);
       }
 #else
-      traces = ensemble.run(execution);
+      traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed())
+                                     : ensemble.run(execution);
 #endif
     }
     progress.finish();
@@ -223,6 +240,23 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
                   << " failure, " << report.outcomes.numerical_failure << " numerical failure\n";
       }
       std::cerr << program << ": wrote " << finished.summary.string() << "\n";
+    }
+    if (search.method != "none") {
+      const std::vector<GroupSearch> searches = run_searches(ensemble, traces, search, options);
+      add_search_results(options.out, searches);
+      write_search_plots(options.out, traces, searches, experiment.plots.render);
+      if (!options.quiet) {
+        for (const GroupSearch& result : searches) {
+          const std::string& name = ensemble.groups()[result.group].name;
+          if (result.failure_probability) {
+            const search::FailureProbability& p = *result.failure_probability;
+            std::cerr << program << ": " << name << ": P(margin < 0) = " << p.estimate << " (cv " << p.cv << ", 95 % " << p.ci95.low << " to "
+                      << p.ci95.high << ") from " << p.simulations << " simulations (" << p.method << ")\n";
+          } else {
+            std::cerr << program << ": " << name << ": " << result.boundaries.size() << " boundary points\n";
+          }
+        }
+      }
     }
     return report_rendering(program, finished.plots.rendering);
   } catch (const FolderInUse& error) {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// What a particle's parts must provide, as C++20 concepts with `static_assert` checks whose
-/// messages say what to add. An optional hook (metrics, failure_class, apply_command) is found by
+/// messages say what to add. An optional hook (metrics, failure_class, apply_command, margin) is found by
 /// its name: a member of that name with another signature is an error saying the expected one.
 ///
 /// A **model** is a type with static members (a traits class):
@@ -22,6 +22,10 @@
 ///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (a std::runtime_error
 ///     it throws ends the trace as a numerical failure; a std::logic_error stops the run);
+///   - optionally `static double margin(const Params& truth, const Trace&)`: the finished trace's
+///     distance to failure in the model's own unit, negative exactly when it failed (the walker's
+///     lowest hip height above the fall threshold), given the particle's true parameters; what
+///     the rare-event searches of `search/` estimate P(margin < 0) of;
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
 ///   when they need its dimensions; and, optionally, `static void apply_command([const Params&,] const World&,
 ///     const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the
@@ -131,6 +135,13 @@ concept HasApplyCommand = ApplyCommandWithParams<M> || requires(const World& w, 
   { M::apply_command(w, x, command, tau) } -> std::same_as<void>;
 };
 
+template <class M>
+concept NamesMargin = requires { &M::margin; };
+template <class M>
+concept HasMargin = requires(const typename M::Params& truth, const Trace& trace) {
+  { M::margin(truth, trace) } -> std::same_as<double>;
+};
+
 /// An optional hook: absent (no member of its name), or present with its signature.
 template <bool named, bool well_formed>
 inline constexpr bool optional_hook = !named || well_formed;
@@ -138,7 +149,7 @@ inline constexpr bool optional_hook = !named || well_formed;
 template <class M>
 concept HooksWellFormed = optional_hook<NamesMetrics<M>, HasMetrics<M>> &&
                           optional_hook<NamesFailureClass<M>, HasFailureClass<M>> &&
-                          optional_hook<NamesApplyCommand<M>, HasApplyCommand<M>>;
+                          optional_hook<NamesApplyCommand<M>, HasApplyCommand<M>> && optional_hook<NamesMargin<M>, HasMargin<M>>;
 
 template <class C, class M>
 concept BuiltFromNominal = std::constructible_from<C, const typename M::Params&>;
@@ -150,6 +161,10 @@ template <class C>
 concept Controls = requires(C& c, const SensorReadings& r, Eigen::Ref<Eigen::VectorXd> u) { c.control(r, u); };
 
 }  // namespace requirement
+
+/// A model that declares a margin (see the file comment): what the searches of search/ need.
+template <class M>
+concept HasMargin = requirement::HasMargin<M>;
 
 /// A model a particle can simulate (see the file comment).
 template <class M>
@@ -255,6 +270,9 @@ consteval void check_particle_model() {
                   "the model's `apply_command` must be `static void apply_command([const Params&,] const World&, const "
                   "State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)`; with another signature it "
                   "would never be called and tau would be the raw command");
+    static_assert(requirement::optional_hook<requirement::NamesMargin<M>, requirement::HasMargin<M>>,
+                  "the model's `margin` must be `static double margin(const Params& truth, const Trace&)`: the distance "
+                  "to failure, negative when the trace failed; with another signature no search could use it");
   }
 }
 
