@@ -43,6 +43,23 @@ TEST_CASE("scene 3: a block on an incline sticks below the friction angle and sl
   check_scene(block_on_incline(0.5, 0.3));  // tan 0.5 = 0.55 > 0.3: slides
 }
 
+TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu cos) whatever the heading of the incline and the block") {
+  const double headings[] = {0.0, 0.3, 0.785, 1.1, 1.9, 2.6, 3.7, 5.1};
+  int k = 0;
+  for (const auto& [tilt, friction] : {std::pair{0.4, 0.3}, std::pair{0.6, 0.3}, std::pair{0.9, 0.6}}) {
+    for (const double heading : headings) {
+      for (const SceneResult& result : turned_incline(tilt, friction, heading, 0.37 * k++)) check_scene(result);
+    }
+  }
+}
+
+TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu g) on its line whatever its heading") {
+  int k = 0;
+  for (const double heading : {0.0, 0.4, 0.785, 1.3, 2.2, 3.0, 4.4}) {
+    for (const SceneResult& result : sliding_block_heading(heading, 0.53 * k++)) check_scene(result);
+  }
+}
+
 TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta) within 1 %") {
   check_scene(rolling_sphere(0.2));
 }
@@ -108,7 +125,7 @@ TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impul
     for (int i = 0; i < 20; ++i) REQUIRE(stepper.step(passive, x, i * dt, dt) == StepStatus::ok);
     const contact::ContactProblem& problem = stepper.contact_problem();
     double total = 0.0;
-    for (int c = 0; c < problem.contact_count(); ++c) total += problem.impulse()(problem.contact_row(c));
+    for (int c = 0; c < problem.contact_count(); ++c) total += problem.impulse()(problem.normal_row(c));
     return total;
   };
   TimeStepper<contact::LemkeContactSolver> lemke(world);

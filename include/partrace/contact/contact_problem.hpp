@@ -3,10 +3,22 @@
 /// The velocity-level contact problem of one (mini-)step: constraint rows, their Jacobian, the
 /// Delassus operator J M^-1 J^T and the right-hand side, in buffers reserved up front.
 ///
-/// Rows: joint limit l owns row l; contact c owns rows nl + 3c (normal), nl + 3c + 1 and
-/// nl + 3c + 2 (tangents t1, t2). The unknown is the impulse per row (N s, or N m s for limits).
-/// After a solve, v+ = v* + M^-1 J^T impulse, where v* is the velocity the step reaches without
-/// constraints.
+/// Rows (the layout lives here alone; everything else asks `normal_row` and `tangent_row`):
+/// joint limit l owns row l; contact c owns `rows_per_contact` rows from nl + rows_per_contact c,
+/// the normal first and then the tangents t1, t2. The unknown is the impulse per row (N s, or
+/// N m s for limits). After a solve, v+ = v* + M^-1 J^T impulse, where v* is the velocity the
+/// step reaches without constraints.
+///
+/// Friction model: Coulomb's cone |f_t| <= mu f_n, which the solvers approximate by a polyhedron
+/// of ContactSettings::friction_edges edges in the (t1, t2) basis. To keep that approximation
+/// isotropic, `set_free_velocity` turns each contact's tangents about its normal so that t1 points
+/// along the contact's free sliding velocity: the polyhedron then has an edge exactly opposite the
+/// slip, so a sliding contact feels mu f_n straight against its motion (and a contact about to
+/// stick gets its full static limit there), whatever its heading.
+///
+/// Regularisation is local: each contact's rows get ContactSettings::regularization times that
+/// contact's own largest Delassus diagonal entry (its inverse effective mass), each limit row its
+/// own, so a light body elsewhere in the scene softens nothing but its own contacts.
 ///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
@@ -23,6 +35,9 @@
 #include <vector>
 
 namespace partrace::contact {
+
+/// Rows each contact owns in a ContactProblem: the normal, then the tangents t1 and t2.
+inline constexpr int rows_per_contact = 3;
 
 /// One contact point between two bodies (either may be the world) as a constraint.
 struct ContactConstraint {
@@ -71,8 +86,10 @@ class ContactProblem {
     velocity_before_ = Eigen::VectorXd::Zero(rows);
   }
 
-  /// Most rows the problem can hold: 3 per contact plus two per limited dof.
-  int row_capacity() const { return 3 * contact_capacity_ + limit_capacity_; }
+  /// Most rows the problem can hold: rows_per_contact per contact plus two per limited dof.
+  int row_capacity() const { return rows_per_contact * contact_capacity_ + limit_capacity_; }
+  /// Most joint-limit rows the problem can hold.
+  int limit_capacity() const { return limit_capacity_; }
   /// Most contacts the problem can hold.
   int contact_capacity() const { return contact_capacity_; }
   /// Removes every constraint.
@@ -94,11 +111,13 @@ class ContactProblem {
 
   int contact_count() const { return static_cast<int>(contacts_.size()); }   ///< contacts in the problem
   int limit_count() const { return static_cast<int>(limits_.size()); }       ///< limits in the problem
-  int row_count() const { return 3 * contact_count() + limit_count(); }      ///< rows in use
-  int active_contact_count() const { return active_contacts_; }              ///< contacts a solve sees
-  int active_row_count() const { return limit_count() + 3 * active_contacts_; }  ///< rows a solve sees
-  /// First row of contact c.
-  int contact_row(int c) const { return limit_count() + 3 * c; }
+  int row_count() const { return rows_per_contact * contact_count() + limit_count(); }  ///< rows in use
+  int active_contact_count() const { return active_contacts_; }                          ///< contacts a solve sees
+  int active_row_count() const { return limit_count() + rows_per_contact * active_contacts_; }  ///< rows a solve sees
+  /// The normal row of contact c (its first row).
+  int normal_row(int c) const { return limit_count() + rows_per_contact * c; }
+  /// The first of the two tangent rows (t1, then t2) of contact c.
+  int tangent_row(int c) const { return normal_row(c) + 1; }
   /// Lets the first `count` contacts take part in solves; the rest keep zero impulse.
   void set_active_contacts(int count) {
     active_contacts_ = std::clamp(count, 0, contact_count());
@@ -139,9 +158,9 @@ class ContactProblem {
     for (int l = 0; l < limit_count(); ++l) J(l, limits_[l].dof) = limits_[l].sign;
     for (int c = 0; c < contact_count(); ++c) {
       const ContactConstraint& contact = contacts_[c];
-      const Vector3* directions[3] = {&contact.normal, &contact.t1, &contact.t2};
-      for (int r = 0; r < 3; ++r) {
-        auto row = J.row(contact_row(c) + r);
+      const Vector3* directions[rows_per_contact] = {&contact.normal, &contact.t1, &contact.t2};
+      for (int r = 0; r < rows_per_contact; ++r) {
+        auto row = J.row(normal_row(c) + r);
         if (contact.body_b != world_index) add_directional_jacobian(model, data, contact.body_b, contact.position, *directions[r], 1.0, row);
         if (contact.body_a != world_index) add_directional_jacobian(model, data, contact.body_a, contact.position, *directions[r], -1.0, row);
       }
@@ -151,14 +170,19 @@ class ContactProblem {
     solve_mass_matrix(model, data, WJt);
     auto G = delassus_.topLeftCorner(rows, rows);
     G.noalias() = J * WJt;
-    const double scale = rows > 0 ? G.diagonal().cwiseAbs().maxCoeff() : 0.0;
-    G.diagonal().array() += settings_.regularization * std::max(scale, 1e-300);
+    for (int l = 0; l < limit_count(); ++l) G(l, l) += settings_.regularization * G(l, l);
+    for (int c = 0; c < contact_count(); ++c) {
+      const int first = normal_row(c);
+      const double own_scale = G.diagonal().segment<rows_per_contact>(first).maxCoeff();
+      G.diagonal().segment<rows_per_contact>(first).array() += settings_.regularization * own_scale;
+    }
     velocity_before_.head(rows).noalias() = J * data.v;
   }
 
   /// Sets the right-hand side for a mini-step of `h` seconds whose unconstrained velocity is
   /// `free_velocity` (v*): J v* and the targets from gap closing, penetration removal and
-  /// restitution. Needs assemble.
+  /// restitution; then turns each contact's tangents toward its free sliding velocity (see the
+  /// file comment). Needs assemble.
   template <typename Vector>
   void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h) {
     const int rows = row_count();
@@ -166,11 +190,11 @@ class ContactProblem {
     for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
     for (int c = 0; c < contact_count(); ++c) {
       const ContactConstraint& contact = contacts_[c];
-      const int row = contact_row(c);
+      const int row = normal_row(c);
       target_(row) = normal_target(contact.distance, velocity_before_(row), contact.restitution, h);
-      target_(row + 1) = 0.0;
-      target_(row + 2) = 0.0;
+      target_.segment<2>(tangent_row(c)).setZero();
     }
+    align_tangents_with_free_velocity();
   }
 
   /// v+ = v* + M^-1 J^T impulse, written into `velocity` (which holds v* on entry).
@@ -199,6 +223,40 @@ class ContactProblem {
       if (std::isfinite(model.lower_limit(k)) || std::isfinite(model.upper_limit(k))) ++count;
     }
     return count;
+  }
+
+  // Turns the tangent pair of every contact about its normal so that t1 points along the
+  // contact's free tangential velocity (J v*). The basis change is a rotation R of the two
+  // tangent rows: J and the row velocities get R from the left, M^-1 J^T from the right, the
+  // Delassus operator R G R^T; the regularisation is the same on both tangent rows, so R keeps it.
+  void align_tangents_with_free_velocity() {
+    const int rows = row_count();
+    for (int c = 0; c < contact_count(); ++c) {
+      const int first = tangent_row(c);
+      const int second = first + 1;
+      const double speed = std::hypot(free_row_velocity_(first), free_row_velocity_(second));
+      if (!(speed > 0.0)) continue;
+      const double cosine = free_row_velocity_(first) / speed;
+      const double sine = free_row_velocity_(second) / speed;
+      auto rotate = [&](auto&& along_first, auto&& along_second) {
+        for (Eigen::Index k = 0; k < along_first.size(); ++k) {
+          const double a = along_first(k);
+          const double b = along_second(k);
+          along_first(k) = cosine * a + sine * b;
+          along_second(k) = cosine * b - sine * a;
+        }
+      };
+      rotate(jacobian_.row(first), jacobian_.row(second));
+      rotate(inverse_mass_jacobian_t_.col(first), inverse_mass_jacobian_t_.col(second));
+      rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
+      rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
+      rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
+      rotate(velocity_before_.segment<1>(first), velocity_before_.segment<1>(second));
+      ContactConstraint& contact = contacts_[c];
+      const Vector3 t1 = cosine * contact.t1 + sine * contact.t2;
+      contact.t2 = cosine * contact.t2 - sine * contact.t1;
+      contact.t1 = t1;
+    }
   }
 
   // The least normal velocity after the step: close a gap no faster than it can be closed in

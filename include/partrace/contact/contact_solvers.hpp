@@ -51,7 +51,7 @@ class LemkeContactSolver {
   explicit LemkeContactSolver(const ContactProblem& problem, double tolerance = 1e-6)
       : edges_(problem.settings().friction_edges),
         tolerance_(tolerance),
-        capacity_(lcp_size(problem.contact_capacity(), problem.row_capacity() - 3 * problem.contact_capacity(), edges_)),
+        capacity_(lcp_size(problem.contact_capacity(), problem.limit_capacity(), edges_)),
         lemke_(capacity_),
         matrix_(Eigen::MatrixXd::Zero(capacity_, capacity_)),
         offset_(Eigen::VectorXd::Zero(capacity_)),
@@ -78,19 +78,22 @@ class LemkeContactSolver {
     const LcpResult result = lemke_.solve(matrix_.topLeftCorner(n, n), offset_.head(n), z);
     const double scale = 1.0 + offset_.head(n).cwiseAbs().maxCoeff();
     const bool accepted = result.status == LcpStatus::solved && result.residual <= tolerance_ * scale;
-    for (int i = 0; i < nn; ++i) impulse(row_of_normal(i, nl)) = z(i);
+    for (int i = 0; i < nn; ++i) impulse(row_of_normal(problem, i)) = z(i);
     for (int c = 0; c < nc; ++c) {
       const auto beta = z.segment(nn + c * edges_, edges_);
-      impulse(nl + 3 * c + 1) = beta.dot(cosines_);
-      impulse(nl + 3 * c + 2) = beta.dot(sines_);
+      impulse(problem.tangent_row(c)) = beta.dot(cosines_);
+      impulse(problem.tangent_row(c) + 1) = beta.dot(sines_);
     }
     return {accepted, result.residual, result.iterations, false};
   }
 
  private:
   static int lcp_size(int contacts, int limits, int edges) { return contacts * (edges + 2) + limits; }
-  // Normal unknowns are the limits (rows 0 .. nl-1), then one per contact (row nl + 3c).
-  static int row_of_normal(int i, int nl) { return i < nl ? i : nl + 3 * (i - nl); }
+  // Normal unknowns are the limits (rows 0 .. nl-1), then one per contact (its normal row).
+  static int row_of_normal(const ContactProblem& problem, int i) {
+    const int nl = problem.limit_count();
+    return i < nl ? i : problem.normal_row(i - nl);
+  }
 
   void build(const ContactProblem& problem, int nc, int nl, int n) {
     const int nn = nl + nc;
@@ -102,11 +105,12 @@ class LemkeContactSolver {
     const int beta0 = nn;
     const int gamma0 = nn + nc * edges_;
     for (int i = 0; i < nn; ++i) {
-      const int ri = row_of_normal(i, nl);
-      for (int j = 0; j < nn; ++j) A(i, j) = G(ri, row_of_normal(j, nl));
+      const int ri = row_of_normal(problem, i);
+      for (int j = 0; j < nn; ++j) A(i, j) = G(ri, row_of_normal(problem, j));
       for (int c = 0; c < nc; ++c) {
+        const int tangent = problem.tangent_row(c);
         for (int e = 0; e < edges_; ++e) {
-          const double value = G(ri, nl + 3 * c + 1) * cosines_(e) + G(ri, nl + 3 * c + 2) * sines_(e);
+          const double value = G(ri, tangent) * cosines_(e) + G(ri, tangent + 1) * sines_(e);
           A(i, beta0 + c * edges_ + e) = value;
           A(beta0 + c * edges_ + e, i) = value;
         }
@@ -115,7 +119,7 @@ class LemkeContactSolver {
     }
     for (int c = 0; c < nc; ++c) {
       for (int d = 0; d < nc; ++d) {
-        const Eigen::Matrix2d block = G.block<2, 2>(nl + 3 * c + 1, nl + 3 * d + 1);
+        const Eigen::Matrix2d block = G.block<2, 2>(problem.tangent_row(c), problem.tangent_row(d));
         for (int e = 0; e < edges_; ++e) {
           const Eigen::RowVector2d left(cosines_(e), sines_(e));
           const Eigen::RowVector2d projected = left * block;
@@ -128,7 +132,7 @@ class LemkeContactSolver {
         const int row = beta0 + c * edges_ + e;
         A(row, gamma0 + c) = 1.0;
         A(gamma0 + c, row) = -1.0;
-        offset_(row) = free_velocity(nl + 3 * c + 1) * cosines_(e) + free_velocity(nl + 3 * c + 2) * sines_(e);
+        offset_(row) = free_velocity(problem.tangent_row(c)) * cosines_(e) + free_velocity(problem.tangent_row(c) + 1) * sines_(e);
       }
       A(gamma0 + c, nl + c) = problem.contacts()[c].friction;
       offset_(gamma0 + c) = 0.0;
@@ -179,7 +183,7 @@ class PgsContactSolver {
     auto b = offset_.head(rows);
     b = problem.free_row_velocity().head(rows);
     for (int l = 0; l < nl; ++l) b(l) -= problem.target()(l);
-    for (int c = 0; c < nc; ++c) b(nl + 3 * c) -= problem.target()(nl + 3 * c);
+    for (int c = 0; c < nc; ++c) b(problem.normal_row(c)) -= problem.target()(problem.normal_row(c));
     int sweep = 0;
     double residual = 0.0;
     for (; sweep < options_.max_sweeps; ++sweep) {
@@ -187,13 +191,14 @@ class PgsContactSolver {
         x(row) = std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row));
       }
       for (int c = 0; c < nc; ++c) {
-        const int row = nl + 3 * c;
+        const int row = problem.normal_row(c);
+        const int tangent = problem.tangent_row(c);
         const double normal_residual = G.row(row).dot(x) + b(row);
         x(row) = std::max(0.0, x(row) - normal_residual / G(row, row));
-        const Eigen::Vector2d tangent_residual(G.row(row + 1).dot(x) + b(row + 1), G.row(row + 2).dot(x) + b(row + 2));
-        const Eigen::Matrix2d block = G.block<2, 2>(row + 1, row + 1);
-        const Eigen::Vector2d tangent = x.segment<2>(row + 1) - block.inverse() * tangent_residual;
-        x.segment<2>(row + 1) = project_onto_friction_polygon(tangent, problem.contacts()[c].friction * x(row), edges_);
+        const Eigen::Vector2d tangent_residual(G.row(tangent).dot(x) + b(tangent), G.row(tangent + 1).dot(x) + b(tangent + 1));
+        const Eigen::Matrix2d block = G.block<2, 2>(tangent, tangent);
+        const Eigen::Vector2d unprojected = x.segment<2>(tangent) - block.inverse() * tangent_residual;
+        x.segment<2>(tangent) = project_onto_friction_polygon(unprojected, problem.contacts()[c].friction * x(row), edges_);
       }
       residual = natural_map_residual(problem, x, b);
       if (residual <= options_.tolerance * (1.0 + x.cwiseAbs().maxCoeff())) return {true, residual, sweep + 1, false};
@@ -212,13 +217,14 @@ class PgsContactSolver {
       worst = std::max(worst, std::abs(x(row) - std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row))));
     }
     for (int c = 0; c < nc; ++c) {
-      const int row = nl + 3 * c;
+      const int row = problem.normal_row(c);
+      const int tangent = problem.tangent_row(c);
       const double normal = x(row) - std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row));
-      const Eigen::Vector2d r(G.row(row + 1).dot(x) + b(row + 1), G.row(row + 2).dot(x) + b(row + 2));
-      const Eigen::Vector2d scaled(r.x() / G(row + 1, row + 1), r.y() / G(row + 2, row + 2));
-      const Eigen::Vector2d f = x.template segment<2>(row + 1);
-      const Eigen::Vector2d tangent = f - project_onto_friction_polygon(f - scaled, problem.contacts()[c].friction * x(row), edges_);
-      worst = std::max({worst, std::abs(normal), tangent.cwiseAbs().maxCoeff()});
+      const Eigen::Vector2d r(G.row(tangent).dot(x) + b(tangent), G.row(tangent + 1).dot(x) + b(tangent + 1));
+      const Eigen::Vector2d scaled(r.x() / G(tangent, tangent), r.y() / G(tangent + 1, tangent + 1));
+      const Eigen::Vector2d f = x.template segment<2>(tangent);
+      const Eigen::Vector2d friction = f - project_onto_friction_polygon(f - scaled, problem.contacts()[c].friction * x(row), edges_);
+      worst = std::max({worst, std::abs(normal), friction.cwiseAbs().maxCoeff()});
     }
     return worst;
   }

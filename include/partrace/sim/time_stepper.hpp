@@ -158,7 +158,7 @@ class TimeStepper {
     std::fill(impulse.begin(), impulse.end(), 0.0);
     const auto& pairs = world_.collision().candidate_pairs();
     for (int c = 0; c < problem_.contact_count(); ++c) {
-      const double normal_impulse = problem_.impulse()(problem_.contact_row(c));
+      const double normal_impulse = problem_.impulse()(problem_.normal_row(c));
       const geometry::GeomPair& pair = pairs[problem_.contacts()[c].pair];
       impulse[pair.a] += normal_impulse;
       impulse[pair.b] += normal_impulse;
@@ -204,7 +204,7 @@ class TimeStepper {
     if (touching_contacts_ == problem_.contact_count()) return false;
     const Eigen::MatrixXd::ConstRowsBlockXpr jacobian = problem_.jacobian();
     for (int c = touching_contacts_; c < problem_.contact_count(); ++c) {
-      const double normal_velocity = jacobian.row(problem_.contact_row(c)).dot(velocity_next_);
+      const double normal_velocity = jacobian.row(problem_.normal_row(c)).dot(velocity_next_);
       if (problem_.contacts()[c].distance + h * normal_velocity < 0.0) return true;
     }
     return false;
@@ -372,14 +372,15 @@ class TimeStepper {
       pair_strongest_[pair] = -std::numeric_limits<double>::infinity();
     }
     for (int c = 0; c < problem_.contact_count(); ++c) {
-      const int row = problem_.contact_row(c);
+      const int row = problem_.normal_row(c);
       const contact::ContactConstraint& point = contacts[c];
       contact::PairMode& mode = pair_modes_[point.pair];
       const double normal_impulse = std::max(impulse(row), 0.0);
       const bool loaded = normal_impulse > settings.impulse_threshold;
       // Touching: carrying load, or within the touch distance now and still at the end of the step.
       if (loaded || std::max(point.distance, point.distance + h * row_velocity(row)) <= settings.touch_distance) mode.touching = true;
-      if (loaded && std::hypot(row_velocity(row + 1), row_velocity(row + 2)) > settings.slip_speed) mode.sliding = true;
+      const int tangent = problem_.tangent_row(c);
+      if (loaded && std::hypot(row_velocity(tangent), row_velocity(tangent + 1)) > settings.slip_speed) mode.sliding = true;
       // The point: impulse-weighted once loaded; the strongest (or, unloaded, the deepest) sets the normal.
       const double strength = loaded ? normal_impulse : -1.0 - point.distance;
       if (strength > pair_strongest_[point.pair]) {
