@@ -60,6 +60,10 @@ TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu
   }
 }
 
+TEST_CASE("local regularisation: a 1000 kg box beside a 1 mg pebble and a needle-like bar sinks no more than 1e-4 m") {
+  for (const SceneResult& result : mass_ratio_rest()) check_scene(result);
+}
+
 TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta) within 1 %") {
   check_scene(rolling_sphere(0.2));
 }

@@ -16,9 +16,13 @@
 /// slip, so a sliding contact feels mu f_n straight against its motion (and a contact about to
 /// stick gets its full static limit there), whatever its heading.
 ///
-/// Regularisation is local: each contact's rows get ContactSettings::regularization times that
-/// contact's own largest Delassus diagonal entry (its inverse effective mass), each limit row its
-/// own, so a light body elsewhere in the scene softens nothing but its own contacts.
+/// Regularisation is local: each contact's rows get ContactSettings::regularization times the
+/// smallest eigenvalue of that contact's own 3 x 3 Delassus block (the inverse of the point's
+/// largest effective mass, m/(N s)), each limit row times its own diagonal entry. A light body
+/// elsewhere in the scene softens nothing but its own contacts, and a body with a tiny inertia
+/// about one axis does not soften its contacts along the directions where it is heavy. At rest
+/// the regularisation costs a penetration of about regularization * lambda_min * impulse * h /
+/// stabilization.
 ///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
@@ -28,6 +32,8 @@
 #include <partrace/contact/friction_cone.hpp>
 #include <partrace/multibody/jacobian.hpp>
 #include <partrace/multibody/mass_matrix.hpp>
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <stdexcept>
@@ -173,8 +179,9 @@ class ContactProblem {
     for (int l = 0; l < limit_count(); ++l) G(l, l) += settings_.regularization * G(l, l);
     for (int c = 0; c < contact_count(); ++c) {
       const int first = normal_row(c);
-      const double own_scale = G.diagonal().segment<rows_per_contact>(first).maxCoeff();
-      G.diagonal().segment<rows_per_contact>(first).array() += settings_.regularization * own_scale;
+      const Eigen::Matrix3d own_block = G.block<rows_per_contact, rows_per_contact>(first, first);
+      const double own_scale = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>().computeDirect(own_block, Eigen::EigenvaluesOnly).eigenvalues()(0);
+      G.diagonal().segment<rows_per_contact>(first).array() += settings_.regularization * std::max(own_scale, 0.0);
     }
     velocity_before_.head(rows).noalias() = J * data.v;
   }

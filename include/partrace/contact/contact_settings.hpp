@@ -22,7 +22,7 @@ struct ContactSettings {
   int max_contacts = 64;                  ///< contact points the problem can hold (capacity, reserved up front)
   int max_substeps = 64;                  ///< time-of-impact cuts allowed in one step before the rest is taken whole
   double min_substep = 1e-7;              ///< shortest mini-step a time-of-impact cut may take
-  double regularization = 1e-6;          ///< relative diagonal regularisation of the contact problem
+  double regularization = 1e-6;           ///< diagonal regularisation of each contact, relative to its own inverse effective mass (see ContactProblem)
   bool continuous_collision = true;       ///< cut steps at times of impact (conservative advancement)
 
   /// Throws std::invalid_argument naming the first setting out of range.
