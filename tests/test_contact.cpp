@@ -170,6 +170,37 @@ TEST_CASE("a rejected contact solve falls back and is counted, and with no fallb
   CHECK(y.q == before.q);
 }
 
+namespace {
+// Lemke and PGS with tolerances no answer meets, to see both solvers' outcomes in the failure.
+struct UnreachableLemke : contact::LemkeContactSolver {
+  explicit UnreachableLemke(const contact::ContactProblem& problem) : LemkeContactSolver(problem, 1e-300) {}
+};
+struct OneSweepPgs : contact::PgsContactSolver {
+  explicit OneSweepPgs(const contact::ContactProblem& problem) : PgsContactSolver(problem, {1, 1e-300}) {}
+};
+}  // namespace
+
+TEST_CASE("an answer outside tolerance is never accepted, and the failure names each solver's own outcome") {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.15, 0.1);
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  const World world = scene.build();
+  Unactuated passive;
+  TimeStepper<contact::FallbackContactSolver<UnreachableLemke, OneSweepPgs>> stepper(world);
+  State x = State::neutral(world.model());
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05));
+  REQUIRE(stepper.step(passive, x, 0.0, 1e-3) == StepStatus::contact_solver_failure);
+  const std::string& detail = stepper.failure_detail();
+  CAPTURE(detail);
+  // Lemke's pivoting ends at a complementary basis, but its residual is above the tolerance.
+  CHECK(detail.find("lemke: solved, residual ") != std::string::npos);
+  CHECK(detail.find("pgs: max_iterations, residual ") != std::string::npos);
+  CHECK(detail.find("after 1 iterations, rejected") != std::string::npos);
+  CHECK(detail.find("accepted") == std::string::npos);
+  CHECK_THROWS_WITH_AS(contact::LemkeContactSolver(stepper.contact_problem(), 0.0), doctest::Contains("tolerance"), std::invalid_argument);
+}
+
 TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with names") {
   SceneBuilder scene;
   const Vector3 size(0.1, 0.1, 0.05);

@@ -1,5 +1,4 @@
-// Tests for the LCP vocabulary (lcp.hpp), Lemke's method (lemke.hpp) and projected
-// Gauss-Seidel (projected_gauss_seidel.hpp). Reference values come from hand derivations,
+// Tests for the LCP vocabulary (lcp.hpp) and Lemke's method (lemke.hpp). Reference values come from hand derivations,
 // brute-force enumeration of complementary bases, and the structure of the generated problems.
 
 #include <doctest/doctest.h>
@@ -7,7 +6,6 @@
 #include "allocation_counter.hpp"
 #include "partrace/contact/lcp.hpp"
 #include "partrace/contact/lemke.hpp"
-#include "partrace/contact/projected_gauss_seidel.hpp"
 
 #include <Eigen/Dense>
 
@@ -26,8 +24,6 @@ using partrace::contact::LcpResult;
 using partrace::contact::LcpStatus;
 using partrace::contact::LemkeOptions;
 using partrace::contact::LemkeSolver;
-using partrace::contact::PgsOptions;
-using partrace::contact::ProjectedGaussSeidel;
 
 /// Uniform numbers built from the raw 64-bit output of std::mt19937_64, whose sequence the
 /// standard fixes, so every platform generates the same problems (std::uniform_real_distribution
@@ -248,28 +244,39 @@ TEST_SUITE("contact/lcp") {
     }
   }
 
-  TEST_CASE("Lemke and projected Gauss-Seidel agree on positive definite LCPs") {
-    // M = A A^T / n + I is well conditioned, so PGS converges quickly and the unique solution
-    // is determined to about the residual.
-    LemkeSolver lemke(40);
-    for (const double relaxation : {1.0, 1.3}) {
-      const ProjectedGaussSeidel pgs(PgsOptions{10000, 1e-13, relaxation});
-      for (const int n : {5, 12, 25, 40}) {
-        CAPTURE(relaxation);
-        CAPTURE(n);
-        UniformDraw draw(31337 + static_cast<std::uint64_t>(n));
-        const Eigen::MatrixXd A = random_matrix(n, n, draw);
-        const Eigen::MatrixXd M =
-            A * A.transpose() / n + Eigen::MatrixXd::Identity(n, n);
-        const Eigen::VectorXd q = random_vector(n, draw, -1.0, 1.0);
-        Eigen::VectorXd z_lemke(n);
-        Eigen::VectorXd z_pgs = Eigen::VectorXd::Zero(n);
-        REQUIRE(lemke.solve(M, q, z_lemke).status == LcpStatus::solved);
-        const LcpResult pgs_result = pgs.solve(M, q, z_pgs);
-        REQUIRE(pgs_result.status == LcpStatus::solved);
-        CHECK(pgs_result.residual < 1e-13);
-        CHECK((z_lemke - z_pgs).lpNorm<Eigen::Infinity>() < 1e-8);
+  TEST_CASE("Lemke is scale-invariant: positive definite LCPs scaled by 1e-13 .. 1e12 solve to the scaled answer") {
+    // LCP(a M, b q) is solved by (b / a) z when z solves LCP(M, q); equilibration makes every
+    // pivot and tie decision the same, so the answer matches to rounding and the relative
+    // residual stays at rounding level (before equilibration, 1e12 and 1e-11 gave residuals up to
+    // 8 % and 1e-13 ended in ray termination).
+    LemkeSolver solver(40);
+    for (const int n : {4, 12, 40}) {
+      UniformDraw draw(4242 + static_cast<std::uint64_t>(n));
+      const Eigen::MatrixXd M = random_positive_definite(n, 0.01, draw);
+      const Eigen::VectorXd q = random_vector(n, draw, -1.0, 1.0);
+      Eigen::VectorXd reference(n);
+      REQUIRE(solver.solve(M, q, reference).status == LcpStatus::solved);
+      for (const double matrix_scale : {1e-13, 1e-11, 1e-6, 1.0, 1e6, 1e12}) {
+        for (const double offset_scale : {1e-12, 1.0, 1e12}) {
+          CAPTURE(n);
+          CAPTURE(matrix_scale);
+          CAPTURE(offset_scale);
+          Eigen::VectorXd z(n);
+          const LcpResult result = solver.solve(matrix_scale * M, offset_scale * q, z);
+          REQUIRE(result.status == LcpStatus::solved);
+          CHECK(result.relative_residual < 1e-12);
+          const double answer_scale = offset_scale / matrix_scale;
+          CHECK((z / answer_scale - reference).lpNorm<Eigen::Infinity>() < 1e-9 * (1.0 + reference.lpNorm<Eigen::Infinity>()));
+        }
       }
+      // Rows and columns in different units (a diagonal change of variables D): still solved.
+      Eigen::VectorXd units(n);
+      for (Eigen::Index i = 0; i < n; ++i) units(i) = std::pow(10.0, 6.0 * draw(-1.0, 1.0));
+      Eigen::VectorXd z(n);
+      const LcpResult result = solver.solve(units.asDiagonal() * M * units.asDiagonal(), units.asDiagonal() * q, z);
+      REQUIRE(result.status == LcpStatus::solved);
+      CHECK(result.relative_residual < 1e-12);
+      CHECK((units.asDiagonal() * z - reference).lpNorm<Eigen::Infinity>() < 1e-8 * (1.0 + reference.lpNorm<Eigen::Infinity>()));
     }
   }
 
@@ -435,90 +442,8 @@ TEST_SUITE("contact/lcp") {
     CHECK(result.residual == 0.0);
   }
 
-  TEST_CASE("projected Gauss-Seidel solves a hand-derived problem and uses the warm start") {
-    const Eigen::Matrix2d M{{2.0, 1.0}, {1.0, 2.0}};
-    const Eigen::Vector2d q(-1.0, 4.0);
-    const Eigen::Vector2d solution(0.5, 0.0);
-    const ProjectedGaussSeidel pgs;
-
-    SUBCASE("cold start") {
-      Eigen::VectorXd z = Eigen::Vector2d::Zero();
-      const LcpResult result = pgs.solve(M, q, z);
-      CHECK(result.status == LcpStatus::solved);
-      CHECK((z - solution).lpNorm<Eigen::Infinity>() < 1e-10);
-    }
-    SUBCASE("the exact solution as warm start converges in one sweep") {
-      Eigen::VectorXd z = solution;
-      const LcpResult result = pgs.solve(M, q, z);
-      CHECK(result.status == LcpStatus::solved);
-      CHECK(result.iterations == 1);
-      CHECK(result.residual == 0.0);
-    }
-    SUBCASE("negative warm-start entries are clamped to zero") {
-      // After clamping to (0, 0) the first sweep lands on the solution (1/2, 0); its residual
-      // estimate still sees the start point, so a second sweep confirms convergence.
-      Eigen::VectorXd z = Eigen::Vector2d(-3.0, -1.0);
-      const LcpResult result = pgs.solve(M, q, z);
-      CHECK(result.status == LcpStatus::solved);
-      CHECK(result.iterations == 2);
-      CHECK((z - solution).lpNorm<Eigen::Infinity>() == 0.0);
-    }
-  }
-
-  TEST_CASE("projected Gauss-Seidel reports the sweep budget") {
-    // Both unknowns active and coupled: one sweep from zero gives z = (5/2, 7/4), not the
-    // solution (4/3, 7/3).
-    const ProjectedGaussSeidel pgs(PgsOptions{1, 1e-10, 1.0});
-    Eigen::VectorXd z = Eigen::Vector2d::Zero();
-    const LcpResult result =
-        pgs.solve(Eigen::Matrix2d{{2.0, 1.0}, {1.0, 2.0}}, Eigen::Vector2d(-5.0, -6.0), z);
-    CHECK(result.status == LcpStatus::max_iterations);
-    CHECK(result.iterations == 1);
-    CHECK(z(0) == doctest::Approx(2.5));
-    CHECK(z(1) == doctest::Approx(1.75));
-  }
-
-  TEST_CASE("projected Gauss-Seidel rejects invalid input") {
-    const ProjectedGaussSeidel pgs;
-    Eigen::VectorXd z = Eigen::Vector2d(1.0, 1.0);
-    SUBCASE("non-positive diagonal") {
-      const Eigen::Matrix2d M{{1.0, 0.0}, {0.0, 0.0}};
-      CHECK(pgs.solve(M, Eigen::Vector2d(-1.0, -1.0), z).status == LcpStatus::invalid_input);
-      CHECK(z.isZero(0.0));
-    }
-    SUBCASE("non-finite warm start") {
-      z(1) = std::numeric_limits<double>::quiet_NaN();
-      CHECK(pgs.solve(Eigen::Matrix2d::Identity(), Eigen::Vector2d(-1.0, -1.0), z).status ==
-            LcpStatus::invalid_input);
-    }
-    SUBCASE("size mismatch") {
-      CHECK(invalid_argument_message([&] {
-              pgs.solve(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), z);
-            }) == "ProjectedGaussSeidel::solve: z has size 2, M is 3 x 3");
-    }
-  }
-
-  TEST_CASE("PgsOptions are validated") {
-    CHECK_THROWS_WITH_AS(ProjectedGaussSeidel(PgsOptions{0, 1e-10, 1.0}),
-                         "PgsOptions::max_iterations must be >= 1, got 0", std::invalid_argument);
-    CHECK_THROWS_WITH_AS(ProjectedGaussSeidel(PgsOptions{10, 0.0, 1.0}),
-                         "PgsOptions::tolerance must be finite and > 0, got 0",
-                         std::invalid_argument);
-    CHECK(invalid_argument_message([] {
-            ProjectedGaussSeidel(PgsOptions{10, std::numeric_limits<double>::quiet_NaN(), 1.0});
-          }).find("PgsOptions::tolerance") != std::string::npos);
-    CHECK_THROWS_WITH_AS(ProjectedGaussSeidel(PgsOptions{10, 1e-10, 2.0}),
-                         "PgsOptions::relaxation must lie in (0, 2), got 2",
-                         std::invalid_argument);
-    CHECK_THROWS_WITH_AS(ProjectedGaussSeidel(PgsOptions{10, 1e-10, 0.0}),
-                         "PgsOptions::relaxation must lie in (0, 2), got 0",
-                         std::invalid_argument);
-    CHECK_NOTHROW(ProjectedGaussSeidel(PgsOptions{1, 1e-3, 1.9}));
-  }
-
-  TEST_CASE("solvers allocate no memory after construction") {
+  TEST_CASE("Lemke allocates no memory after construction") {
     LemkeSolver lemke(40);
-    const ProjectedGaussSeidel pgs(PgsOptions{5000, 1e-12, 1.0});
     UniformDraw draw(2024);
     const Eigen::MatrixXd M_large = random_positive_definite(40, 0.01, draw);
     const Eigen::VectorXd q_large = random_vector(40, draw, -1.0, 1.0);
@@ -528,11 +453,10 @@ TEST_SUITE("contact/lcp") {
     const Eigen::Vector2d q_ray(-1.0, -1.0);
     Eigen::VectorXd z_large(40);
     Eigen::VectorXd z_small(7);
-    Eigen::VectorXd z_pgs = Eigen::VectorXd::Zero(7);
     Eigen::VectorXd z_ray(2);
 
     std::size_t allocation_count = 0;
-    LcpResult large, small, ray, block, iterative;
+    LcpResult large, small, ray, block;
     double residual = 0.0;
     {
       const partrace::test::AllocationCounter allocations;
@@ -540,7 +464,6 @@ TEST_SUITE("contact/lcp") {
       small = lemke.solve(M_small, q_small, z_small);
       ray = lemke.solve(M_ray, q_ray, z_ray);
       block = lemke.solve(M_large.topLeftCorner(7, 7), q_large.head(7), z_large.head(7));
-      iterative = pgs.solve(M_small, q_small, z_pgs);
       residual = complementarity_residual(M_small, q_small, z_small);
       allocation_count = allocations.count();
     }
@@ -552,7 +475,5 @@ TEST_SUITE("contact/lcp") {
     CHECK(residual == small.residual);
     CHECK(ray.status == LcpStatus::ray_termination);
     CHECK(block.status == LcpStatus::solved);
-    CHECK(iterative.status == LcpStatus::solved);
-    CHECK((z_pgs - z_small).lpNorm<Eigen::Infinity>() < 1e-9);
   }
 }

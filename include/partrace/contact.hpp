@@ -9,4 +9,3 @@
 #include <partrace/contact/friction_cone.hpp>
 #include <partrace/contact/lcp.hpp>
 #include <partrace/contact/lemke.hpp>
-#include <partrace/contact/projected_gauss_seidel.hpp>

@@ -11,23 +11,60 @@
 /// - `FallbackContactSolver<Primary, Secondary>`: tries Primary, checks it, and on failure runs
 ///   Secondary; fallbacks are counted.
 ///
-/// Every result is checked by a residual before it is accepted; a solver reports failure rather
-/// than return an unchecked answer.
+/// Every result is accepted by its residual alone: an answer within tolerance is accepted
+/// whatever way the solver ended, and one outside tolerance is never reported solved. The report
+/// keeps each solver's own outcome, so a failure message can say what every solver did.
 
 #include <partrace/contact/contact_problem.hpp>
 #include <partrace/contact/lemke.hpp>
-#include <partrace/contact/projected_gauss_seidel.hpp>
 
+#include <array>
 #include <concepts>
+#include <string>
+#include <string_view>
 
 namespace partrace::contact {
+
+/// What one solver did with a contact problem.
+struct SolverAttempt {
+  std::string_view solver;                        ///< "lemke" or "pgs"
+  LcpStatus status = LcpStatus::invalid_input;    ///< how it ended (PGS: solved or max_iterations)
+  double residual = 0.0;                          ///< its residual (see each solver)
+  int iterations = 0;                             ///< pivots (Lemke) or sweeps (PGS)
+  bool accepted = false;                          ///< the residual passed the solver's tolerance
+};
 
 /// What a contact solver reports about one solve.
 struct ContactSolveReport {
   bool solved = false;     ///< the impulses passed the residual check
-  double residual = 0.0;   ///< the solver's own residual (see each solver)
+  double residual = 0.0;   ///< the accepted (or last) solver's residual (see each solver)
   int iterations = 0;      ///< pivots (Lemke) or sweeps (PGS)
   bool fell_back = false;  ///< a fallback solver produced the accepted answer
+  std::array<SolverAttempt, 2> attempts{};  ///< each solver tried, in order
+  int attempt_count = 0;                    ///< entries of `attempts` in use
+
+  /// Appends `attempt` (beyond two, the last entry is replaced).
+  void add(const SolverAttempt& attempt) {
+    if (attempt_count < static_cast<int>(attempts.size())) {
+      attempts[attempt_count++] = attempt;
+    } else {
+      attempts.back() = attempt;
+    }
+  }
+
+  /// Each solver's outcome, e.g. "lemke: ray_termination, residual 0.03 after 40 iterations,
+  /// rejected; pgs: ...". Allocates: for failure messages, not the step loop.
+  std::string describe() const {
+    std::string text;
+    for (int k = 0; k < attempt_count; ++k) {
+      const SolverAttempt& attempt = attempts[k];
+      if (!text.empty()) text += "; ";
+      text += std::string(attempt.solver) + ": " + std::string(to_string(attempt.status)) + ", residual " +
+              detail::format_number(attempt.residual) + " after " + std::to_string(attempt.iterations) + " iterations, " +
+              (attempt.accepted ? "accepted" : "rejected");
+    }
+    return text.empty() ? "residual " + detail::format_number(residual) + " after " + std::to_string(iterations) + " iterations" : text;
+  }
 };
 
 /// What the stepper needs from a contact solver: made from the problem's capacities, it writes
@@ -43,14 +80,16 @@ concept ContactSolver = requires(Solver solver, ContactProblem& problem) {
 /// Unknowns z = [normal impulses (contacts, then limits); edge impulses beta (k per contact);
 /// gamma (one per contact, the sliding-speed multiplier)]. Conditions: normal rows
 /// J_n v+ - target >= 0; edge rows d_j . v_t+ + gamma >= 0; gamma rows mu lambda_n - sum beta >= 0;
-/// each complementary to its unknown. Accepted when Lemke ends `solved` with a complementarity
-/// residual below `tolerance` (1 + |q|_inf).
+/// each complementary to its unknown. Accepted when the relative residual (LcpResult, measured on
+/// the equilibrated LCP, so independent of units and scale) is at most `tolerance`, whatever
+/// Lemke's termination status; the report's residual is that relative residual.
 class LemkeContactSolver {
  public:
-  /// Reserves the LCP workspace for the problem's capacity.
+  /// Reserves the LCP workspace for the problem's capacity; `tolerance` (finite, > 0) bounds the
+  /// relative residual of an accepted answer.
   explicit LemkeContactSolver(const ContactProblem& problem, double tolerance = 1e-6)
       : edges_(problem.settings().friction_edges),
-        tolerance_(tolerance),
+        tolerance_(checked_tolerance(tolerance)),
         capacity_(lcp_size(problem.contact_capacity(), problem.limit_capacity(), edges_)),
         lemke_(capacity_),
         matrix_(Eigen::MatrixXd::Zero(capacity_, capacity_)),
@@ -76,18 +115,25 @@ class LemkeContactSolver {
     build(problem, nc, nl, n);
     auto z = solution_.head(n);
     const LcpResult result = lemke_.solve(matrix_.topLeftCorner(n, n), offset_.head(n), z);
-    const double scale = 1.0 + offset_.head(n).cwiseAbs().maxCoeff();
-    const bool accepted = result.status == LcpStatus::solved && result.residual <= tolerance_ * scale;
+    const bool accepted = result.relative_residual <= tolerance_;
     for (int i = 0; i < nn; ++i) impulse(row_of_normal(problem, i)) = z(i);
     for (int c = 0; c < nc; ++c) {
       const auto beta = z.segment(nn + c * edges_, edges_);
       impulse(problem.tangent_row(c)) = beta.dot(cosines_);
       impulse(problem.tangent_row(c) + 1) = beta.dot(sines_);
     }
-    return {accepted, result.residual, result.iterations, false};
+    ContactSolveReport report{accepted, result.relative_residual, result.iterations, false};
+    report.add({"lemke", result.status, result.relative_residual, result.iterations, accepted});
+    return report;
   }
 
  private:
+  static double checked_tolerance(double tolerance) {
+    if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
+      throw std::invalid_argument("LemkeContactSolver: tolerance = " + detail::format_number(tolerance) + " is invalid; need a finite value > 0");
+    }
+    return tolerance;
+  }
   static int lcp_size(int contacts, int limits, int edges) { return contacts * (edges + 2) + limits; }
   // Normal unknowns are the limits (rows 0 .. nl-1), then one per contact (its normal row).
   static int row_of_normal(const ContactProblem& problem, int i) {
@@ -201,12 +247,18 @@ class PgsContactSolver {
         x.segment<2>(tangent) = project_onto_friction_polygon(unprojected, problem.contacts()[c].friction * x(row), edges_);
       }
       residual = natural_map_residual(problem, x, b);
-      if (residual <= options_.tolerance * (1.0 + x.cwiseAbs().maxCoeff())) return {true, residual, sweep + 1, false};
+      if (residual <= options_.tolerance * (1.0 + x.cwiseAbs().maxCoeff())) return report(true, residual, sweep + 1);
     }
-    return {false, residual, sweep, false};
+    return report(false, residual, sweep);
   }
 
  private:
+  static ContactSolveReport report(bool solved, double residual, int sweeps) {
+    ContactSolveReport result{solved, residual, sweeps, false};
+    result.add({"pgs", solved ? LcpStatus::solved : LcpStatus::max_iterations, residual, sweeps, solved});
+    return result;
+  }
+
   template <typename Impulse, typename Offset>
   double natural_map_residual(const ContactProblem& problem, const Impulse& x, const Offset& b) const {
     const auto G = problem.active_delassus();
@@ -245,8 +297,13 @@ class FallbackContactSolver {
     const ContactSolveReport first = primary_.solve(problem);
     if (first.solved) return first;
     ContactSolveReport second = secondary_.solve(problem);
-    second.fell_back = true;
-    return second;
+    ContactSolveReport combined = first;
+    for (int k = 0; k < second.attempt_count; ++k) combined.add(second.attempts[k]);
+    combined.solved = second.solved;
+    combined.residual = second.residual;
+    combined.iterations = second.iterations;
+    combined.fell_back = true;
+    return combined;
   }
 
  private:

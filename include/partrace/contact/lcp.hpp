@@ -9,9 +9,8 @@
 ///
 /// In contact mechanics z holds contact impulses (newton seconds) or forces (newtons) and w the
 /// matching separating velocities (metres per second) or accelerations; complementarity says a
-/// contact either pushes or separates, never both. The solvers in this directory
-/// (`LemkeSolver`, `ProjectedGaussSeidel`) all report an `LcpResult` and measure their answer
-/// with `complementarity_residual`.
+/// contact either pushes or separates, never both. `LemkeSolver` reports an `LcpResult` and
+/// measures its answer with `complementarity_residual`.
 
 #include <Eigen/Core>
 
@@ -64,6 +63,10 @@ struct LcpResult {
   /// `complementarity_residual` of the returned z (same units as z and w); infinity when the
   /// input was rejected as invalid.
   double residual = std::numeric_limits<double>::infinity();
+  /// The same residual measured on the solver's equilibrated problem (dimensionless, the same for
+  /// M and q at any scale; see LemkeSolver): what an answer is accepted by. Infinity when the
+  /// input was rejected as invalid.
+  double relative_residual = std::numeric_limits<double>::infinity();
 };
 
 namespace detail {

@@ -16,7 +16,8 @@
 
 namespace partrace::contact {
 
-/// Tuning knobs of `LemkeSolver`; the defaults suit well-scaled contact problems.
+/// Tuning knobs of `LemkeSolver`. The tolerances apply to the equilibrated problem (see
+/// LemkeSolver), so they do not depend on the scale of M or q.
 struct LemkeOptions {
   /// Pivot budget per solve; when empty, a problem of size n gets 50 n + 100 pivots. Must be
   /// at least 1 when set.
@@ -48,6 +49,12 @@ struct LemkeOptions {
 /// arithmetic never revisits a basis, so the method terminates. When z0's row is among the
 /// tied candidates it is chosen, which ends the solve as early as possible.
 ///
+/// Equilibration: the method runs on the equivalent LCP(D M D, D q / s), z = s D z', where the
+/// positive diagonal D brings every row and column of D M D to a largest magnitude of about 1
+/// (symmetric Ruiz scaling, which keeps M's copositivity and definiteness) and s = |D q|_inf. So
+/// the pivot and tie tolerances, and the reported `relative_residual`, are the same whatever the
+/// units or scale of M and q: problems scaled by 1e-13 or 1e12 pivot exactly as at scale 1.
+///
 /// After a successful solve the values of the basic variables are polished by iterative
 /// refinement of the basis system B x_B = q, using the B^-1 kept in the tableau.
 ///
@@ -67,7 +74,9 @@ class LemkeSolver {
         entering_column_(capacity),
         candidate_rows_(capacity),
         basis_residual_(capacity),
-        basis_correction_(capacity) {}
+        basis_correction_(capacity),
+        scale_(capacity),
+        scale_update_(capacity) {}
 
   /// Largest problem size this solver has workspace for.
   [[nodiscard]] int capacity() const noexcept { return capacity_; }
@@ -88,9 +97,11 @@ class LemkeSolver {
   ///
   /// Returns at once with z = 0 when q >= 0. Non-finite entries in M or q give
   /// `invalid_input` with z = 0. On `ray_termination` and `max_iterations`, z holds the z part
-  /// of the last almost-complementary point (not a solution). The returned residual is
-  /// `complementarity_residual(M, q, z)`. Throws std::invalid_argument if M is not square, q
-  /// or z do not match M, or M is larger than `capacity()`.
+  /// of the last almost-complementary point (not a solution, unless its residual says so). The
+  /// returned residual is `complementarity_residual(M, q, z)` and the relative residual the
+  /// same measure on the equilibrated problem, evaluated from M, q and the returned z. Throws
+  /// std::invalid_argument if M is not square, q or z do not match M, or M is larger than
+  /// `capacity()`.
   LcpResult solve(const Eigen::Ref<const Eigen::MatrixXd>& M,
                   const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> z) {
     detail::check_lcp_sizes("LemkeSolver::solve", M, q.size(), z.size());
@@ -105,10 +116,11 @@ class LemkeSolver {
     }
     if ((q.array() >= 0.0).all()) {
       z.setZero();
-      return {LcpStatus::solved, 0, 0.0};
+      return {LcpStatus::solved, 0, 0.0, 0.0};
     }
 
     size_ = M.rows();
+    equilibrate(M, q);
     load_tableau(M, q);
     const int pivot_budget = max_pivots(static_cast<int>(size_));
     LcpStatus status = LcpStatus::max_iterations;
@@ -138,12 +150,16 @@ class LemkeSolver {
       refine_basic_values(M, q);
     }
     write_z(z);
-    return {status, pivots, complementarity_residual(M, q, z)};
+    return {status, pivots, complementarity_residual(M, q, z), relative_residual(M, q, z)};
   }
 
  private:
   /// Maximum number of iterative-refinement passes applied to a complementary basis.
   static constexpr int refinement_passes = 3;
+  /// Most passes of the Ruiz equilibration, and the spread of row and column sizes (largest
+  /// magnitudes within [1 / 2, 2]) at which it stops early.
+  static constexpr int equilibration_passes = 10;
+  static constexpr double equilibration_spread = 2.0;
 
   static int checked_capacity(int capacity) {
     if (capacity < 0) {
@@ -179,14 +195,55 @@ class LemkeSolver {
   }
   [[nodiscard]] auto active_tableau() { return tableau_.topLeftCorner(size_, tableau_width()); }
 
-  /// Writes the starting tableau [I, -M, -d, q] with basis w.
+  /// Entry (i, j) of the equilibrated matrix D M D.
+  [[nodiscard]] double scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index i,
+                                    Eigen::Index j) const {
+    return scale_(i) * M(i, j) * scale_(j);
+  }
+
+  /// Symmetric Ruiz equilibration: D starts at I and each pass divides D_k by the square root
+  /// of the largest magnitude in row k and column k of D M D (rows and columns of zeros keep
+  /// D_k). Then s = |D q|_inf (> 0, as q has a negative entry).
+  void equilibrate(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                   const Eigen::Ref<const Eigen::VectorXd>& q) {
+    auto scale = scale_.head(size_);
+    auto largest = scale_update_.head(size_);
+    scale.setOnes();
+    for (int pass = 0; pass < equilibration_passes; ++pass) {
+      largest.setZero();
+      for (Eigen::Index j = 0; j < size_; ++j) {
+        for (Eigen::Index i = 0; i < size_; ++i) {
+          const double magnitude = std::abs(scaled_entry(M, i, j));
+          largest(i) = std::max(largest(i), magnitude);
+          largest(j) = std::max(largest(j), magnitude);
+        }
+      }
+      bool balanced = true;
+      for (Eigen::Index k = 0; k < size_; ++k) {
+        if (largest(k) > 0.0) {
+          scale(k) /= std::sqrt(largest(k));
+          balanced = balanced && largest(k) <= equilibration_spread && largest(k) >= 1.0 / equilibration_spread;
+        }
+      }
+      if (balanced) break;
+    }
+    rhs_scale_ = scale.cwiseProduct(q).cwiseAbs().maxCoeff();
+  }
+
+  /// Writes the starting tableau [I, -D M D, -d, D q / s] with basis w.
   void load_tableau(const Eigen::Ref<const Eigen::MatrixXd>& M,
                     const Eigen::Ref<const Eigen::VectorXd>& q) {
     auto tableau = active_tableau();
     tableau.leftCols(size_).setIdentity();
-    tableau.middleCols(size_, size_) = -M;
+    for (Eigen::Index j = 0; j < size_; ++j) {
+      for (Eigen::Index i = 0; i < size_; ++i) {
+        tableau(i, size_ + j) = -scaled_entry(M, i, j);
+      }
+    }
     tableau.col(artificial_column()).setConstant(-1.0);
-    tableau.col(rhs_column()) = q;
+    for (Eigen::Index i = 0; i < size_; ++i) {
+      tableau(i, rhs_column()) = scale_(i) * q(i) / rhs_scale_;
+    }
     for (Eigen::Index row = 0; row < size_; ++row) {
       basis_(row) = static_cast<int>(row);
     }
@@ -273,8 +330,9 @@ class LemkeSolver {
     basis_(row) = static_cast<int>(entering);
   }
 
-  /// Iterative refinement of B x_B = q for a complementary basis (z0 non-basic). The tableau's
-  /// w columns hold B^-1; a pass whose correction does not reduce the residual is undone.
+  /// Iterative refinement of B x_B = D q / s for a complementary basis (z0 non-basic), B made of
+  /// columns of [I, -D M D]. The tableau's w columns hold B^-1; a pass whose correction does not
+  /// reduce the residual is undone.
   void refine_basic_values(const Eigen::Ref<const Eigen::MatrixXd>& M,
                            const Eigen::Ref<const Eigen::VectorXd>& q) {
     auto tableau = active_tableau();
@@ -284,13 +342,18 @@ class LemkeSolver {
     correction.setZero();
     double previous_norm = std::numeric_limits<double>::infinity();
     for (int pass = 0; pass <= refinement_passes; ++pass) {
-      residual = q;
+      for (Eigen::Index i = 0; i < size_; ++i) {
+        residual(i) = scale_(i) * q(i) / rhs_scale_;
+      }
       for (Eigen::Index row = 0; row < size_; ++row) {
         const Eigen::Index variable = basis_(row);
         if (variable < size_) {
           residual(variable) -= basic_values(row);
         } else {
-          residual += basic_values(row) * M.col(variable - size_);
+          const Eigen::Index column = variable - size_;
+          for (Eigen::Index i = 0; i < size_; ++i) {
+            residual(i) += basic_values(row) * scaled_entry(M, i, column);
+          }
         }
       }
       const double norm = residual.lpNorm<Eigen::Infinity>();
@@ -307,15 +370,34 @@ class LemkeSolver {
     }
   }
 
-  /// Reads z off the basis; non-basic z are zero and rounding-level negatives are clamped.
+  /// Reads z = s D z' off the basis; non-basic z are zero and rounding-level negatives are
+  /// clamped.
   void write_z(Eigen::Ref<Eigen::VectorXd> z) const {
     z.setZero();
     for (Eigen::Index row = 0; row < size_; ++row) {
       const Eigen::Index variable = basis_(row);
       if (variable >= size_ && variable < artificial_column()) {
-        z(variable - size_) = std::max(0.0, tableau_(row, rhs_column()));
+        const Eigen::Index index = variable - size_;
+        z(index) = rhs_scale_ * scale_(index) * std::max(0.0, tableau_(row, rhs_column()));
       }
     }
+  }
+
+  /// max_i |min(z'_i, w'_i)| for z' = z / (s D_i), w' = D_i (M z + q)_i / s: the natural-map
+  /// residual of the equilibrated problem, computed from the original M, q and z.
+  [[nodiscard]] double relative_residual(const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                         const Eigen::Ref<const Eigen::VectorXd>& q,
+                                         const Eigen::Ref<const Eigen::VectorXd>& z) const {
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < size_; ++i) {
+      const double w_i = M.row(i).dot(z) + q(i);
+      const double scaled = std::abs(std::min(z(i) / (rhs_scale_ * scale_(i)), scale_(i) * w_i / rhs_scale_));
+      if (std::isnan(scaled)) {
+        return std::numeric_limits<double>::quiet_NaN();
+      }
+      worst = std::max(worst, scaled);
+    }
+    return worst;
   }
 
   int capacity_;
@@ -337,6 +419,12 @@ class LemkeSolver {
   // (capacity) residual q - B x_B and its correction B^-1 (q - B x_B), refine_basic_values().
   Eigen::VectorXd basis_residual_;
   Eigen::VectorXd basis_correction_;
+  // (capacity) the equilibration D, and each pass's largest row / column magnitudes; filled by
+  // equilibrate().
+  Eigen::VectorXd scale_;
+  Eigen::VectorXd scale_update_;
+  // s = |D q|_inf, filled by equilibrate().
+  double rhs_scale_ = 1.0;
 };
 
 }  // namespace partrace::contact

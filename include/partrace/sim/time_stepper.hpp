@@ -295,9 +295,9 @@ class TimeStepper {
     if (report.fell_back) ++statistics_.solver_fallbacks;
     if (!report.solved) {
       ++statistics_.solver_failures;
-      return fail(StepStatus::contact_solver_failure, "residual " + std::to_string(report.residual) + " after " +
-                                                          std::to_string(report.iterations) + " iterations, " +
-                                                          std::to_string(problem_.contact_count()) + " contacts");
+      return fail(StepStatus::contact_solver_failure, "no contact solver answered " + std::to_string(problem_.active_contact_count()) +
+                                                          " contacts and " + std::to_string(problem_.limit_count()) +
+                                                          " limits: " + report.describe());
     }
     problem_.apply(velocity_next_);
     return StepStatus::ok;
