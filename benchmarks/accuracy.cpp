@@ -72,6 +72,16 @@ int main(int argc, char**) {
       [] { return box_at_rest(); },
       [] { return std::vector<SceneResult>{sliding_block()}; },
       [] { return std::vector<SceneResult>{block_on_incline(0.2, 0.5), block_on_incline(0.5, 0.3)}; },
+      [] {
+        // Isotropic friction: inclines turned about the vertical, with the default 4-edge cone.
+        std::vector<SceneResult> results;
+        for (const double heading : {0.3, 0.785, 2.6}) {
+          for (const SceneResult& r : turned_incline(0.6, 0.3, heading, 0.5 * heading)) results.push_back(r);
+        }
+        for (const SceneResult& r : sliding_block_heading(0.785, 0.3)) results.push_back(r);
+        return results;
+      },
+      [] { return mass_ratio_rest(); },
       [] { return std::vector<SceneResult>{rolling_sphere(0.2)}; },
       [] {
         auto results = bouncing_ball_apex(0.7);

@@ -58,7 +58,9 @@ struct ParticleOptions {
 
 /// One particle type: a model, the distributions of its uncertain parameters, and a controller.
 /// `Distributions` may be given as `decltype(set)` of a `constexpr auto set`: cv-qualifiers are dropped.
-template <class Model, class Distributions, class Controller>
+/// `Solver` is the stepper's contact solver (e.g. contact::LemkeContactSolver alone for
+/// validation runs against the reference).
+template <class Model, class Distributions, class Controller, contact::ContactSolver Solver = contact::DefaultContactSolver>
 class Particle {
   using distributions_type = std::remove_cvref_t<Distributions>;
   static_assert(check_particle_model<Model>());
@@ -69,6 +71,7 @@ class Particle {
   using model_type = Model;                     ///< the model
   using params_type = typename Model::Params;   ///< its parameters
   using controller_type = Controller;           ///< the controller
+  using solver_type = Solver;                   ///< the contact solver
 
   /// A particle type perturbing `nominal` with `distributions`; throws std::invalid_argument on
   /// bad options.
@@ -139,7 +142,7 @@ class Particle {
   void simulate(const params_type& truth, const World& world, State& state, std::uint64_t seed, std::size_t index, Trace& trace) const {
     const int nv = world.model().nv;
     Controller controller(nominal_);
-    TimeStepper<> stepper(world);
+    TimeStepper<Solver> stepper(world);
     SensorSuite sensors(world, options_.sensor_noise);
     CommandPipeline commands(nv, options_.command_capacity);
     sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
