@@ -274,7 +274,7 @@ struct QuadrupedWatch {
     const double arc = commanded.forward_speed * last_time;
     const double chord = turn != 0.0 ? arc * std::sin(0.5 * turn) / (0.5 * turn) : arc;
     const Quaternion attitude(x.q(3), x.q(4), x.q(5), x.q(6));
-    const double yaw = robots::quadruped::roll_pitch_yaw(attitude.normalized().toRotationMatrix())(2);
+    const double yaw = roll_pitch_yaw(attitude.normalized().toRotationMatrix())(2);
     std::snprintf(text, sizeof text, "base moved %.3f m and turned %.2f rad (commanded arc: %.3f m, %.2f rad), lowest base height %.3f m (%s)",
                   (x.q.head<2>() - start->head<2>()).norm(), yaw, chord, turn, lowest_base, fell ? "fell" : "walking");
     return text;

@@ -43,6 +43,27 @@ TEST_CASE("scene 3: a block on an incline sticks below the friction angle and sl
   check_scene(block_on_incline(0.5, 0.3));  // tan 0.5 = 0.55 > 0.3: slides
 }
 
+TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu cos) whatever the heading of the incline and the block") {
+  const double headings[] = {0.0, 0.3, 0.785, 1.1, 1.9, 2.6, 3.7, 5.1};
+  int k = 0;
+  for (const auto& [tilt, friction] : {std::pair{0.4, 0.3}, std::pair{0.6, 0.3}, std::pair{0.9, 0.6}}) {
+    for (const double heading : headings) {
+      for (const SceneResult& result : turned_incline(tilt, friction, heading, 0.37 * k++)) check_scene(result);
+    }
+  }
+}
+
+TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu g) on its line whatever its heading") {
+  int k = 0;
+  for (const double heading : {0.0, 0.4, 0.785, 1.3, 2.2, 3.0, 4.4}) {
+    for (const SceneResult& result : sliding_block_heading(heading, 0.53 * k++)) check_scene(result);
+  }
+}
+
+TEST_CASE("local regularisation: a 1000 kg box beside a 1 mg pebble and a needle-like bar sinks no more than 1e-4 m") {
+  for (const SceneResult& result : mass_ratio_rest()) check_scene(result);
+}
+
 TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta) within 1 %") {
   check_scene(rolling_sphere(0.2));
 }
@@ -108,7 +129,7 @@ TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impul
     for (int i = 0; i < 20; ++i) REQUIRE(stepper.step(passive, x, i * dt, dt) == StepStatus::ok);
     const contact::ContactProblem& problem = stepper.contact_problem();
     double total = 0.0;
-    for (int c = 0; c < problem.contact_count(); ++c) total += problem.impulse()(problem.contact_row(c));
+    for (int c = 0; c < problem.contact_count(); ++c) total += problem.impulse()(problem.normal_row(c));
     return total;
   };
   TimeStepper<contact::LemkeContactSolver> lemke(world);
@@ -147,6 +168,37 @@ TEST_CASE("a rejected contact solve falls back and is counted, and with no fallb
   CHECK(failing.step(passive, y, 0.0, 1e-3) == StepStatus::contact_solver_failure);
   CHECK(failing.statistics().solver_failures == 1);
   CHECK(y.q == before.q);
+}
+
+namespace {
+// Lemke and PGS with tolerances no answer meets, to see both solvers' outcomes in the failure.
+struct UnreachableLemke : contact::LemkeContactSolver {
+  explicit UnreachableLemke(const contact::ContactProblem& problem) : LemkeContactSolver(problem, 1e-300) {}
+};
+struct OneSweepPgs : contact::PgsContactSolver {
+  explicit OneSweepPgs(const contact::ContactProblem& problem) : PgsContactSolver(problem, {1, 1e-300}) {}
+};
+}  // namespace
+
+TEST_CASE("an answer outside tolerance is never accepted, and the failure names each solver's own outcome") {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.15, 0.1);
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  const World world = scene.build();
+  Unactuated passive;
+  TimeStepper<contact::FallbackContactSolver<UnreachableLemke, OneSweepPgs>> stepper(world);
+  State x = State::neutral(world.model());
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05));
+  REQUIRE(stepper.step(passive, x, 0.0, 1e-3) == StepStatus::contact_solver_failure);
+  const std::string& detail = stepper.failure_detail();
+  CAPTURE(detail);
+  // Lemke's pivoting ends at a complementary basis, but its residual is above the tolerance.
+  CHECK(detail.find("lemke: solved, residual ") != std::string::npos);
+  CHECK(detail.find("pgs: max_iterations, residual ") != std::string::npos);
+  CHECK(detail.find("after 1 iterations, rejected") != std::string::npos);
+  CHECK(detail.find("accepted") == std::string::npos);
+  CHECK_THROWS_WITH_AS(contact::LemkeContactSolver(stepper.contact_problem(), 0.0), doctest::Contains("tolerance"), std::invalid_argument);
 }
 
 TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with names") {
