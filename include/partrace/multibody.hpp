@@ -10,5 +10,6 @@
 #include <partrace/multibody/jacobian.hpp>
 #include <partrace/multibody/kinematics.hpp>
 #include <partrace/multibody/mass_matrix.hpp>
+#include <partrace/multibody/midpoint_velocity.hpp>
 #include <partrace/multibody/model.hpp>
 #include <partrace/multibody/model_builder.hpp>

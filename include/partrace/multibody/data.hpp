@@ -29,7 +29,10 @@ struct Data {
         bias_forces(Eigen::VectorXd::Zero(model.nv)),
         tau(Eigen::VectorXd::Zero(model.nv)),
         qdd(Eigen::VectorXd::Zero(model.nv)),
-        passive_forces(Eigen::VectorXd::Zero(model.nv)) {}
+        passive_forces(Eigen::VectorXd::Zero(model.nv)),
+        midpoint_v(Eigen::VectorXd::Zero(model.nv)),
+        midpoint_velocity(model.body_count(), Vector6::Zero()),
+        midpoint_velocity_product(model.body_count(), Vector6::Zero()) {}
 
   Eigen::VectorXd q;                        ///< (nq) configuration, copied by forward_kinematics
   Eigen::VectorXd v;                        ///< (nv) velocity, copied by forward_kinematics
@@ -47,6 +50,9 @@ struct Data {
   Eigen::VectorXd tau;                      ///< (nv) generalised force; inverse_dynamics
   Eigen::VectorXd qdd;                      ///< (nv) generalised acceleration; forward_dynamics
   Eigen::VectorXd passive_forces;           ///< (nv) joint damping forces -d qdot; passive_forces
+  Eigen::VectorXd midpoint_v;               ///< (nv) scratch: mid-step velocity, then M^-1 of the force at it; midpoint_velocity
+  std::vector<Vector6> midpoint_velocity;   ///< (bodies) body twists at the mid-step velocity; midpoint_velocity
+  std::vector<Vector6> midpoint_velocity_product;  ///< (bodies) their velocity products; midpoint_velocity
 };
 
 }  // namespace partrace

@@ -9,16 +9,20 @@ namespace partrace {
 
 namespace detail {
 
-// RNEA over the kinematics in `data` with joint accelerations `qdd` (or zero when null). With
-// `with_velocity` false the velocity terms are dropped (gravity only). Writes data.tau.
+// RNEA over the poses in `data` with joint accelerations `qdd` (or zero when null) and the body
+// twists `velocity` with their velocity products (data.velocity and data.velocity_product for the
+// state's own velocity); when they are null the velocity terms are dropped (gravity only).
+// Writes data.acceleration, data.body_force and data.tau.
 template <typename AccelerationPointer>
-void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, bool with_velocity) {
+void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, const std::vector<Vector6>* velocity,
+                  const std::vector<Vector6>* velocity_product) {
+  const bool with_velocity = velocity != nullptr;
   const Vector6 world_acceleration = spatial(Vector3::Zero(), -model.gravity);
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
     const Vector6& parent_acceleration = body.parent == world_index ? world_acceleration : data.acceleration[body.parent];
     Vector6 a = data.X_parent[i].inverse_act_motion(parent_acceleration);
-    if (with_velocity) a += data.velocity_product[i];
+    if (with_velocity) a += (*velocity_product)[i];
     if (qdd != nullptr) {
       for (int k = 0; k < body.nv; ++k) {
         a += detail::motion_subspace_column(body.joint_type, body.joint_axis, data.joint_rotation[i], k) * qdd[body.v_index + k];
@@ -26,7 +30,7 @@ void newton_euler(const Model& model, Data& data, AccelerationPointer qdd, bool 
     }
     data.acceleration[i] = a;
     data.body_force[i] = body.inertia * a;
-    if (with_velocity) data.body_force[i] += cross_force(data.velocity[i], body.inertia * data.velocity[i]);
+    if (with_velocity) data.body_force[i] += cross_force((*velocity)[i], body.inertia * (*velocity)[i]);
   }
   for (int i = model.body_count() - 1; i >= 0; --i) {
     const Body& body = model.bodies[i];
@@ -48,21 +52,21 @@ template <typename AccelerationVector>
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const Eigen::MatrixBase<AccelerationVector>& qdd) {
   detail::check_size(qdd, model.nv, "qdd", "inverse_dynamics");
   const Eigen::Ref<const Eigen::VectorXd> acceleration(qdd);
-  detail::newton_euler(model, data, acceleration.data(), true);
+  detail::newton_euler(model, data, acceleration.data(), &data.velocity, &data.velocity_product);
   return data.tau;
 }
 
 /// Bias forces C(q, v) v + g(q) (N m or N per dof): inverse dynamics at zero acceleration. Fills
 /// and returns `data.bias_forces`; needs forward_kinematics.
 inline const Eigen::VectorXd& bias_forces(const Model& model, Data& data) {
-  detail::newton_euler(model, data, static_cast<const double*>(nullptr), true);
+  detail::newton_euler(model, data, static_cast<const double*>(nullptr), &data.velocity, &data.velocity_product);
   data.bias_forces = data.tau;
   return data.bias_forces;
 }
 
 /// Gravity forces g(q) alone, for gravity compensation. Fills and returns `data.tau`; needs poses.
 inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
-  detail::newton_euler(model, data, static_cast<const double*>(nullptr), false);
+  detail::newton_euler(model, data, static_cast<const double*>(nullptr), nullptr, nullptr);
   return data.tau;
 }
 

@@ -7,6 +7,31 @@
 
 namespace partrace {
 
+namespace detail {
+
+// Body twists and velocity-product accelerations for joint velocity `v` at the poses already in
+// `data` (X_parent, joint_rotation): writes `velocity` and `velocity_product` (one per body).
+template <typename VelocityVector>
+void body_velocities(const Model& model, const Data& data, const Eigen::MatrixBase<VelocityVector>& v, std::vector<Vector6>& velocity,
+                     std::vector<Vector6>& velocity_product) {
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    Vector6 joint_velocity = Vector6::Zero();
+    for (int k = 0; k < body.nv; ++k) {
+      joint_velocity += motion_subspace_column(body.joint_type, body.joint_axis, data.joint_rotation[i], k) * v(body.v_index + k);
+    }
+    const Vector6 parent_velocity = body.parent == world_index ? Vector6::Zero() : data.X_parent[i].inverse_act_motion(velocity[body.parent]);
+    velocity[i] = parent_velocity + joint_velocity;
+    velocity_product[i] = cross_motion(velocity[i], joint_velocity);
+    if (body.joint_type == JointType::free) {
+      // S depends on q for a free joint: the rate of S qdot at constant qdot, [0; -omega x v_B].
+      velocity_product[i].tail<3>() -= joint_velocity.head<3>().cross(joint_velocity.tail<3>());
+    }
+  }
+}
+
+}  // namespace detail
+
 /// Fills `X_parent`, `X_world`, `joint_rotation`, `velocity` and `velocity_product` of `data` and copies q and v into
 /// it. Every other algorithm reads these fields, so call this first in a step.
 template <typename ConfigVector, typename VelocityVector>
@@ -21,20 +46,9 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<
     const Transform X_JB = detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
     data.X_parent[i] = body.joint_placement * X_JB;
     data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
-    Vector6 joint_velocity = Vector6::Zero();
-    for (int k = 0; k < body.nv; ++k) {
-      joint_velocity += detail::motion_subspace_column(body.joint_type, body.joint_axis, X_JB.rotation, k) * data.v(body.v_index + k);
-    }
-    const Vector6 parent_velocity =
-        body.parent == world_index ? Vector6::Zero() : data.X_parent[i].inverse_act_motion(data.velocity[body.parent]);
-    data.velocity[i] = parent_velocity + joint_velocity;
-    data.velocity_product[i] = cross_motion(data.velocity[i], joint_velocity);
-    if (body.joint_type == JointType::free) {
-      data.joint_rotation[i] = X_JB.rotation;
-      // S depends on q for a free joint: the rate of S qdot at constant qdot, [0; -omega x v_B].
-      data.velocity_product[i].tail<3>() -= joint_velocity.head<3>().cross(joint_velocity.tail<3>());
-    }
+    if (body.joint_type == JointType::free) data.joint_rotation[i] = X_JB.rotation;
   }
+  detail::body_velocities(model, data, data.v, data.velocity, data.velocity_product);
 }
 
 /// Fills only the poses (`X_parent`, `X_world`, `joint_rotation`) and copies q; velocities are left as they were.

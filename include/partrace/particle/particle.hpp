@@ -37,6 +37,7 @@ struct ParticleOptions {
   ControlLag control_lag;          ///< delay and per-iteration jitter of commands
   bool nominal_first = false;      ///< particle 0 is the unperturbed nominal robot, as the paper compares with it
   int command_capacity = 64;       ///< commands that may be in flight at once
+  int event_capacity = 4096;       ///< contact events reserved up front; a trace with more grows its buffer (allocating)
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const {
@@ -47,13 +48,34 @@ struct ParticleOptions {
         throw std::invalid_argument(message.str());
       }
     };
+    auto within = [](const char* name, double value, double low, double high, const char* why) {
+      if (!(value >= low && value <= high)) {
+        std::ostringstream message;
+        message << "ParticleOptions: " << name << " = " << value << " is outside [" << low << ", " << high << "]: " << why;
+        throw std::invalid_argument(message.str());
+      }
+    };
     positive("duration", duration);
     positive("time_step", time_step);
     positive("telemetry_period", telemetry_period);
+    within("duration", duration, 0.0, max_duration, "the loop's time resolution is 1e-12 of the duration");
+    within("time_step", time_step, min_time_step, max_time_step, "rigid contact needs steps of at most 20 ms");
+    within("telemetry samples (duration / telemetry_period)", duration / telemetry_period, 0.0, max_telemetry_samples,
+           "raise telemetry_period");
     sensor_noise.validate();
     control_lag.validate();
-    if (command_capacity < 1) throw std::invalid_argument("ParticleOptions: command_capacity must be >= 1");
+    if (command_capacity < 1 || command_capacity > 1'000'000) {
+      throw std::invalid_argument("ParticleOptions: command_capacity must be in [1, 1e6], got " + std::to_string(command_capacity));
+    }
+    if (event_capacity < 0 || event_capacity > 100'000'000) {
+      throw std::invalid_argument("ParticleOptions: event_capacity must be in [0, 1e8], got " + std::to_string(event_capacity));
+    }
   }
+
+  static constexpr double max_duration = 1e6;            ///< s, longest trace
+  static constexpr double min_time_step = 1e-6;          ///< s, shortest physics step
+  static constexpr double max_time_step = 0.02;          ///< s, longest physics step
+  static constexpr double max_telemetry_samples = 1e7;   ///< telemetry rows one trace may record
 };
 
 /// One particle type: a model, the distributions of its uncertain parameters, and a controller.
@@ -106,6 +128,7 @@ class Particle {
     try {
       const World world = Model::build_world(truth);
       TraceStart start = detail::trace_start<Model>(truth, world);
+      validate_state(world.model(), start.state, "the model's initial state");
       trace.metrics = std::move(start.labels);
       simulate(truth, world, start.state, seed, index, trace);
       detail::classify_failure<Model>(nominal_, trace);
@@ -118,11 +141,12 @@ class Particle {
   }
 
  private:
-  // Records events with names, and applies the active command as generalised forces.
+  // Records events by index (names are attached once the loop ends, so the loop builds no
+  // strings), and applies the active command as generalised forces.
   struct Plant {
     const World& world;
     const CommandPipeline& commands;
-    Trace& trace;
+    std::vector<contact::ContactEvent>& events;
     void operator()(const State& x, double, Eigen::Ref<Eigen::VectorXd> tau) {
       if constexpr (requires { Model::apply_command(world, x, commands.active(), tau); }) {
         Model::apply_command(world, x, commands.active(), tau);
@@ -130,11 +154,17 @@ class Particle {
         tau = commands.active();
       }
     }
-    void on_contact_event(const contact::ContactEvent& event) {
+    void on_contact_event(const contact::ContactEvent& event) { events.push_back(event); }
+  };
+
+  // The trace's events, named, from the loop's index-only records.
+  static void name_events(const World& world, const std::vector<contact::ContactEvent>& events, Trace& trace) {
+    trace.events.reserve(trace.events.size() + events.size());
+    for (const contact::ContactEvent& event : events) {
       trace.events.push_back({event.time, event.kind, world.geom_name(event.geom_a), world.geom_name(event.geom_b),
                               world.body_name(event.body_a), world.body_name(event.body_b), event.point, event.normal, event.impulse});
     }
-  };
+  }
 
   void simulate(const params_type& truth, const World& world, State& state, std::uint64_t seed, std::size_t index, Trace& trace) const {
     const int nv = world.model().nv;
@@ -144,7 +174,9 @@ class Particle {
     CommandPipeline commands(nv, options_.command_capacity);
     sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
     sampling::RandomStream jitter_stream(seed, index, sampling::StreamId::control_jitter);
-    Plant plant{world, commands, trace};
+    std::vector<contact::ContactEvent> events;
+    events.reserve(static_cast<std::size_t>(options_.event_capacity));
+    Plant plant{world, commands, events};
     Eigen::VectorXd command = Eigen::VectorXd::Zero(nv);
     std::vector<double> geom_impulse(world.collision().geom_count(), 0.0);
     std::vector<double> channels(trace.telemetry.channel_count(), 0.0);
@@ -163,40 +195,47 @@ class Particle {
     auto next_control = [&] { return controlled ? static_cast<double>(control_iteration) * period : std::numeric_limits<double>::infinity(); };
     auto next_sample = [&] { return static_cast<double>(sample_index) * options_.telemetry_period; };
     const double resolution = 1e-12 * std::max(1.0, duration);
-    while (true) {
-      if (next_sample() <= time + resolution) {
-        detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
-        trace.telemetry.times.push_back(time);
-        trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
-        ++sample_index;
+    // The events recorded so far are named on every way out, an exception from a model hook too.
+    try {
+      while (true) {
+        if (next_sample() <= time + resolution) {
+          detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
+          trace.telemetry.times.push_back(time);
+          trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
+          ++sample_index;
+        }
+        if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {
+          trace.outcome = Outcome::failure;
+          trace.outcome_detail = *reason;
+          break;
+        }
+        if (time >= duration - resolution) break;
+        if (next_control() <= time + resolution) {
+          stepper.normal_impulse_per_geom(geom_impulse);
+          const SensorReadings& readings =
+              sensors.read(world, state, time, last_step, [&](int geom) { return geom_impulse[geom]; }, noise_stream);
+          command.setZero();
+          controller.control(readings, command);
+          commands.push(command, time, options_.control_lag, jitter_stream);
+          ++control_iteration;
+        }
+        commands.release(time + resolution);
+        const double until = std::min({time + options_.time_step, duration, next_control(), next_sample(), commands.next_release()});
+        const double h = std::max(until - time, resolution);
+        const StepStatus status = stepper.step(plant, state, time, h);
+        if (status != StepStatus::ok) {
+          trace.outcome = Outcome::numerical_failure;
+          trace.outcome_detail = std::string(to_string(status)) + ": " + stepper.failure_detail();
+          break;
+        }
+        last_step = h;
+        time = until;
       }
-      if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {
-        trace.outcome = Outcome::failure;
-        trace.outcome_detail = *reason;
-        break;
-      }
-      if (time >= duration - resolution) break;
-      if (next_control() <= time + resolution) {
-        stepper.normal_impulse_per_geom(geom_impulse);
-        const SensorReadings& readings =
-            sensors.read(world, state, time, last_step, [&](int geom) { return geom_impulse[geom]; }, noise_stream);
-        command.setZero();
-        controller.control(readings, command);
-        commands.push(command, time, options_.control_lag, jitter_stream);
-        ++control_iteration;
-      }
-      commands.release(time + resolution);
-      const double until = std::min({time + options_.time_step, duration, next_control(), next_sample(), commands.next_release()});
-      const double h = std::max(until - time, resolution);
-      const StepStatus status = stepper.step(plant, state, time, h);
-      if (status != StepStatus::ok) {
-        trace.outcome = Outcome::numerical_failure;
-        trace.outcome_detail = std::string(to_string(status)) + ": " + stepper.failure_detail();
-        break;
-      }
-      last_step = h;
-      time = until;
+    } catch (...) {
+      name_events(world, events, trace);
+      throw;
     }
+    name_events(world, events, trace);
     trace.end_time = time;
     trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
     trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());

@@ -74,38 +74,44 @@ class SensorSuite {
   const std::vector<int>& joint_dofs() const { return joint_dofs_; }
 
   /// Reads every sensor at time `time` from the true state `x`; `contact_impulses` gives each geom's
-  /// normal impulse (N s) over the last step of `step` seconds. Draws noise from `noise_stream`.
+  /// normal impulse (N s) over the last step of `step` seconds. Draws noise from `noise_stream`,
+  /// nothing for a sensor whose sigma is zero. Never allocates.
   template <typename ContactImpulse>
   const SensorReadings& read(const World& world, const State& x, double time, double step, ContactImpulse&& contact_impulse,
                              sampling::RandomStream& noise_stream) {
     const Model& model = world.model();
+    // A zero sigma draws nothing, so a noise-free sensor leaves the stream to the others.
+    auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * noise_stream.normal() : 0.0; };
+    auto noise3 = [&](double sigma) {
+      if (!(sigma > 0.0)) return Vector3::Zero().eval();
+      const double x_draw = noise_stream.normal();  // drawn in sequence: argument order is unspecified
+      const double y_draw = noise_stream.normal();
+      const double z_draw = noise_stream.normal();
+      return Vector3(sigma * x_draw, sigma * y_draw, sigma * z_draw);
+    };
     readings_.time = time;
     for (std::size_t i = 0; i < joint_dofs_.size(); ++i) {
       const int dof = joint_dofs_[i];
-      readings_.joint_position(static_cast<Eigen::Index>(i)) =
-          x.q(model.bodies[model.dof_body[dof]].q_index) + noise_.joint_position * noise_stream.normal();
-      readings_.joint_velocity(static_cast<Eigen::Index>(i)) = x.v(dof) + noise_.joint_velocity * noise_stream.normal();
+      readings_.joint_position(static_cast<Eigen::Index>(i)) = x.q(model.bodies[model.dof_body[dof]].q_index) + noise(noise_.joint_position);
+      readings_.joint_velocity(static_cast<Eigen::Index>(i)) = x.v(dof) + noise(noise_.joint_velocity);
     }
     if (base_ >= 0) {
       const Body& base = model.bodies[base_];
       const Quaternion attitude = Quaternion(x.q(base.q_index + 3), x.q(base.q_index + 4), x.q(base.q_index + 5), x.q(base.q_index + 6)).normalized();
-      const Vector3 tilt(noise_stream.normal(), noise_stream.normal(), noise_stream.normal());
-      readings_.orientation = (attitude * quaternion_exp(noise_.orientation * tilt)).normalized();
+      readings_.orientation = noise_.orientation > 0.0 ? (attitude * quaternion_exp(noise3(noise_.orientation))).normalized() : attitude;
       const Vector3 omega = x.v.segment<3>(base.v_index);
-      readings_.angular_velocity = omega + noise_.angular_velocity * Vector3(noise_stream.normal(), noise_stream.normal(), noise_stream.normal());
+      readings_.angular_velocity = omega + noise3(noise_.angular_velocity);
       const Vector3 velocity = x.v.segment<3>(base.v_index + 3);
       const Vector3 acceleration = has_previous_ && step > 0.0 ? Vector3((velocity - previous_velocity_) / (time - previous_time_)) : Vector3::Zero();
       previous_velocity_ = velocity;
       previous_time_ = time;
       has_previous_ = true;
-      readings_.linear_acceleration = attitude.inverse() * (acceleration - model.gravity) +
-                                      noise_.linear_acceleration * Vector3(noise_stream.normal(), noise_stream.normal(), noise_stream.normal());
-      readings_.base_position = x.q.segment<3>(base.q_index) +
-                                noise_.base_position * Vector3(noise_stream.normal(), noise_stream.normal(), noise_stream.normal());
+      readings_.linear_acceleration = attitude.inverse() * (acceleration - model.gravity) + noise3(noise_.linear_acceleration);
+      readings_.base_position = x.q.segment<3>(base.q_index) + noise3(noise_.base_position);
     }
     for (std::size_t g = 0; g < readings_.contact_force.size(); ++g) {
       const double force = step > 0.0 ? contact_impulse(static_cast<int>(g)) / step : 0.0;
-      readings_.contact_force[g] = force + noise_.contact_force * noise_stream.normal();
+      readings_.contact_force[g] = force + noise(noise_.contact_force);
     }
     return readings_;
   }

@@ -15,6 +15,7 @@ enum class StepStatus {
   contact_solver_failure,      ///< no contact solver produced a checked answer; the state was not advanced
   contact_capacity_exceeded,   ///< more contact points than ContactSettings::max_contacts; the state was not advanced
   invalid_time_step,           ///< dt was not positive and finite
+  invalid_state,               ///< the state is no configuration of the model (a free joint's quaternion not unit); not advanced
 };
 
 /// The name of a status, as written in reports.
@@ -25,6 +26,7 @@ constexpr std::string_view to_string(StepStatus status) {
     case StepStatus::contact_solver_failure: return "contact_solver_failure";
     case StepStatus::contact_capacity_exceeded: return "contact_capacity_exceeded";
     case StepStatus::invalid_time_step: return "invalid_time_step";
+    case StepStatus::invalid_state: return "invalid_state";
   }
   return "unknown";
 }

@@ -13,8 +13,10 @@
 /// - collision: broad phase, then every contact point closer than the margin, plus joint limits
 ///   near their bounds;
 /// - constraints: Jacobian rows and the Delassus operator;
-/// - solve: free velocity v* = v + h M^-1 (tau + passive - bias), then the contact solver's
-///   impulses give v+ (semi-implicit Euler);
+/// - solve: free velocity v* = v + h M^-1 (tau + passive - bias), the velocity-product part of
+///   the bias taken at the mid velocity (v + v*) / 2 so that free rotation keeps its energy
+///   (multibody/midpoint_velocity.hpp), then the contact solver's impulses give v+ (semi-implicit
+///   Euler);
 /// - time of impact: conservative advancement along v+ for pairs that are apart; when one would
 ///   touch before the mini-step ends, the mini-step is cut to that time and solved again, so a
 ///   step never crosses a first contact (tolerance: ContactSettings::touch_distance, in metres;
@@ -31,6 +33,7 @@
 #include <partrace/geometry/time_of_impact.hpp>
 #include <partrace/multibody/configuration.hpp>
 #include <partrace/multibody/forward_dynamics.hpp>
+#include <partrace/multibody/midpoint_velocity.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/step_status.hpp>
 #include <partrace/sim/world.hpp>
@@ -56,6 +59,8 @@ struct StepperStatistics {
   long contact_solves = 0;       ///< contact problems solved (with at least one row)
   long solver_fallbacks = 0;     ///< solves answered by the fallback solver
   long solver_failures = 0;      ///< solves that no solver answered
+  long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
+  long midpoint_unconverged = 0; ///< free velocities whose mid-velocity iteration did not converge (explicit bias used)
   long events = 0;               ///< contact events emitted
   int most_contacts = 0;         ///< largest number of contact points in one mini-step
 };
@@ -101,6 +106,7 @@ class TimeStepper {
         pair_modes_(world.collision().candidate_pairs().size()),
         pair_strongest_(world.collision().candidate_pairs().size(), -std::numeric_limits<double>::infinity()),
         tau_(Eigen::VectorXd::Zero(world.model().nv)),
+        applied_force_(Eigen::VectorXd::Zero(world.model().nv)),
         free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
@@ -213,6 +219,7 @@ class TimeStepper {
   StepStatus kinematics(const State& x) {
     const Model& model = world_.model();
     if (!x.q.allFinite() || !x.v.allFinite()) return fail(StepStatus::non_finite_state, "the state holds a non-finite value");
+    if (!is_valid_state(model, x)) return fail(StepStatus::invalid_state, state_problem(model, x));
     forward_kinematics(model, data_, x.q, x.v);
     mass_matrix(model, data_);
     try {
@@ -230,7 +237,8 @@ class TimeStepper {
     tau_.setZero();
     actuation(x, time, Eigen::Ref<Eigen::VectorXd>(tau_));
     if (!tau_.allFinite()) return fail(StepStatus::non_finite_state, "the actuation returned a non-finite force");
-    free_acceleration_ = tau_ + data_.passive_forces - data_.bias_forces;
+    applied_force_ = tau_ + data_.passive_forces;
+    free_acceleration_ = applied_force_ - data_.bias_forces;
     solve_mass_matrix(world_.model(), data_, free_acceleration_);
     return StepStatus::ok;
   }
@@ -287,7 +295,7 @@ class TimeStepper {
   }
 
   StepStatus solve(const State& x, double h) {
-    velocity_next_ = x.v + h * free_acceleration_;
+    free_velocity(x, h);
     if (problem_.row_count() == 0) return StepStatus::ok;
     problem_.set_free_velocity(velocity_next_, h);
     const contact::ContactSolveReport report = solver_.solve(problem_);
@@ -301,6 +309,18 @@ class TimeStepper {
     }
     problem_.apply(velocity_next_);
     return StepStatus::ok;
+  }
+
+  // v* after h without contact: from the explicit step, the velocity-product forces are iterated
+  // to the mid velocity; when that does not converge (h |omega| beyond about 1) the explicit step
+  // stands and is counted.
+  void free_velocity(const State& x, double h) {
+    velocity_next_ = x.v + h * free_acceleration_;
+    const MidpointIterations midpoint = midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_);
+    statistics_.midpoint_sweeps += midpoint.iterations;
+    if (midpoint.converged) return;
+    ++statistics_.midpoint_unconverged;
+    velocity_next_ = x.v + h * free_acceleration_;
   }
 
   // The earliest time of impact within h of a pair that is apart now, moving along v+.
@@ -416,6 +436,7 @@ class TimeStepper {
   std::vector<double> pair_strongest_;    // (candidate pairs) strength of the point setting the normal; record_modes
   int touching_contacts_ = 0;             // contacts within the touch distance, ordered first; collide
   Eigen::VectorXd tau_;                   // (nv) actuation; actuate
+  Eigen::VectorXd applied_force_;         // (nv) tau + passive; actuate
   Eigen::VectorXd free_acceleration_;     // (nv) M^-1 (tau + passive - bias); actuate
   Eigen::VectorXd velocity_next_;         // (nv) v+ ; solve
   Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record

@@ -25,6 +25,10 @@ class World {
   World(Model model, geometry::CollisionModel collision, contact::ContactSettings settings = {})
       : model_(std::move(model)), collision_(std::move(collision)), settings_(settings) {
     settings_.validate();
+    if (!(model_.gravity.norm() <= max_gravity)) {
+      throw std::invalid_argument("World: gravity of " + std::to_string(model_.gravity.norm()) + " m/s^2 is beyond " +
+                                  std::to_string(max_gravity) + " m/s^2 (100 g)");
+    }
     if (collision_.body_count() != model_.body_count()) {
       throw std::invalid_argument("World: the collision model was made for " + std::to_string(collision_.body_count()) +
                                   " bodies, the model has " + std::to_string(model_.body_count()));
@@ -37,6 +41,8 @@ class World {
       pair_materials_.push_back({std::max(a.friction, b.friction), std::max(a.restitution, b.restitution)});
     }
   }
+
+  static constexpr double max_gravity = 1000.0;  ///< m/s^2, the strongest gravity a World accepts
 
   const Model& model() const { return model_; }                              ///< the kinematic tree
   const geometry::CollisionModel& collision() const { return collision_; }   ///< shapes and candidate pairs
