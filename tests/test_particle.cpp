@@ -2,6 +2,8 @@
 // sensor noise statistics, failure predicates, numerical failures, and bit-identical traces
 // across thread counts, shards and resumed runs.
 
+#include "allocation_counter.hpp"
+
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/particle.hpp>
 #include <partrace/sampling.hpp>
@@ -317,4 +319,136 @@ TEST_CASE("bad ensemble input is refused before anything runs") {
   options.control_lag.jitter = -0.1;
   CHECK_THROWS_WITH_AS(P(slider_uncertainty, Slider::Params{}, options), doctest::Contains("jitter"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(ensemble.run({.shard = {3, 2}}), doctest::Contains("shard 3/2"), std::invalid_argument);
+}
+
+namespace {
+
+// Two boxes on the ground and one stacked on them, the lower left one shoved back and forth by a
+// controller reading every sensor (with noise on each) through a jittered lag: contacts begin and
+// end, stick and slip, all the particle loop's paths run.
+struct ShovedBoxes {
+  struct Params {
+    double friction = 0.6;
+  };
+  static World build_world(const Params& params) {
+    ModelBuilder builder;
+    const Vector3 size(0.1, 0.1, 0.1);
+    for (const char* name : {"left", "right", "top"}) builder.add_body(name, "world", JointSpec::free(std::string(name) + "_root"), solid_box(500.0, size));
+    Model model = builder.build();
+    geometry::CollisionModel collision(model);
+    for (int body = 0; body < 3; ++body) {
+      collision.add({model.bodies[body].name, body, {}, geometry::Box::from_size(size), {params.friction, 0.2}});
+    }
+    collision.add({"ground", world_index, {}, geometry::HalfSpace{}, {params.friction, 0.2}});
+    return World(std::move(model), std::move(collision));
+  }
+  static State initial_state(const Params&, const World& world) {
+    State state = State::neutral(world.model());
+    state.set_free_body(world.model(), 0, Vector3(-0.06, 0.0, 0.06), Quaternion::Identity());
+    state.set_free_body(world.model(), 1, Vector3(0.06, 0.0, 0.05), Quaternion::Identity());
+    state.set_free_body(world.model(), 2, Vector3(0.0, 0.0, 0.2), Quaternion(Eigen::AngleAxisd(0.3, Vector3::UnitZ())));
+    return state;
+  }
+  static std::vector<std::string> channel_names() { return {"left_x", "top_z"}; }
+  static void record(const World&, const State& x, double, std::span<double> channels) {
+    channels[0] = x.q(0);
+    channels[1] = x.q(16);
+  }
+  static std::optional<std::string> failure(const World&, const State&, double) { return std::nullopt; }
+  static std::vector<NamedValue> metrics(const World&, const State& x, double) { return {{"top_z", x.q(16)}}; }
+};
+
+// Shoves the left box along x with a force that reverses every 0.1 s, and notes the thread's
+// allocation count at every control iteration from the second on (the first step is behind it).
+struct CountingShover {
+  explicit CountingShover(const ShovedBoxes::Params&) {}
+  double period() const { return 0.004; }
+  void control(const SensorReadings& readings, Eigen::Ref<Eigen::VectorXd> command) {
+    if (++iterations == 2) {
+      Eigen::internal::set_is_malloc_allowed(false);  // Eigen's allocations are counted from here on
+      allocations_at_second = test::thread_allocation_count();
+    }
+    allocations_at_last = test::thread_allocation_count();
+    const bool forward = std::fmod(readings.time, 0.2) < 0.1;
+    command(3) = forward ? 12.0 : -12.0;
+  }
+  static inline int iterations = 0;
+  static inline std::size_t allocations_at_second = 0;
+  static inline std::size_t allocations_at_last = 0;
+};
+
+}  // namespace
+
+TEST_CASE("the whole particle loop allocates nothing after the first step, events and noisy sensors included") {
+  using P = Particle<ShovedBoxes, decltype(no_uncertainty), CountingShover>;
+  ParticleOptions options;
+  options.duration = 1.0;
+  options.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-3, .orientation = 1e-3, .angular_velocity = 1e-3,
+                          .linear_acceleration = 0.01, .base_position = 1e-3, .contact_force = 0.1};
+  options.control_lag = {0.006, 0.002};
+  const P particle(no_uncertainty, ShovedBoxes::Params{}, options);
+  CountingShover::iterations = 0;
+  const Trace trace = particle.run(5, 1);
+  Eigen::internal::set_is_malloc_allowed(true);
+  REQUIRE(trace.outcome == Outcome::success);
+  CHECK(CountingShover::iterations == 250);
+  CHECK(CountingShover::allocations_at_last - CountingShover::allocations_at_second == 0);
+  // Contact-rich: the shoved box slides back and forth and the top box lands, so events keep coming.
+  int late_events = 0;
+  for (const TraceEvent& event : trace.events) late_events += event.time > 0.1 ? 1 : 0;
+  CHECK(late_events >= 10);
+  CHECK(trace.events.front().shape_b == "ground");
+}
+
+TEST_CASE("a sensor with zero sigma draws nothing from the noise stream") {
+  const World world = ShovedBoxes::build_world({});
+  const State state = ShovedBoxes::initial_state({}, world);
+  SensorSuite quiet(world, {});
+  sampling::RandomStream used(4, 2, sampling::StreamId::sensor_noise);
+  sampling::RandomStream fresh(4, 2, sampling::StreamId::sensor_noise);
+  for (int i = 0; i < 10; ++i) quiet.read(world, state, 0.01 * i, 0.01, [](int) { return 0.0; }, used);
+  CHECK(same_bits(used.normal(), fresh.normal()));
+  // One noisy channel draws exactly its own: three per read for the gyro.
+  SensorSuite gyro(world, {.angular_velocity = 0.1});
+  gyro.read(world, state, 0.0, 0.01, [](int) { return 0.0; }, used);
+  for (int i = 0; i < 3; ++i) fresh.normal();
+  CHECK(same_bits(used.normal(), fresh.normal()));
+}
+
+TEST_CASE("meaningless particle options and initial states are refused naming the field") {
+  using P = Particle<Slider, decltype(no_uncertainty), StepPusher>;
+  auto refused = [](auto change, const char* field) {
+    ParticleOptions options;
+    change(options);
+    CHECK_THROWS_WITH_AS(P(no_uncertainty, Slider::Params{}, options), doctest::Contains(field), std::invalid_argument);
+  };
+  refused([](ParticleOptions& o) { o.time_step = 10.0; }, "time_step");
+  refused([](ParticleOptions& o) { o.time_step = 1e-9; }, "time_step");
+  refused([](ParticleOptions& o) { o.duration = 1e9; }, "duration");
+  refused([](ParticleOptions& o) { o.telemetry_period = 1e-9; }, "telemetry_period");
+  refused([](ParticleOptions& o) { o.command_capacity = 0; }, "command_capacity");
+  refused([](ParticleOptions& o) { o.event_capacity = -1; }, "event_capacity");
+  refused([](ParticleOptions& o) { o.sensor_noise.orientation = -1.0; }, "orientation");
+  // A zero quaternion is no orientation: the setter refuses it, and a model handing one out ends its trace with the field named.
+  const World world = ShovedBoxes::build_world({});
+  State state = State::neutral(world.model());
+  CHECK_THROWS_WITH_AS(state.set_free_body(world.model(), 0, Vector3::Zero(), Quaternion(0, 0, 0, 0)), doctest::Contains("orientation"),
+                       std::invalid_argument);
+  state.q.segment<4>(3).setZero();
+  CHECK_THROWS_WITH_AS(validate_state(world.model(), state, "state"), doctest::Contains("left_root"), std::invalid_argument);
+  struct ZeroQuaternion : ShovedBoxes {
+    static State initial_state(const Params&, const World& world) {
+      State state = State::neutral(world.model());
+      state.q.segment<4>(3).setZero();
+      return state;
+    }
+  };
+  struct Idle {
+    explicit Idle(const ShovedBoxes::Params&) {}
+    double period() const { return 0.01; }
+    void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>) {}
+  };
+  const Trace trace = Particle<ZeroQuaternion, decltype(no_uncertainty), Idle>(no_uncertainty, {}, {}).run(1, 0);
+  CHECK(trace.outcome == Outcome::numerical_failure);
+  CHECK(trace.outcome_detail.find("quaternion of free joint 'left_root'") != std::string::npos);
 }
