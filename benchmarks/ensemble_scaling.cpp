@@ -4,25 +4,28 @@
 //
 //   {"threads", "particles", "duration", "wall_s", "particles_per_second", "mean_simulated_s", "steps_per_second"}   (per thread count)
 //   {"parallel_efficiency"}                                   rate(2 threads) / (2 rate(1 thread))
-//   {"particles_in_flight", "peak_bytes_per_particle", "trace_bytes_per_particle"}
+//   {"particles_in_flight", "peak_bytes_per_particle", "trace_bytes_per_particle", "peak_bytes_per_particle_without_trace"}
 //
 // Memory: the process's resident high-water mark (VmHWM, /proc/self/status) above its resident
 // size before an ensemble of exactly two particles on two threads, divided by those two particles;
-// it includes their traces, whose size is printed beside it.
+// it includes their traces, whose size is printed beside it and taken off in the last figure
+// (issue 14's target: at most 256 KiB per particle in flight, its trace aside).
 //
-//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration UNITS]
+//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration UNITS] [--help]
 
 #include <partrace/partrace.hpp>
 #include <partrace/robots/walker/walker.hpp>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace {
 
@@ -83,19 +86,27 @@ double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, doubl
 int main(int argc, char** argv) {
   std::size_t particles = 40;
   double duration = 10.0;  // time units (sqrt(l/g)) per particle
+  const char* usage = "usage: ensemble_scaling [--particles N (>= 2, default 40)] [--duration UNITS (> 0, default 10)] [--help]\n";
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--particles") == 0 && i + 1 < argc) {
-      particles = static_cast<std::size_t>(std::atol(argv[++i]));
-    } else if (std::strcmp(argv[i], "--duration") == 0 && i + 1 < argc) {
-      duration = std::atof(argv[++i]);
-    } else {
-      std::fprintf(stderr, "usage: %s [--particles N (default 40)] [--duration UNITS (default 10)]\n", argv[0]);
+    const std::string_view option = argv[i];
+    if (option == "--help") {
+      std::printf("%s", usage);
+      return 0;
+    }
+    const std::string_view value = i + 1 < argc ? std::string_view(argv[i + 1]) : std::string_view();
+    bool good = false;
+    if (option == "--particles" && i + 1 < argc) {
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), particles);
+      good = error == std::errc() && end == value.data() + value.size() && particles >= 2;
+    } else if (option == "--duration" && i + 1 < argc) {
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), duration);
+      good = error == std::errc() && end == value.data() + value.size() && std::isfinite(duration) && duration > 0.0;
+    }
+    if (!good) {
+      std::fprintf(stderr, "ensemble_scaling: bad option or value at '%s'\n%s", argv[i], usage);
       return 2;
     }
-  }
-  if (particles < 2 || !(duration > 0.0)) {
-    std::fprintf(stderr, "ensemble_scaling: need --particles >= 2 and --duration > 0\n");
-    return 2;
+    ++i;
   }
   try {
     // Memory first, while the high-water mark is still near the resident size.
@@ -113,8 +124,11 @@ int main(int argc, char** argv) {
     const double one_thread = measure_rate(ensemble, 1, duration, time_step);
     const double two_threads = measure_rate(ensemble, 2, duration, time_step);
     std::printf("{\"parallel_efficiency\": %.3f}\n", two_threads / (2.0 * one_thread));
-    std::printf("{\"particles_in_flight\": %d, \"peak_bytes_per_particle\": %.0f, \"trace_bytes_per_particle\": %.0f}\n", in_flight,
-                std::max(0.0, peak - resident_before) / in_flight, kept);
+    const double per_particle = std::max(0.0, peak - resident_before) / in_flight;
+    std::printf(
+        "{\"particles_in_flight\": %d, \"peak_bytes_per_particle\": %.0f, \"trace_bytes_per_particle\": %.0f, "
+        "\"peak_bytes_per_particle_without_trace\": %.0f}\n",
+        in_flight, per_particle, kept, std::max(0.0, per_particle - kept));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "ensemble_scaling: %s\n", error.what());
     return 1;

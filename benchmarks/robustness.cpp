@@ -2,7 +2,7 @@
 // one JSON object per line:
 //
 //   {"fuzz": "lcp", "class", "problems", "solved_correct", "rejected", "claimed_solved_but_wrong",
-//    "solvable_rejected", "fallbacks", "worst_wrong_error", "reasons": {status: count}}   (per class)
+//    "wrong_from_fallback" (of those, claimed by projected Gauss-Seidel), "solvable_rejected", "fallbacks", "worst_wrong_error", "reasons": {status: count}}   (per class)
 //   {"fuzz": "scenes", "kind": "drop"|"throw", "time_steps": "<=2ms"|"5ms", "scenes", "ok",
 //    "failure_reported", "penetration_over_1cm", "energy_gain_over_10pct", "non_finite",
 //    "deepest_penetration_m", "largest_energy_gain", "failures": {status: count}}
@@ -31,8 +31,8 @@ using namespace partrace;
 
 constexpr const char* usage =
     "usage: robustness [--lcp-problems N] [--scenes N] [--scene-duration SECONDS] [--seed S] [--help]\n"
-    "  --lcp-problems N        fuzzed LCPs in all, spread over the six classes (default 120000; the issue's full size 1000000)\n"
-    "  --scenes N              fuzzed drops and throws (default 600; the issue's full size 10000)\n"
+    "  --lcp-problems N        fuzzed LCPs in all, spread over the six classes (default 1000000, the issue's full size)\n"
+    "  --scenes N              fuzzed drops and throws (default 2000; the issue's full size 10000)\n"
     "  --scene-duration S      simulated seconds per scene (default 1)\n"
     "  --seed S                seed of the fuzzers (default 18)\n";
 
@@ -65,8 +65,8 @@ void print_scenes(const char* kind, const char* time_steps, const test::SceneFuz
 }  // namespace
 
 int main(int argc, char** argv) {
-  long lcp_problems = 120000;
-  long scenes = 600;
+  long lcp_problems = 1000000;
+  long scenes = 2000;
   double scene_duration = 1.0;
   std::uint64_t seed = 18;
   for (int i = 1; i < argc; ++i) {
@@ -116,9 +116,9 @@ int main(int argc, char** argv) {
       const test::LcpFuzzCounts counts = test::fuzz_lcp(kind, count, seed);
       std::printf(
           "{\"fuzz\": \"lcp\", \"class\": \"%s\", \"problems\": %ld, \"solved_correct\": %ld, \"rejected\": %ld, "
-          "\"claimed_solved_but_wrong\": %ld, \"solvable_rejected\": %ld, \"fallbacks\": %ld, \"worst_wrong_error\": %.3g, \"reasons\": %s}\n",
+          "\"claimed_solved_but_wrong\": %ld, \"wrong_from_fallback\": %ld, \"solvable_rejected\": %ld, \"fallbacks\": %ld, \"worst_wrong_error\": %.3g, \"reasons\": %s}\n",
           std::string(test::to_string(kind)).c_str(), counts.problems, counts.solved_correct, counts.rejected, counts.claimed_solved_but_wrong,
-          counts.solvable_rejected, counts.fallbacks, counts.worst_wrong_error, json_counts(counts.reasons).c_str());
+          counts.wrong_from_fallback, counts.solvable_rejected, counts.fallbacks, counts.worst_wrong_error, json_counts(counts.reasons).c_str());
       std::fflush(stdout);
     }
     test::SceneFuzzCounts counts[2][2];  // [thrown][time step above 2 ms]

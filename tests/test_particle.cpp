@@ -323,9 +323,9 @@ TEST_CASE("bad ensemble input is refused before anything runs") {
 
 namespace {
 
-// Two boxes on the ground and one stacked on them, the lower left one shoved back and forth by a
-// controller reading every sensor (with noise on each) through a jittered lag: contacts begin and
-// end, stick and slip, all the particle loop's paths run.
+// Two boxes and a ball on the ground: the left box shoved back and forth by a controller reading
+// every sensor (with noise on each) through a jittered lag, the right box dropped askew, the ball
+// bouncing. Contacts begin and end, stick and slip: all the particle loop's paths run.
 struct ShovedBoxes {
   struct Params {
     double friction = 0.6;
@@ -333,29 +333,31 @@ struct ShovedBoxes {
   static World build_world(const Params& params) {
     ModelBuilder builder;
     const Vector3 size(0.1, 0.1, 0.1);
-    for (const char* name : {"left", "right", "top"}) builder.add_body(name, "world", JointSpec::free(std::string(name) + "_root"), solid_box(500.0, size));
+    builder.add_body("left", "world", JointSpec::free("left_root"), solid_box(500.0, size));
+    builder.add_body("right", "world", JointSpec::free("right_root"), solid_box(500.0, size));
+    builder.add_body("ball", "world", JointSpec::free("ball_root"), solid_sphere(500.0, 0.05));
     Model model = builder.build();
     geometry::CollisionModel collision(model);
-    for (int body = 0; body < 3; ++body) {
-      collision.add({model.bodies[body].name, body, {}, geometry::Box::from_size(size), {params.friction, 0.2}});
-    }
-    collision.add({"ground", world_index, {}, geometry::HalfSpace{}, {params.friction, 0.2}});
+    collision.add({"left", 0, {}, geometry::Box::from_size(size), {params.friction, 0.0}});
+    collision.add({"right", 1, {}, geometry::Box::from_size(size), {params.friction, 0.0}});
+    collision.add({"ball", 2, {}, geometry::Sphere::make(0.05), {params.friction, 0.6}});
+    collision.add({"ground", world_index, {}, geometry::HalfSpace{}, {params.friction, 0.0}});
     return World(std::move(model), std::move(collision));
   }
   static State initial_state(const Params&, const World& world) {
     State state = State::neutral(world.model());
-    state.set_free_body(world.model(), 0, Vector3(-0.06, 0.0, 0.06), Quaternion::Identity());
-    state.set_free_body(world.model(), 1, Vector3(0.06, 0.0, 0.05), Quaternion::Identity());
-    state.set_free_body(world.model(), 2, Vector3(0.0, 0.0, 0.2), Quaternion(Eigen::AngleAxisd(0.3, Vector3::UnitZ())));
+    state.set_free_body(world.model(), 0, Vector3(-0.3, 0.0, 0.05), Quaternion::Identity());
+    state.set_free_body(world.model(), 1, Vector3(0.3, 0.0, 0.07), Quaternion(Eigen::AngleAxisd(0.3, Vector3(0.2, 0.1, 1.0).normalized())));
+    state.set_free_body(world.model(), 2, Vector3(0.0, 0.3, 0.3), Quaternion::Identity());
     return state;
   }
-  static std::vector<std::string> channel_names() { return {"left_x", "top_z"}; }
+  static std::vector<std::string> channel_names() { return {"left_x", "ball_z"}; }
   static void record(const World&, const State& x, double, std::span<double> channels) {
     channels[0] = x.q(0);
     channels[1] = x.q(16);
   }
   static std::optional<std::string> failure(const World&, const State&, double) { return std::nullopt; }
-  static std::vector<NamedValue> metrics(const World&, const State& x, double) { return {{"top_z", x.q(16)}}; }
+  static std::vector<NamedValue> metrics(const World&, const State& x, double) { return {{"ball_z", x.q(16)}}; }
 };
 
 // Shoves the left box along x with a force that reverses every 0.1 s, and notes the thread's
@@ -390,10 +392,11 @@ TEST_CASE("the whole particle loop allocates nothing after the first step, event
   CountingShover::iterations = 0;
   const Trace trace = particle.run(5, 1);
   Eigen::internal::set_is_malloc_allowed(true);
+  CAPTURE(trace.outcome_detail);
   REQUIRE(trace.outcome == Outcome::success);
   CHECK(CountingShover::iterations == 250);
   CHECK(CountingShover::allocations_at_last - CountingShover::allocations_at_second == 0);
-  // Contact-rich: the shoved box slides back and forth and the top box lands, so events keep coming.
+  // Contact-rich: the shoved box slides back and forth and the ball bounces, so events keep coming.
   int late_events = 0;
   for (const TraceEvent& event : trace.events) late_events += event.time > 0.1 ? 1 : 0;
   CHECK(late_events >= 10);

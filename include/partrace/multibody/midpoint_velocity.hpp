@@ -38,7 +38,7 @@ struct MidpointIterations {
 template <typename Velocity, typename Force, typename VelocityOut>
 MidpointIterations midpoint_velocity(const Model& model, Data& data, const Eigen::MatrixBase<Velocity>& v,
                                      const Eigen::MatrixBase<Force>& applied_force, double h, Eigen::MatrixBase<VelocityOut>& v_next,
-                                     int max_iterations = 16, double tolerance = 1e-10) {
+                                     int max_iterations = 16, double tolerance = 1e-8) {
   detail::check_size(v, model.nv, "v", "midpoint_velocity");
   detail::check_size(applied_force, model.nv, "applied_force", "midpoint_velocity");
   detail::check_size(v_next, model.nv, "v_next", "midpoint_velocity");
@@ -69,7 +69,7 @@ MidpointIterations midpoint_velocity(const Model& model, Data& data, const Eigen
 template <typename Velocity, typename Force, typename VelocityOut>
 MidpointIterations midpoint_velocity(const Model& model, Data& data, const Eigen::MatrixBase<Velocity>& v,
                                      const Eigen::MatrixBase<Force>& applied_force, double h, Eigen::MatrixBase<VelocityOut>&& v_next,
-                                     int max_iterations = 16, double tolerance = 1e-10) {
+                                     int max_iterations = 16, double tolerance = 1e-8) {
   return midpoint_velocity(model, data, v, applied_force, h, v_next, max_iterations, tolerance);
 }
 

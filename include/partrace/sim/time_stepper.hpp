@@ -312,15 +312,26 @@ class TimeStepper {
   }
 
   // v* after h without contact: from the explicit step, the velocity-product forces are iterated
-  // to the mid velocity; when that does not converge (h |omega| beyond about 1) the explicit step
-  // stands and is counted.
+  // to the mid velocity once a free body turns by more than midpoint_rotation_per_step in the step
+  // (below that the explicit step's energy error is negligible and the sweeps are saved); when the
+  // iteration does not converge (h |omega| beyond about 1) the explicit step stands and is counted.
   void free_velocity(const State& x, double h) {
     velocity_next_ = x.v + h * free_acceleration_;
-    const MidpointIterations midpoint = midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_);
+    if (!turns_fast(x, h)) return;
+    const MidpointIterations midpoint =
+        midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_, 16, midpoint_tolerance);
     statistics_.midpoint_sweeps += midpoint.iterations;
     if (midpoint.converged) return;
     ++statistics_.midpoint_unconverged;
     velocity_next_ = x.v + h * free_acceleration_;
+  }
+
+  // True when some free body turns by more than midpoint_rotation_per_step (rad) within h.
+  bool turns_fast(const State& x, double h) const {
+    for (const Body& body : world_.model().bodies) {
+      if (body.joint_type == JointType::free && h * x.v.segment<3>(body.v_index).norm() > midpoint_rotation_per_step) return true;
+    }
+    return false;
   }
 
   // The earliest time of impact within h of a pair that is apart now, moving along v+.
@@ -419,6 +430,12 @@ class TimeStepper {
     failure_detail_ = std::move(detail);
     return status;
   }
+
+  // Rotation in one step (rad) above which the mid-velocity bias forces are iterated: at 1e-3
+  // (1 rad/s at 1 ms) the explicit step drifts a free body's energy by about 0.01 % per second.
+  static constexpr double midpoint_rotation_per_step = 1e-3;
+  // Relative change of v* at which the mid-velocity iteration has converged.
+  static constexpr double midpoint_tolerance = 1e-8;
 
   const World& world_;
   Data data_;
