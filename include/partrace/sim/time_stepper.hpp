@@ -432,7 +432,7 @@ class TimeStepper {
   }
 
   // Rotation in one step (rad) above which the mid-velocity bias forces are iterated: at 1e-3
-  // (1 rad/s at 1 ms) the explicit step drifts a free body's energy by about 0.01 % per second.
+  // (1 rad/s at 1 ms) the test body of tests/test_robustness.cpp kept its energy to 2e-5 over 10 s.
   static constexpr double midpoint_rotation_per_step = 1e-3;
   // Relative change of v* at which the mid-velocity iteration has converged.
   static constexpr double midpoint_tolerance = 1e-8;
