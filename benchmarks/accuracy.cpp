@@ -10,9 +10,11 @@
 #include "fixtures/contact_scenes.hpp"
 
 #include <partrace/contact/lemke.hpp>
+#include <partrace/io/option_parser.hpp>
 
 #include <cstdio>
 #include <functional>
+#include <optional>
 #include <random>
 
 namespace {
@@ -62,11 +64,9 @@ std::vector<SceneResult> random_lcps() {
 
 }  // namespace
 
-int main(int argc, char**) {
-  if (argc > 1) {
-    std::fprintf(stderr, "usage: accuracy   (no options; prints one JSON object per scene)\n");
-    return 2;
-  }
+int main(int argc, char** argv) {
+  partrace::io::OptionParser parser("accuracy", "The contact validation scenes against their closed forms, one JSON object per check.");
+  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
   using namespace partrace::test;
   const std::vector<std::function<std::vector<SceneResult>()>> scenes = {
       [] { return box_at_rest(); },

@@ -24,6 +24,7 @@
 
 #include "fixtures/contact_scenes.hpp"
 
+#include <partrace/io/option_parser.hpp>
 #include <partrace/particle/particle.hpp>
 #include <partrace/particle/sensors.hpp>
 #include <partrace/robots/arm/arm_controller.hpp>
@@ -524,10 +525,8 @@ void print_arm_scene() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1) {
-    std::fprintf(stderr, "usage: %s   (no options; prints one JSON line per scene)\n", argv[0]);
-    return 2;
-  }
+  io::OptionParser parser("rtf", "Real-time factors of partrace and MuJoCo on the same scenes, one JSON line per scene.");
+  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
   try {
     const double contact_step = 1e-3;         // s
     const double sphere_duration = 2.0;       // s

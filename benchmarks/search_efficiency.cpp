@@ -5,12 +5,14 @@
 // simulations spent, and compares with the (1 - p) / (p cv^2) samples plain Monte Carlo needs for
 // that cv. Prints one JSON line per (estimator, dimensions, probability).
 //
-//   search_efficiency [repetitions (default 100)]
+//   search_efficiency [--repetitions N (default 100)]
+#include <partrace/io/option_parser.hpp>
 #include <partrace/search/cross_entropy.hpp>
 #include <partrace/search/subset_simulation.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <cstdlib>
 #include <span>
 #include <string>
@@ -57,11 +59,11 @@ void measure(const char* method, std::size_t dimensions, double probability, int
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repetitions = argc > 1 ? std::atoi(argv[1]) : 100;
-  if (repetitions < 2) {
-    std::fprintf(stderr, "search_efficiency: repetitions must be >= 2, got %s\n", argv[1]);
-    return 2;
-  }
+  int repetitions = 100;
+  partrace::io::OptionParser parser("search_efficiency",
+                                    "Simulations subset simulation and cross-entropy need against plain Monte Carlo, as JSON lines.");
+  parser.add_option("--repetitions", "N", "seeds per estimator and probability", &repetitions, {.min = 2, .max = 100000});
+  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
   for (std::size_t dimensions : {std::size_t{2}, std::size_t{15}}) {
     for (double probability : {1e-4, 1e-5, 1e-6}) {
       measure("subset", dimensions, probability, repetitions, [](const auto& limit_state, std::uint64_t seed) {

@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
   experiment.defaults.out = "results/mjcf_particles";
   experiment.plots.telemetry_channel = "root_z";
   experiment.configuration["file"] = file;
+  experiment.configuration["perturbations"] = perturbations;
   std::string perturb_file, keyframe, controller = "hold", push;
   double fall_height = -std::numeric_limits<double>::infinity(), stiffness = 200.0, damping = 10.0, control_period = 0.005, time_step = 0.0;
   try {
