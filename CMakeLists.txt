@@ -35,6 +35,16 @@ target_include_directories(partrace INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(partrace INTERFACE Eigen3::Eigen Boost::headers ccd nlohmann_json::nlohmann_json)
 
+# report.html inlines three.js and its orbit controls from Debian's libjs-three; without it the
+# report is a summary with no 3D replay (io/html_report.hpp).
+find_path(PARTRACE_THREE_JS_DIR NAMES build/three.min.js PATHS /usr/share/javascript/three
+          DOC "libjs-three folder (build/three.min.js, examples/js/controls/OrbitControls.js) for report.html")
+if(PARTRACE_THREE_JS_DIR AND EXISTS "${PARTRACE_THREE_JS_DIR}/examples/js/controls/OrbitControls.js")
+  target_compile_definitions(partrace INTERFACE PARTRACE_THREE_JS_DIR="${PARTRACE_THREE_JS_DIR}")
+else()
+  message(STATUS "partrace: three.js (libjs-three) not found; report.html will have no 3D replay")
+endif()
+
 install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS partrace EXPORT partraceTargets)
 set(partrace_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/partrace)

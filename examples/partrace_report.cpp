@@ -1,5 +1,6 @@
 // Re-analyses a finished (or interrupted) output folder without simulating again: reads the
-// traces back, runs the divergence analysis, and rewrites summary.json and the plots. A folder
+// traces back, runs the divergence analysis, and rewrites summary.json, the plots and report.html
+// (with the 3D replay of the traces in poses.jsonl; a folder without one gets the summary alone). A folder
 // that is missing, broken or from another partrace format is reported, naming the file, and
 // nothing in it is touched. So is a folder cut short by an interrupted run, unless --partial asks
 // to analyse the traces it did finish.
@@ -23,8 +24,8 @@ using namespace partrace;
 
 constexpr const char* usage_text =
     "usage: partrace_report DIR [--channel NAME] [--heat-map X,Y] [--partial]\n"
-    "Recomputes the analysis (summary.json) and the plots of the output folder DIR from its\n"
-    "traces.jsonl, traces.csv and events.csv.\n\n"
+    "Recomputes the analysis (summary.json), the plots and report.html of the output folder DIR\n"
+    "from its traces.jsonl, traces.csv, events.csv and poses.jsonl.\n\n"
     "options:\n"
     "  --channel NAME   telemetry channel of the fan plot (default: the first channel)\n"
     "  --heat-map X,Y   also plot the end time over the sampled parameters X and Y (grid designs)\n"
@@ -170,6 +171,9 @@ int main(int argc, char** argv) {
     for (const std::string& image : plots.rendering.rendered) std::printf("  rendered %s\n", image.c_str());
     for (const std::string& failure : plots.rendering.failures)
       std::fprintf(stderr, "partrace_report: %s\n", failure.c_str());
+    const io::HtmlReport page = io::write_html_report(options.directory, loaded.run, loaded.traces, reports);
+    std::printf("wrote %s (%.1f MB, %s)\n", page.file.string().c_str(), static_cast<double>(page.bytes) / 1e6,
+                page.replay ? (std::to_string(page.replayed) + " traces in the replay").c_str() : page.why_no_replay.c_str());
   } catch (const std::exception& error) {
     std::fprintf(stderr, "partrace_report: %s\n", error.what());
     return 1;

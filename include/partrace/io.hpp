@@ -8,8 +8,10 @@
 #include <partrace/io/experiment.hpp>
 #include <partrace/io/folder_format.hpp>
 #include <partrace/io/gnuplot.hpp>
+#include <partrace/io/html_report.hpp>
 #include <partrace/io/load_traces.hpp>
 #include <partrace/io/output_folder.hpp>
 #include <partrace/io/plots.hpp>
+#include <partrace/io/pose_file.hpp>
 #include <partrace/io/progress.hpp>
 #include <partrace/io/summary.hpp>

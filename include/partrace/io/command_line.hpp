@@ -13,6 +13,7 @@
 /// ```
 
 #include <partrace/io/detail/exact_numbers.hpp>
+#include <partrace/io/folder_format.hpp>
 #include <partrace/particle/ensemble.hpp>
 
 #include <algorithm>
@@ -51,6 +52,7 @@ struct CommonOptions {
   std::filesystem::path out = "results";  ///< output folder
   bool quiet = false;                     ///< no progress line
   Shard shard;                            ///< the slice of the ensemble to run (particle/ensemble.hpp)
+  PoseRecording poses = PoseRecording::automatic;  ///< which traces keep body poses for the replay (io/folder_format.hpp)
 };
 
 /// What parse found.
@@ -105,6 +107,13 @@ class CommandLine {
         std::to_string(options_.shard.index) + "/" + std::to_string(options_.shard.count),
         [this](std::string_view text) { return parse_shard(text); });
     add_flag("--quiet", "no progress line on standard error", &options_.quiet);
+    add("--poses", "auto|all|none", "which traces keep body poses for report.html's replay", std::string(to_string(options_.poses)),
+        [this](std::string_view text) -> std::optional<std::string> {
+          const auto recording = pose_recording_named(text);
+          if (!recording) return "expected auto, all or none";
+          options_.poses = *recording;
+          return std::nullopt;
+        });
   }
 
   CommandLine(const CommandLine&) = delete;

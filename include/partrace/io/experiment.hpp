@@ -3,7 +3,7 @@
 /// `run_experiment`: the whole life of a shipped experiment binary in one call — the shared
 /// options, the output folder (written as particles finish; `--resume` continues an interrupted
 /// run), a progress line, Ctrl-C handling that keeps every finished particle, the analysis, and
-/// summary.json with the plots.
+/// summary.json with the plots, poses.jsonl and report.html.
 ///
 /// ```cpp
 /// int main(int argc, char** argv) {
@@ -16,7 +16,9 @@
 
 #include <partrace/analysis.hpp>
 #include <partrace/io/command_line.hpp>
+#include <partrace/io/html_report.hpp>
 #include <partrace/io/output_folder.hpp>
+#include <partrace/io/pose_file.hpp>
 #include <partrace/io/progress.hpp>
 #include <partrace/particle/ensemble.hpp>
 #ifdef PARTRACE_WITH_MPI
@@ -105,11 +107,13 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     execution.threads = static_cast<int>(options.threads);
     execution.shard = options.shard;
     for (const Trace& trace : folder.resumed()) execution.finished.insert(trace.index);
+    PoseFile poses(options.out, options.poses, folder.resumed());
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < ensemble.size(); ++i) remaining += options.shard.owns(i) && !execution.finished.contains(i);
     ProgressReporter progress(remaining, options.quiet);
     execution.on_finished = [&](const Trace& trace) {
       folder.append(trace);
+      poses.append(trace);
       progress.completed();
     };
     detail::interrupted().store(false);
@@ -123,6 +127,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
       for (const Trace& trace : traces) {
         if (trace.index % static_cast<std::size_t>(layout.size) != 0) {
           folder.append(trace);
+          poses.append(trace);
           progress.completed();
         }
       }
@@ -143,12 +148,15 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     std::sort(traces.begin(), traces.end(), [](const Trace& a, const Trace& b) { return a.index < b.index; });
     const std::vector<analysis::GroupReport> reports = analysis::analyse(traces, experiment.analysis);
     const FinishReport finished = folder.finish(traces, reports, experiment.plots);
+    poses.keep(pose_selection(traces, reports, options.poses));
+    const HtmlReport page = write_html_report(options.out, folder.run(), traces, reports);
     if (!options.quiet) {
       for (const analysis::GroupReport& report : reports) {
         std::cerr << program << ": " << report.name << ": " << report.outcomes.success << " success, " << report.outcomes.failure
                   << " failure, " << report.outcomes.numerical_failure << " numerical failure\n";
       }
-      std::cerr << program << ": wrote " << finished.summary.string() << "\n";
+      std::cerr << program << ": wrote " << finished.summary.string() << " and " << page.file.string()
+                << (page.replay ? "" : " (summary only: " + page.why_no_replay + ")") << "\n";
     }
     return 0;
   } catch (const std::invalid_argument& error) {

@@ -13,10 +13,17 @@
 ///   sample.
 /// - `events.csv`: `index,group,time,kind,shape_a,shape_b,body_a,body_b,x,y,z,nx,ny,nz,impulse`,
 ///   one row per event (world frame, metres, N s), for people and spreadsheets.
+/// - `poses.jsonl`: body poses for the report's replay (see PoseRecording for which traces), one
+///   JSON object per trace: index, group, bodies (names), shapes ([{name, type, size, body,
+///   position, quaternion}], body -1 for the fixed environment, pose on the body, quaternion
+///   w, x, y, z), times (s, the telemetry's), poses (base64 of little-endian float32: per sample,
+///   per body x, y, z in m then the quaternion w, x, y, z). A folder without it (an older run, or
+///   `--poses none`) still reads back; its report has no replay.
 ///
 /// Numbers are written as the shortest decimal that reads back to the same double; non-finite
 /// numbers in `traces.jsonl` are the strings "nan", "inf", "-inf".
 
+#include <partrace/io/detail/base64.hpp>
 #include <partrace/io/detail/csv_fields.hpp>
 #include <partrace/io/detail/exact_numbers.hpp>
 #include <partrace/particle/trace.hpp>
@@ -25,6 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -45,6 +53,7 @@ inline constexpr const char* summary_file_name = "summary.json";      ///< the a
 inline constexpr const char* records_file_name = "traces.jsonl";      ///< one line per finished trace
 inline constexpr const char* telemetry_file_name = "traces.csv";      ///< decimated telemetry
 inline constexpr const char* events_file_name = "events.csv";         ///< every event
+inline constexpr const char* poses_file_name = "poses.jsonl";         ///< body poses for the replay
 inline constexpr const char* folder_format_name = "partrace.traces";  ///< `format` in the header line
 inline constexpr int folder_format_version = 1;  ///< `format_version` in the header line; bumped on any change
 
@@ -52,6 +61,38 @@ inline constexpr int folder_format_version = 1;  ///< `format_version` in the he
 inline std::string version_text() {
   return std::to_string(version.major) + "." + std::to_string(version.minor) + "." + std::to_string(version.patch);
 }
+
+/// Which traces keep their body poses in poses.jsonl.
+enum class PoseRecording {
+  automatic,  ///< each group's first particle (the nominal one), every failure, every divergent particle, a capped sample of the rest
+  all,        ///< every trace
+  none,       ///< no poses file
+};
+
+/// The name of a pose-recording policy, as `--poses` takes it.
+constexpr std::string_view to_string(PoseRecording recording) {
+  switch (recording) {
+    case PoseRecording::automatic: return "auto";
+    case PoseRecording::all: return "all";
+    case PoseRecording::none: return "none";
+  }
+  return "unknown";
+}
+
+/// The policy called `name` ("auto", "all", "none"), if there is one.
+inline std::optional<PoseRecording> pose_recording_named(std::string_view name) {
+  for (auto recording : {PoseRecording::automatic, PoseRecording::all, PoseRecording::none}) {
+    if (to_string(recording) == name) return recording;
+  }
+  return std::nullopt;
+}
+
+/// The body poses of one trace, as poses.jsonl keeps them.
+struct RecordedPoses {
+  std::size_t index = 0;  ///< particle index
+  int group = 0;          ///< group id
+  BodyPoses poses;        ///< bodies, shapes, sample times and poses
+};
 
 namespace detail {
 
@@ -263,6 +304,71 @@ inline std::string event_rows(const Trace& trace) {
     rows += '\n';
   }
   return rows;
+}
+
+/// The poses.jsonl record of `trace` (which has poses).
+inline Json pose_record(const Trace& trace) {
+  const BodyPoses& poses = trace.poses;
+  Json record;
+  record["index"] = trace.index;
+  record["group"] = trace.group;
+  record["bodies"] = poses.body_names;
+  Json shapes = Json::array();
+  for (const ShapeRecord& shape : poses.shapes) {
+    Json size = Json::array();
+    for (double value : shape.size) size.push_back(exact_json(value));
+    shapes.push_back(Json{{"name", shape.name},
+                          {"type", shape.type},
+                          {"size", std::move(size)},
+                          {"body", shape.body},
+                          {"position", vector_json(shape.position)},
+                          {"quaternion", Json::array({exact_json(shape.quaternion(0)), exact_json(shape.quaternion(1)),
+                                                      exact_json(shape.quaternion(2)), exact_json(shape.quaternion(3))})}});
+  }
+  record["shapes"] = std::move(shapes);
+  Json times = Json::array();
+  for (double time : poses.times) times.push_back(exact_json(time));
+  record["times"] = std::move(times);
+  record["poses"] = floats_to_base64(poses.values);
+  return record;
+}
+
+/// Reads a record written by pose_record. Throws std::invalid_argument or
+/// nlohmann::json::exception saying what is wrong.
+inline RecordedPoses read_pose_record(const Json& record) {
+  RecordedPoses recorded;
+  recorded.index = record.at("index").get<std::size_t>();
+  recorded.group = record.at("group").get<int>();
+  BodyPoses& poses = recorded.poses;
+  poses.body_names = record.at("bodies").get<std::vector<std::string>>();
+  for (const Json& item : record.at("shapes")) {
+    ShapeRecord shape;
+    shape.name = item.at("name").get<std::string>();
+    shape.type = item.at("type").get<std::string>();
+    for (const Json& value : item.at("size")) shape.size.push_back(read_exact(value));
+    shape.body = item.at("body").get<int>();
+    if (shape.body < -1 || shape.body >= static_cast<int>(poses.body_count())) {
+      throw std::invalid_argument("shape \"" + shape.name + "\" is on body " + std::to_string(shape.body) + " of " +
+                                  std::to_string(poses.body_count()));
+    }
+    shape.position = read_vector(item.at("position"));
+    const Json& quaternion = item.at("quaternion");
+    if (!quaternion.is_array() || quaternion.size() != 4)
+      throw std::invalid_argument("expected a quaternion [w, x, y, z], got " + quaternion.dump());
+    for (int k = 0; k < 4; ++k) shape.quaternion(k) = read_exact(quaternion[k]);
+    poses.shapes.push_back(std::move(shape));
+  }
+  for (const Json& time : record.at("times")) poses.times.push_back(read_exact(time));
+  std::optional<std::vector<float>> values = base64_to_floats(record.at("poses").get<std::string>());
+  if (!values) throw std::invalid_argument("poses is not base64 of float32 values");
+  const std::size_t expected = poses.sample_count() * poses.body_count() * BodyPoses::floats_per_pose;
+  if (values->size() != expected) {
+    throw std::invalid_argument("poses holds " + std::to_string(values->size()) + " floats, " +
+                                std::to_string(poses.sample_count()) + " samples of " +
+                                std::to_string(poses.body_count()) + " bodies need " + std::to_string(expected));
+  }
+  poses.values = std::move(*values);
+  return recorded;
 }
 
 }  // namespace detail

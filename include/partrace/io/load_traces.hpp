@@ -159,6 +159,27 @@ inline LoadedRun load_run(const std::filesystem::path& directory) {
   return loaded;
 }
 
+/// The body poses in poses.jsonl of the output folder `directory`, in the file's order; empty when
+/// the folder has no poses file (an older run, or `--poses none`). Throws std::runtime_error
+/// naming the file and line of a malformed record (a cut-off last line is ignored).
+inline std::vector<RecordedPoses> load_poses(const std::filesystem::path& directory) {
+  const std::filesystem::path path = directory / poses_file_name;
+  std::error_code error;
+  std::vector<RecordedPoses> recorded;
+  if (!std::filesystem::exists(path, error)) return recorded;
+  detail::LineReader reader(path);
+  std::string line;
+  while (reader.next(line)) {
+    if (!reader.finished()) break;
+    try {
+      recorded.push_back(detail::read_pose_record(detail::Json::parse(line)));
+    } catch (const std::exception& error) {
+      throw std::runtime_error(reader.where() + "malformed pose record: " + error.what());
+    }
+  }
+  return recorded;
+}
+
 /// The traces of the output folder `directory` (see load_run); each warning is written to
 /// `warnings` (default: standard error) as "partrace: warning: ...".
 inline std::vector<Trace> load_traces(const std::filesystem::path& directory, std::ostream& warnings = std::cerr) {

@@ -14,6 +14,7 @@
 
 #include <partrace/particle/concepts.hpp>
 #include <partrace/particle/control_lag.hpp>
+#include <partrace/particle/pose_recorder.hpp>
 #include <partrace/sampling/concepts.hpp>
 #include <partrace/sampling/random_stream.hpp>
 #include <partrace/sim/time_stepper.hpp>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <type_traits>
@@ -37,6 +39,7 @@ struct ParticleOptions {
   ControlLag control_lag;          ///< delay and per-iteration jitter of commands
   bool nominal_first = false;      ///< particle 0 is the unperturbed nominal robot, as the paper compares with it
   int command_capacity = 64;       ///< commands that may be in flight at once
+  bool record_poses = true;        ///< record every body's pose with the telemetry, for the replay (Trace::poses)
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const {
@@ -151,6 +154,8 @@ class Particle {
     const std::size_t expected_samples = static_cast<std::size_t>(options_.duration / options_.telemetry_period) + 2;
     trace.telemetry.times.reserve(expected_samples);
     trace.telemetry.values.reserve(expected_samples * channels.size());
+    std::optional<detail::PoseRecorder> poses;
+    if (options_.record_poses) poses.emplace(world, trace.poses, expected_samples);
 
     const double period = controller.period();
     const bool controlled = std::isfinite(period) && period > 0.0;
@@ -168,6 +173,7 @@ class Particle {
         detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
         trace.telemetry.times.push_back(time);
         trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
+        if (poses) poses->record(state, time);
         ++sample_index;
       }
       if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {

@@ -69,6 +69,40 @@ struct Telemetry {
   }
 };
 
+/// One collision shape as the replay draws it: what it is, its size, the body it is on and its pose
+/// on that body.
+struct ShapeRecord {
+  std::string name;                          ///< geom name
+  std::string type;                          ///< "sphere", "box", "cylinder", "capsule", "half_space", "disk_edge", "convex"
+  /// m: sphere, disk edge {radius}; box {half x, half y, half z}; cylinder, capsule {radius,
+  /// half length}; convex {bounding radius}; half-space {}
+  std::vector<double> size;
+  int body = -1;                             ///< index into BodyPoses::body_names, -1 for the world (fixed environment)
+  Vector3 position = Vector3::Zero();        ///< m: origin of the shape frame in the body frame (world frame if fixed)
+  Eigen::Vector4d quaternion{1, 0, 0, 0};    ///< (w, x, y, z): orientation of the shape frame in the body frame
+};
+
+/// World poses of every body, sampled with the telemetry (same times), and the shapes once. Kept
+/// in single precision: it is for drawing, and it keeps long traces small.
+struct BodyPoses {
+  static constexpr std::size_t floats_per_pose = 7;  ///< x, y, z (m, world), then the quaternion w, x, y, z
+  std::vector<std::string> body_names;  ///< one per body, in the model's order
+  std::vector<ShapeRecord> shapes;      ///< every geom of the world, bodies' and fixed ones
+  std::vector<double> times;            ///< s, one per sample
+  std::vector<float> values;            ///< sample i, body b at (i * bodies + b) * floats_per_pose
+
+  /// Number of bodies.
+  std::size_t body_count() const { return body_names.size(); }
+  /// Number of samples.
+  std::size_t sample_count() const { return times.size(); }
+  /// True when poses were recorded.
+  bool empty() const { return times.empty(); }
+  /// The 7 floats of body `body` at sample `sample`.
+  const float* pose(std::size_t sample, std::size_t body) const {
+    return values.data() + (sample * body_count() + body) * floats_per_pose;
+  }
+};
+
 /// The record of one particle.
 struct Trace {
   std::size_t index = 0;                ///< particle index in its ensemble (the random stream's id)
@@ -77,6 +111,7 @@ struct Trace {
   std::vector<NamedValue> parameters;   ///< the sampled (true) parameters, flattened
   Telemetry telemetry;                  ///< decimated channels
   std::vector<TraceEvent> events;       ///< every contact event, in time order
+  BodyPoses poses;                      ///< body poses for the replay (empty when not recorded)
   std::vector<NamedValue> metrics;      ///< task-level numbers measured at the end (final ball position, ...)
   std::vector<double> final_state;      ///< [q; v] at the end
   Outcome outcome = Outcome::success;   ///< how it ended

@@ -1,0 +1,243 @@
+#pragma once
+/// \file
+/// `write_html_report`: report.html, one self-contained page of an output folder that opens
+/// offline in any browser — the summary of every group as tables, the folder's PNG plots inline,
+/// and a 3D replay of the traces whose body poses are in poses.jsonl (three.js and its orbit
+/// controls inlined from Debian's libjs-three). A folder without poses, or a machine without
+/// three.js, gives the summary alone with a sentence saying why.
+///
+/// ```cpp
+/// io::write_html_report(options.out, run, traces, analysis::analyse(traces));
+/// ```
+
+#include <partrace/analysis/group_report.hpp>
+#include <partrace/io/detail/atomic_file.hpp>
+#include <partrace/io/detail/base64.hpp>
+#include <partrace/io/detail/html_report_page.hpp>
+#include <partrace/io/detail/line_reader.hpp>
+#include <partrace/io/folder_format.hpp>
+#include <partrace/io/summary.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace partrace::io {
+
+inline constexpr const char* html_report_file_name = "report.html";  ///< the page, in the output folder
+
+/// Where report.html takes three.js from.
+struct HtmlReportOptions {
+  /// The libjs-three folder: build/three.min.js and examples/js/controls/OrbitControls.js below
+  /// it. CMake finds it when partrace is configured (PARTRACE_THREE_JS_DIR); empty: no replay.
+#ifdef PARTRACE_THREE_JS_DIR
+  std::filesystem::path three_js_directory = PARTRACE_THREE_JS_DIR;
+#else
+  std::filesystem::path three_js_directory;
+#endif
+};
+
+/// What write_html_report wrote.
+struct HtmlReport {
+  std::filesystem::path file;   ///< the page
+  bool replay = false;          ///< true when it holds the 3D replay
+  std::string why_no_replay;    ///< the sentence the page shows instead (empty with a replay)
+  std::size_t replayed = 0;     ///< traces in the replay
+  std::uintmax_t bytes = 0;     ///< size of the page
+};
+
+namespace detail {
+
+/// The whole file at `path`, if it can be read.
+inline std::optional<std::string> read_whole_file(const std::filesystem::path& path) {
+  std::ifstream input(path, std::ios::binary);
+  if (!input) return std::nullopt;
+  std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
+  if (input.bad()) return std::nullopt;
+  return text;
+}
+
+/// `json` as text that can sit inside a <script> element: "</" never appears in it ("<\/" is the
+/// same JSON string).
+inline std::string script_safe(std::string json) {
+  for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 3)) json.insert(at + 1, "\\");
+  return json;
+}
+
+/// `text` with the characters HTML gives a meaning escaped.
+inline std::string html_escaped(std::string_view text) {
+  std::string escaped;
+  for (char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+/// The report block of the page: run, group analyses, and per trace its outcome (and events when
+/// it is replayed).
+inline Json report_data(const RunDescription& run, const std::vector<Trace>& traces,
+                        const std::vector<analysis::GroupReport>& reports, const std::set<std::pair<int, std::size_t>>& replayed,
+                        const std::string& why_no_replay) {
+  Json data;
+  data["experiment"] = run.experiment;
+  data["seed"] = run.seed;
+  data["partrace_version"] = version_text();
+  data["replay"] = why_no_replay.empty();
+  data["why_no_replay"] = why_no_replay;
+  Json groups = Json::array();
+  for (const analysis::GroupReport& report : reports) groups.push_back(group_json(report));
+  data["groups"] = std::move(groups);
+  Json entries = Json::array();
+  for (const Trace& trace : traces) {
+    Json entry{{"index", trace.index},
+               {"group", trace.group},
+               {"group_name", trace.group_name},
+               {"outcome", to_string(trace.outcome)},
+               {"outcome_detail", trace.outcome_detail},
+               {"end_time", number_or_null(trace.end_time)}};
+    if (replayed.contains({trace.group, trace.index})) {
+      Json events = Json::array();
+      for (const TraceEvent& event : trace.events) {
+        events.push_back(Json::array({number_or_null(event.time), to_string(event.kind), event.pair(), event.body_a + "/" + event.body_b}));
+      }
+      entry["events"] = std::move(events);
+    }
+    entries.push_back(std::move(entry));
+  }
+  data["traces"] = std::move(entries);
+  return data;
+}
+
+/// The lines of poses.jsonl whose traces are among `traces` (a cut-off last line is dropped), and
+/// their keys.
+inline std::vector<std::string> replayable_pose_lines(const std::filesystem::path& path, const std::vector<Trace>& traces,
+                                                      std::set<std::pair<int, std::size_t>>& keys) {
+  std::set<std::pair<int, std::size_t>> known;
+  for (const Trace& trace : traces) known.insert({trace.group, trace.index});
+  std::vector<std::string> lines;
+  LineReader reader(path);
+  std::string line;
+  while (reader.next(line) && reader.finished()) {
+    // A record starts {"index":..,"group":..,"bodies":...: its key is read without parsing the poses.
+    const Json key = Json::parse(line.substr(0, line.find(",\"bodies\"")) + "}");
+    const std::pair<int, std::size_t> id{key.at("group").get<int>(), key.at("index").get<std::size_t>()};
+    if (known.contains(id) && keys.insert(id).second) lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
+/// <img> elements of the PNG plots in `directory`, by name.
+inline std::string inline_plots(const std::filesystem::path& directory) {
+  std::vector<std::filesystem::path> images;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+    if (entry.path().extension() == ".png") images.push_back(entry.path());
+  }
+  std::sort(images.begin(), images.end());
+  std::string html;
+  for (const std::filesystem::path& image : images) {
+    const std::optional<std::string> bytes = read_whole_file(image);
+    if (!bytes) continue;
+    const std::string name = html_escaped(image.filename().string());
+    html += "<img alt=\"" + name + "\" title=\"" + name + "\" src=\"data:image/png;base64," +
+            bytes_to_base64({reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()}) + "\">\n";
+  }
+  return html;
+}
+
+}  // namespace detail
+
+/// Writes `directory`/report.html (through a temporary file) for the run `run`, its `traces` and
+/// the `reports` of analysis::analyse on them, with the plots found in the folder and the poses
+/// of poses.jsonl. Throws std::runtime_error naming a file it cannot write or a malformed
+/// poses.jsonl.
+inline HtmlReport write_html_report(const std::filesystem::path& directory, const RunDescription& run,
+                                    const std::vector<Trace>& traces, const std::vector<analysis::GroupReport>& reports,
+                                    const HtmlReportOptions& options = {}) {
+  HtmlReport written;
+  written.file = directory / html_report_file_name;
+  const std::filesystem::path poses_path = directory / poses_file_name;
+  const std::filesystem::path three_path = options.three_js_directory / "build" / "three.min.js";
+  const std::filesystem::path controls_path = options.three_js_directory / "examples" / "js" / "controls" / "OrbitControls.js";
+  std::error_code error;
+  std::optional<std::string> three;
+  std::optional<std::string> controls;
+  if (!options.three_js_directory.empty()) {
+    three = detail::read_whole_file(three_path);
+    controls = detail::read_whole_file(controls_path);
+  }
+  std::set<std::pair<int, std::size_t>> replayed;
+  std::vector<std::string> pose_lines;
+  if (!std::filesystem::exists(poses_path, error)) {
+    written.why_no_replay = std::string("This folder has no ") + poses_file_name +
+                            " (it was written before partrace recorded body poses, or with --poses none), so there is "
+                            "no 3D replay.";
+  } else if (!three || !controls) {
+    written.why_no_replay = "three.js (Debian's libjs-three) was not found at " +
+                            (options.three_js_directory.empty() ? std::string("configure time")
+                                                                : options.three_js_directory.string()) +
+                            " when this report was written, so there is no 3D replay; install it and rerun "
+                            "partrace_report on this folder.";
+  } else {
+    try {
+      pose_lines = detail::replayable_pose_lines(poses_path, traces, replayed);
+    } catch (const std::exception& problem) {
+      throw std::runtime_error(poses_path.string() + ": malformed pose record: " + problem.what());
+    }
+    if (pose_lines.empty()) {
+      written.why_no_replay = std::string("No trace of this folder kept its body poses in ") + poses_file_name +
+                              ", so there is no 3D replay.";
+    }
+  }
+  written.replay = written.why_no_replay.empty();
+  written.replayed = replayed.size();
+  const detail::Json data = detail::report_data(run, traces, reports, replayed, written.why_no_replay);
+  const std::string title = detail::html_escaped("partrace report: " + run.experiment);
+  detail::replace_file(written.file, [&](std::ostream& page) {
+    page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
+         << "</title>\n<style>" << detail::html_report_style << "</style>\n</head>\n<body>\n<header><h1>" << title
+         << " (seed " << run.seed << ", partrace " << version_text() << ")</h1></header>\n<main>\n"
+         << "<h2>Replay</h2>\n<p id=\"replay-note\"" << (written.replay ? "" : " class=\"note\"") << ">"
+         << detail::html_escaped(written.why_no_replay) << "</p>\n";
+    if (written.replay) {
+      page << "<div id=\"replay\"><div id=\"viewer\"><div id=\"scene\"></div>\n<div id=\"controls\"><button id=\"play\">play</button>"
+              "<input id=\"time-slider\" type=\"range\" min=\"0\" value=\"0\"><span id=\"time-label\">0 s</span>"
+              "<label>speed <select id=\"speed\"><option>0.1</option><option>0.25</option><option>0.5</option>"
+              "<option selected>1</option><option>2</option><option>4</option></select></label></div>\n"
+              "<div id=\"timeline\"></div>\n<small>Nominal particle solid, others ghosted, failures red. The timeline marks "
+              "the selected particle's contact events (green begin, grey end, orange slip, blue stick); hover to name one, "
+              "click to go there. Click a row to select it, tick to overlay.</small></div>\n"
+              "<div id=\"particles\"></div></div>\n<div id=\"tooltip\"></div>\n";
+    }
+    page << "<h2>Summary</h2>\n<div id=\"summary\"></div>\n<h2>Plots</h2>\n<div class=\"plots\">"
+         << detail::inline_plots(directory) << "</div>\n<pre id=\"partrace-status\"></pre>\n"
+         << "<script type=\"application/json\" id=\"partrace-report\">"
+         << detail::script_safe(data.dump(-1, ' ', false, detail::Json::error_handler_t::replace)) << "</script>\n";
+    if (written.replay) {
+      page << "<script type=\"application/json\" id=\"partrace-poses\">[";
+      for (std::size_t i = 0; i < pose_lines.size(); ++i) page << (i ? ",\n" : "") << detail::script_safe(pose_lines[i]);
+      page << "]</script>\n<script>" << *three << "</script>\n<script>" << *controls << "</script>\n";
+    }
+    page << "<script>" << detail::html_report_script << "</script>\n</body>\n</html>\n";
+  });
+  written.bytes = std::filesystem::file_size(written.file, error);
+  return written;
+}
+
+}  // namespace partrace::io
