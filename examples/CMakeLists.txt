@@ -10,6 +10,11 @@ if(PARTRACE_BUILD_TESTS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> $<TARGET_FILE:partrace_merge>
             $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
   set_tests_properties(custom_particle_interrupt_resume_and_merge PROPERTIES TIMEOUT 300)
+  # report.html opened in headless Chromium (skipped, exit 77, when no browser is installed).
+  add_test(NAME report_html_in_headless_chromium
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/report_in_browser.sh $<TARGET_FILE:custom_particle>
+            $<TARGET_FILE:walker_particles> $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/report_in_browser)
+  set_tests_properties(report_html_in_headless_chromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 
 # Distributed runs: the tutorial built against MPI, and a test that 2 ranks give the same bits as

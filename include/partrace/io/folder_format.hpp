@@ -14,7 +14,7 @@
 /// - `events.csv`: `index,group,time,kind,shape_a,shape_b,body_a,body_b,x,y,z,nx,ny,nz,impulse`,
 ///   one row per event (world frame, metres, N s), for people and spreadsheets.
 /// - `poses.jsonl`: body poses for the report's replay (see PoseRecording for which traces), one
-///   JSON object per trace: index, group, bodies (names), shapes ([{name, type, size, body,
+///   JSON object per trace: index, group, bodies (names), parents (per body, -1 for the world), shapes ([{name, type, size, body,
 ///   position, quaternion}], body -1 for the fixed environment, pose on the body, quaternion
 ///   w, x, y, z), times (s, the telemetry's), poses (base64 of little-endian float32: per sample,
 ///   per body x, y, z in m then the quaternion w, x, y, z). A folder without it (an older run, or
@@ -313,6 +313,7 @@ inline Json pose_record(const Trace& trace) {
   record["index"] = trace.index;
   record["group"] = trace.group;
   record["bodies"] = poses.body_names;
+  record["parents"] = poses.body_parents;
   Json shapes = Json::array();
   for (const ShapeRecord& shape : poses.shapes) {
     Json size = Json::array();
@@ -341,6 +342,10 @@ inline RecordedPoses read_pose_record(const Json& record) {
   recorded.group = record.at("group").get<int>();
   BodyPoses& poses = recorded.poses;
   poses.body_names = record.at("bodies").get<std::vector<std::string>>();
+  poses.body_parents = record.at("parents").get<std::vector<int>>();
+  if (poses.body_parents.size() != poses.body_count())
+    throw std::invalid_argument("parents has " + std::to_string(poses.body_parents.size()) + " entries for " +
+                                std::to_string(poses.body_count()) + " bodies");
   for (const Json& item : record.at("shapes")) {
     ShapeRecord shape;
     shape.name = item.at("name").get<std::string>();

@@ -28,6 +28,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -69,9 +70,14 @@ inline std::optional<std::string> read_whole_file(const std::filesystem::path& p
 
 /// `json` as text that can sit inside a <script> element: "</" never appears in it ("<\/" is the
 /// same JSON string).
-inline std::string script_safe(std::string json) {
-  for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at + 3)) json.insert(at + 1, "\\");
-  return json;
+inline std::string script_safe(std::string_view json) {
+  std::string safe;
+  safe.reserve(json.size());
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    safe += json[i];
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') safe += '\\';
+  }
+  return safe;
 }
 
 /// `text` with the characters HTML gives a meaning escaped.
@@ -219,7 +225,8 @@ inline HtmlReport write_html_report(const std::filesystem::path& directory, cons
       page << "<div id=\"replay\"><div id=\"viewer\"><div id=\"scene\"></div>\n<div id=\"controls\"><button id=\"play\">play</button>"
               "<input id=\"time-slider\" type=\"range\" min=\"0\" value=\"0\"><span id=\"time-label\">0 s</span>"
               "<label>speed <select id=\"speed\"><option>0.1</option><option>0.25</option><option>0.5</option>"
-              "<option selected>1</option><option>2</option><option>4</option></select></label></div>\n"
+              "<option selected>1</option><option>2</option><option>4</option></select></label>"
+              "<label><input id=\"follow\" type=\"checkbox\" checked> follow</label></div>\n"
               "<div id=\"timeline\"></div>\n<small>Nominal particle solid, others ghosted, failures red. The timeline marks "
               "the selected particle's contact events (green begin, grey end, orange slip, blue stick); hover to name one, "
               "click to go there. Click a row to select it, tick to overlay.</small></div>\n"

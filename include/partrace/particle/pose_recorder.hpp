@@ -64,7 +64,11 @@ class PoseRecorder {
   PoseRecorder(const World& world, BodyPoses& poses, std::size_t expected_samples)
       : model_(world.model()), data_(world.model()), poses_(poses) {
     poses_.body_names.clear();
-    for (const Body& body : model_.bodies) poses_.body_names.push_back(body.name);
+    poses_.body_parents.clear();
+    for (const Body& body : model_.bodies) {
+      poses_.body_names.push_back(body.name);
+      poses_.body_parents.push_back(body.parent);  // world_index is -1
+    }
     poses_.shapes.clear();
     for (const geometry::Geom& geom : world.collision().geoms()) poses_.shapes.push_back(shape_record(geom));
     poses_.times.reserve(expected_samples);

@@ -87,6 +87,7 @@ struct ShapeRecord {
 struct BodyPoses {
   static constexpr std::size_t floats_per_pose = 7;  ///< x, y, z (m, world), then the quaternion w, x, y, z
   std::vector<std::string> body_names;  ///< one per body, in the model's order
+  std::vector<int> body_parents;        ///< per body: its parent's index, -1 for the world (the replay draws the links)
   std::vector<ShapeRecord> shapes;      ///< every geom of the world, bodies' and fixed ones
   std::vector<double> times;            ///< s, one per sample
   std::vector<float> values;            ///< sample i, body b at (i * bodies + b) * floats_per_pose

@@ -29,7 +29,7 @@ th { background: #eceff1; }
 #viewer { flex: 1 1 auto; min-width: 320px; }
 #scene { width: 100%; height: 480px; background: #dfe6ea; position: relative; }
 #scene canvas { display: block; }
-#particles { width: 380px; max-height: 560px; overflow-y: auto; font-size: 0.8em; }
+#particles { width: 460px; max-height: 560px; overflow: auto; font-size: 0.8em; }
 #particles tr.selected { background: #d7ecff; }
 #particles tr.failure td.outcome, #particles tr.numerical_failure td.outcome { color: #c62828; font-weight: bold; }
 #controls { display: flex; gap: 0.5em; align-items: center; margin: 0.4em 0; font-size: 0.9em; }
@@ -214,6 +214,20 @@ inline constexpr const char* html_report_script = R"partrace(
   }
   const centre = low.clone().add(high).multiplyScalar(0.5);
   const extent = Math.max(high.clone().sub(low).length(), 0.5);
+  // Size of the robot (m): the spread of the bodies at the start and the size of their shapes.
+  let robotSize = 0;
+  for (const track of tracks.values()) {
+    const v = track.values;
+    for (let b = 0; b < track.bodies.length; ++b) {
+      for (let c = b + 1; c < track.bodies.length; ++c) {
+        robotSize = Math.max(robotSize, Math.hypot(v[7 * b] - v[7 * c], v[7 * b + 1] - v[7 * c + 1], v[7 * b + 2] - v[7 * c + 2]));
+      }
+    }
+    for (const shape of track.shapes) {
+      if (shape.body >= 0) robotSize = Math.max(robotSize, 2 * Math.hypot(...shape.position) + 2 * Math.max(0, ...shape.size));
+    }
+  }
+  robotSize = Math.max(robotSize, 0.05 * extent, 1e-3);
 
   function shapeMesh(shape, material) {
     const s = shape.size;
@@ -250,6 +264,21 @@ inline constexpr const char* html_report_script = R"partrace(
   // Drawn particles: one root per shown particle, one group per body.
   let drawn = [];
   let environment = null;
+  const linkMaterial = (t) => new THREE.MeshLambertMaterial({ color: t.outcome !== 'success' ? 0x8e0000 : 0x455a64,
+    transparent: t !== nominal, opacity: t === nominal ? 1 : 0.35, depthWrite: t === nominal });
+  // Rods (unit cylinders along y, scaled) draw the links between bodies and from a body to its shapes.
+  const rodGeometry = new THREE.CylinderBufferGeometry(1, 1, 1, 10);
+  const unitY = new THREE.Vector3(0, 1, 0);
+  function placeRod(rod, from, to) {
+    const direction = to.clone().sub(from);
+    const length = direction.length();
+    rod.visible = length > 1e-9;
+    if (!rod.visible) return;
+    const radius = 0.012 * robotSize;
+    rod.position.copy(from).addScaledVector(direction, 0.5);
+    rod.quaternion.setFromUnitVectors(unitY, direction.divideScalar(length));
+    rod.scale.set(radius, length, radius);
+  }
   function material(t, body) {
     const solid = t === nominal;
     const colour = t.outcome !== 'success' ? failureColour : palette[body % palette.length];
@@ -279,13 +308,22 @@ inline constexpr const char* html_report_script = R"partrace(
         body.name = name;
         const m = material(t, b);
         const shapes = track.shapes.filter((s) => s.body === b);
-        for (const shape of shapes) body.add(shapeMesh(shape, m));
-        if (!shapes.length) body.add(new THREE.Mesh(new THREE.SphereBufferGeometry(0.015 * extent, 12, 8), m));
+        for (const shape of shapes) {
+          body.add(shapeMesh(shape, m));
+          const bone = new THREE.Mesh(rodGeometry, m);
+          placeRod(bone, new THREE.Vector3(), new THREE.Vector3(...shape.position));
+          body.add(bone);
+        }
+        if (!shapes.length) body.add(new THREE.Mesh(new THREE.SphereBufferGeometry(0.02 * robotSize, 12, 8), m));
         root.add(body);
         return body;
       });
+      // Links from each body's origin to its parent's, moved with the poses.
+      const linked = track.parents.map((p, b) => [p, b]).filter(([p]) => p >= 0);
+      const links = linked.map(() => new THREE.Mesh(rodGeometry, linkMaterial(t)));
+      for (const link of links) root.add(link);
       scene.add(root);
-      drawn.push({ trace: t, track, root, bodies });
+      drawn.push({ trace: t, track, root, bodies, links, linked });
     }
     status.bodies_drawn = drawn.reduce((n, d) => n + d.bodies.length, 0);
     status.shown = drawn.map((d) => d.trace.index);
@@ -344,6 +382,15 @@ inline constexpr const char* html_report_script = R"partrace(
         body.position.set(v[o], v[o + 1], v[o + 2]);
         body.quaternion.set(v[o + 4], v[o + 5], v[o + 6], v[o + 3]);
       });
+      d.linked.forEach(([parent, child], k) => placeRod(d.links[k], d.bodies[parent].position, d.bodies[child].position));
+    }
+    // The camera follows the selected particle's first body.
+    const followed = drawn.find((d) => d.trace === selected);
+    if (follow.checked && followed) {
+      const shift = followed.bodies[0].position.clone().sub(controls.target);
+      controls.target.add(shift);
+      camera.position.add(shift);
+      controls.update();
     }
     slider.value = time;
     document.getElementById('time-label').textContent = time.toFixed(3) + ' s';
@@ -377,8 +424,10 @@ inline constexpr const char* html_report_script = R"partrace(
     renderer.setSize(container.clientWidth, container.clientHeight);
   });
 
-  camera.position.copy(centre).add(new THREE.Vector3(0.9, -1.5, 0.7).multiplyScalar(extent));
-  controls.target.copy(centre);
+  const follow = document.getElementById('follow');
+  const start = tracks.get(key(selected.group, selected.index)).values;
+  controls.target.set(start[0], start[1], start[2]);
+  camera.position.copy(controls.target).add(new THREE.Vector3(0.9, -1.6, 0.6).multiplyScalar(1.1 * robotSize));
   controls.update();
 
   // #probe=PARTICLE,BODY,TIME: only that particle, at that time; its body's drawn world pose.
@@ -410,6 +459,8 @@ inline constexpr const char* html_report_script = R"partrace(
     }
   }
   requestAnimationFrame(frame);
+  const rect = container.getBoundingClientRect();
+  status.scene_rect = [rect.left + window.scrollX, rect.top + window.scrollY, rect.width, rect.height];
   status.ready = true;
   status.replay = true;
   publish();
