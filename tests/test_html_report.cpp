@@ -241,7 +241,7 @@ TEST_CASE("report.html: the replay with three.js and poses, otherwise a summary 
   CHECK(page.why_no_replay.find("no poses.jsonl") != std::string::npos);
   std::string html = read_text(folder / io::html_report_file_name);
   CHECK(html.find("partrace-report") != std::string::npos);
-  CHECK(html.find("partrace-poses") == std::string::npos);
+  CHECK(html.find("id=\"partrace-poses\"") == std::string::npos);
   CHECK(html.find("<\\/script><b>") != std::string::npos);
   CHECK(html.find("</script><b>") == std::string::npos);
 

@@ -19,7 +19,7 @@ namespace partrace::io {
 
 namespace detail {
 
-// One trace as a line of JSON, telemetry included, for sending between ranks.
+// One trace as a line of JSON, telemetry and body poses included, for sending between ranks.
 inline std::string trace_message(const Trace& trace) {
   Json record = trace_record(trace);
   Json times = Json::array();
@@ -28,6 +28,7 @@ inline std::string trace_message(const Trace& trace) {
   for (double v : trace.telemetry.values) values.push_back(exact_json(v));
   record["telemetry_times"] = std::move(times);
   record["telemetry_values"] = std::move(values);
+  if (!trace.poses.empty()) record["body_poses"] = pose_record(trace);
   return record.dump();
 }
 
@@ -38,6 +39,7 @@ inline Trace read_trace_message(const std::string& line) {
   for (const Json& t : record.at("telemetry_times")) trace.telemetry.times.push_back(read_exact(t));
   for (const Json& v : record.at("telemetry_values")) trace.telemetry.values.push_back(read_exact(v));
   if (trace.telemetry.times.size() != samples) throw std::runtime_error("MPI trace message: telemetry does not match its record");
+  if (record.contains("body_poses")) trace.poses = read_pose_record(record.at("body_poses")).poses;
   return trace;
 }
 

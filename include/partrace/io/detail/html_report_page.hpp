@@ -9,7 +9,8 @@
 /// When it is done it writes a JSON status into `#partrace-status` (ready, bodies drawn,
 /// particles listed, timeline events, ...), which the browser test reads; the URL hash
 /// `#probe=PARTICLE,BODY,TIME` shows only that particle at that time (s) and adds the drawn world
-/// pose of body BODY (an index or a name) to the status.
+/// pose of body BODY (an index or a name) to the status; `#show=I,J&time=T` opens on those
+/// particles at T seconds.
 
 namespace partrace::io::detail {
 
@@ -120,14 +121,15 @@ inline constexpr const char* html_report_script = R"partrace(
   const outcomeOrder = { failure: 0, numerical_failure: 1, success: 2 };
   const firstOfGroup = new Map();
   for (const t of report.traces) if (!firstOfGroup.has(t.group) || t.index < firstOfGroup.get(t.group)) firstOfGroup.set(t.group, t.index);
-  const isNominal = (t) => firstOfGroup.get(t.group) === t.index;
-  traces.sort((a, b) => a.group - b.group || isNominal(b) - isNominal(a) || outcomeOrder[a.outcome] - outcomeOrder[b.outcome] ||
+  const isFirst = (t) => firstOfGroup.get(t.group) === t.index;
+  traces.sort((a, b) => a.group - b.group || isFirst(b) - isFirst(a) || outcomeOrder[a.outcome] - outcomeOrder[b.outcome] ||
     (clusterOf.get(key(a.group, a.index)) ?? 1e9) - (clusterOf.get(key(b.group, b.index)) ?? 1e9) || a.index - b.index);
   let endTime = 0;
   for (const track of tracks.values()) if (track.times.length) endTime = Math.max(endTime, track.times[track.times.length - 1]);
 
   // State of the replay: the selected particle (its events on the timeline) and the overlaid ones.
-  const nominal = traces.find(isNominal) || traces[0];
+  // Particle 0 is the nominal robot when the particle type puts it first; it is drawn solid.
+  const nominal = traces.find((t) => t.index === 0) || traces[0];
   const firstFailure = traces.find((t) => t.outcome !== 'success' && t.group === nominal.group && t !== nominal);
   let selected = nominal;
   const shown = new Set([nominal]);
@@ -142,7 +144,7 @@ inline constexpr const char* html_report_script = R"partrace(
     let html = '<table><tr><th>show</th><th>group</th><th>particle</th><th>outcome</th><th>cluster</th><th>end (s)</th><th>notes</th></tr>';
     for (const t of traces) {
       const k = key(t.group, t.index);
-      const notes = [isNominal(t) ? 'nominal' : '', novelParticles.has(k) ? 'novel event' : '', outlierParticles.has(k) ? 'outlier' : '',
+      const notes = [t === nominal ? 'nominal (solid)' : '', novelParticles.has(k) ? 'novel event' : '', outlierParticles.has(k) ? 'outlier' : '',
         esc(t.outcome_detail)].filter((n) => n).join('; ');
       html += '<tr data-key="' + k + '" class="' + t.outcome + (t === selected ? ' selected' : '') + '"><td><input type="checkbox"' +
         (shown.has(t) ? ' checked' : '') + '></td><td>' + esc(t.group_name) + '</td><td>' + t.index + '</td><td class="outcome">' +
@@ -248,7 +250,7 @@ inline constexpr const char* html_report_script = R"partrace(
         const size = 3 * extent;
         const plane = add(new THREE.PlaneBufferGeometry(size, size));
         plane.material = new THREE.MeshLambertMaterial({ color: 0xb0bec5, side: THREE.DoubleSide });
-        const grid = new THREE.GridHelper(size, 30, 0x78909c, 0x90a4ae);
+        const grid = new THREE.GridHelper(size, Math.min(400, Math.ceil(size / (0.5 * robotSize))), 0x546e7a, 0x78909c);
         grid.rotation.x = Math.PI / 2;
         grid.position.z = 1e-3 * extent;
         group.add(grid);
@@ -428,10 +430,31 @@ inline constexpr const char* html_report_script = R"partrace(
   const start = tracks.get(key(selected.group, selected.index)).values;
   controls.target.set(start[0], start[1], start[2]);
   camera.position.copy(controls.target).add(new THREE.Vector3(0.9, -1.6, 0.6).multiplyScalar(1.1 * robotSize));
+  // Keep the camera above every ground plane (a ramp may slope up behind it).
+  for (const shape of tracks.get(key(selected.group, selected.index)).shapes) {
+    if (shape.type !== 'half_space' || shape.body !== -1) continue;
+    const q = shape.quaternion;
+    const normal = new THREE.Vector3(0, 0, 1).applyQuaternion(new THREE.Quaternion(q[1], q[2], q[3], q[0]));
+    const height = camera.position.clone().sub(new THREE.Vector3(...shape.position)).dot(normal);
+    if (height < 0.5 * robotSize) camera.position.addScaledVector(normal, 0.5 * robotSize - height);
+  }
   controls.update();
 
+  // #show=I,J,...&time=T: those particles (the last one selected) at T seconds, e.g. to share a view.
+  const hash = decodeURIComponent(location.hash);
+  const showHash = /show=([0-9,]+)/.exec(hash);
+  const timeHash = /time=([-+0-9.eE]+)/.exec(hash);
+  if (showHash) {
+    const picked = showHash[1].split(',').map((i) => traces.find((t) => String(t.index) === i)).filter((t) => t);
+    if (picked.length) {
+      shown.clear();
+      for (const t of picked) shown.add(t);
+      selected = picked[picked.length - 1];
+    }
+  }
+  if (timeHash) time = Number(timeHash[1]);
   // #probe=PARTICLE,BODY,TIME: only that particle, at that time; its body's drawn world pose.
-  const probe = /probe=([^,]+),([^,]+),([^,&]+)/.exec(decodeURIComponent(location.hash));
+  const probe = /probe=([^,]+),([^,]+),([^,&]+)/.exec(hash);
   if (probe) {
     const t = traces.find((x) => String(x.index) === probe[1]);
     if (t) {
@@ -461,6 +484,7 @@ inline constexpr const char* html_report_script = R"partrace(
   requestAnimationFrame(frame);
   const rect = container.getBoundingClientRect();
   status.scene_rect = [rect.left + window.scrollX, rect.top + window.scrollY, rect.width, rect.height];
+  status.load_ms = Math.round(performance.now());  // since navigation began
   status.ready = true;
   status.replay = true;
   publish();
