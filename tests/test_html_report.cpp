@@ -14,6 +14,8 @@
 
 #include <doctest/doctest.h>
 
+#include "allocation_counter.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -141,6 +143,23 @@ TEST_CASE("body poses are recorded at the telemetry samples and match the thrown
   // The crate's rotation of 0.3 rad about z as a quaternion (w, x, y, z).
   CHECK(poses.shapes[2].quaternion(0) == doctest::Approx(std::cos(0.15)).epsilon(1e-12));
   CHECK(poses.shapes[2].quaternion(3) == doctest::Approx(std::sin(0.15)).epsilon(1e-12));
+}
+
+TEST_CASE("recording a pose allocates nothing once the recorder has reserved its samples") {
+  const World world = ThrownBall::build_world({});
+  State state = ThrownBall::initial_state({}, world);
+  BodyPoses poses;
+  detail::PoseRecorder recorder(world, poses, 20);
+  {
+    const test::AllocationCounter allocations;
+    for (int sample = 0; sample < 20; ++sample) {
+      state.q(0) = 0.01 * sample;
+      recorder.record(state, 0.01 * sample);
+    }
+    CHECK(allocations.count() == 0);
+  }
+  REQUIRE(poses.sample_count() == 20);
+  CHECK(poses.pose(19, 0)[0] == doctest::Approx(0.19).epsilon(1e-6));
 }
 
 TEST_CASE("recording poses leaves the trace's bits alone, on any thread count") {
