@@ -1,5 +1,6 @@
 // Re-analyses a finished (or interrupted) output folder without simulating again: reads the
-// traces back, runs the divergence analysis, and rewrites summary.json and the plots. A folder
+// traces back, runs the divergence analysis, and rewrites summary.json, the plots and report.html
+// (with the 3D replay of the traces in poses.jsonl; a folder without one gets the summary alone). A folder
 // that is missing, broken or from another partrace format is reported, naming the file, and
 // nothing in it is touched. So is a folder cut short by an interrupted run, unless --partial asks
 // to analyse the traces it did finish.
@@ -146,6 +147,9 @@ int main(int argc, char** argv) {
     for (const std::string& skipped : plots.skipped) std::printf("  skipped %s\n", skipped.c_str());
     for (const std::string& image : plots.rendering.rendered) std::printf("  rendered %s\n", image.c_str());
     if (const int status = io::report_rendering("partrace_report", plots.rendering); status != 0) return status;
+    const io::HtmlReport page = io::write_html_report(options.directory, loaded.run, loaded.traces, reports);
+    std::printf("wrote %s (%.1f MB, %s)\n", page.file.string().c_str(), static_cast<double>(page.bytes) / 1e6,
+                page.replay ? (std::to_string(page.replayed) + " traces in the replay").c_str() : page.why_no_replay.c_str());
   } catch (const std::exception& error) {
     std::fprintf(stderr, "partrace_report: %s\n", error.what());
     return 1;
