@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace partrace;
 using namespace partrace::robots::arm;
@@ -29,6 +30,21 @@ Trace trace_nominal(const Params& params) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
+bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
+        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
+      return false;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
+    }
+  }
+  return true;
+}
 
 // The nominal hand's grasp frame at time `time` (s) of the plan of `params`.
 Transform planned_hand(const Params& params, double time) {
@@ -156,6 +172,7 @@ TEST_CASE("both plans pick and lift the ball on the nominal robot") {
     CHECK(trace.outcome == Outcome::success);
     CHECK(*trace.metric("held") == 1.0);
     // The nominal arm puts the grasp point where it plans to, and the pads hold the ball there.
+    MESSAGE("nominal miss (m): " << *trace.metric("miss"));
     CHECK(*trace.metric("miss") < 5e-3);
     CHECK_FALSE(classify_pick(params, trace).has_value());
   }
@@ -195,6 +212,7 @@ TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its 
     } else {
       CHECK(report->first_touch.empty());
       CHECK(trace.outcome_detail == "missed: ball left on the table");
+      MESSAGE("missed ball moved (m): " << moved);
       CHECK(moved < 1e-6);  // untouched, the ball still lies where it was
       // Judged at the end of the hold.
       CHECK(trace.end_time == doctest::Approx(judgement_time(robot_model(params), params)).epsilon(1e-3));
@@ -253,6 +271,7 @@ TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
     largest_excursion = std::max(largest_excursion, (ball - *start).norm());
     ++samples;
   }
+  MESSAGE("hold excursion (m): " << largest_excursion);
   CHECK(samples > 150);
   CHECK(largest_excursion < 5e-4);
 }
@@ -273,5 +292,10 @@ TEST_CASE("a short two-particle run of the arm is the same bits on 1 and 2 threa
     for (std::size_t k = 0; k < serial[i].final_state.size(); ++k) CHECK(same_bits(serial[i].final_state[k], parallel[i].final_state[k]));
     REQUIRE(serial[i].telemetry.values.size() == parallel[i].telemetry.values.size());
     for (std::size_t k = 0; k < serial[i].telemetry.values.size(); ++k) CHECK(same_bits(serial[i].telemetry.values[k], parallel[i].telemetry.values[k]));
+    CHECK(serial[i].outcome == parallel[i].outcome);
+    CHECK(same_bits(serial[i].end_time, parallel[i].end_time));
+    MESSAGE("arm particle " << i << ": " << serial[i].events.size() << " contact events");
+    CHECK(serial[i].events.size() > 0);
+    CHECK(same_events(serial[i].events, parallel[i].events));
   }
 }

@@ -7,7 +7,10 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <cstring>
+#include <numbers>
+#include <vector>
 
 using namespace partrace;
 using namespace partrace::robots::quadruped;
@@ -46,6 +49,43 @@ Params curb_params(double step_height) {
 
 // Base yaw (rad) at the end of `trace`.
 double final_yaw(const Trace& trace) { return trace.telemetry.at(trace.telemetry.sample_count() - 1, 2); }
+
+// Base yaw (rad) sample by sample, unwrapped: the change between samples taken as the one within +-pi.
+std::vector<double> unwrapped_yaw(const Trace& trace) {
+  std::vector<double> yaw{trace.telemetry.at(0, 2)};
+  for (std::size_t i = 1; i < trace.telemetry.sample_count(); ++i) {
+    yaw.push_back(yaw.back() + std::remainder(trace.telemetry.at(i, 2) - trace.telemetry.at(i - 1, 2), 2.0 * std::numbers::pi));
+  }
+  return yaw;
+}
+
+// The planar distance (m) the base travels along its path, summed over chords one gait period
+// `period` (s) long, so that the sway within a period does not add to it.
+double travelled_arc(const Trace& trace, double period) {
+  const auto stride = static_cast<std::size_t>(std::lround(period / (trace.telemetry.times.at(1) - trace.telemetry.times.at(0))));
+  double arc = 0.0;
+  for (std::size_t i = stride; i < trace.telemetry.sample_count(); i += stride) {
+    arc += std::hypot(trace.telemetry.at(i, 3) - trace.telemetry.at(i - stride, 3), trace.telemetry.at(i, 4) - trace.telemetry.at(i - stride, 4));
+  }
+  return arc;
+}
+
+bool same_bits(const double a, const double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
+bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
+        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
+      return false;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
+    }
+  }
+  return true;
+}
 
 // The joint angles (rad) a controller's joint PD drives leg `leg` to, read back from its first
 // command with the encoders at zero and at rest: the torque is then the stiffness times them.
@@ -107,7 +147,7 @@ TEST_CASE("the actuators saturate in torque and speed") {
   CHECK(tau(first_joint_dof + 2) == doctest::Approx(actuator_torque_limit));
 }
 
-TEST_CASE("the nominal robot stands for 5 s without drifting more than 1 cm") {
+TEST_CASE("the nominal robot stands for 5 s without drifting") {
   Params params;
   params.gait = Gait::stand;
   const Trace trace = nominal_trace(params, 5.0);
@@ -116,15 +156,25 @@ TEST_CASE("the nominal robot stands for 5 s without drifting more than 1 cm") {
   const double dx = trace.telemetry.at(last, 3) - trace.telemetry.at(0, 3);
   const double dy = trace.telemetry.at(last, 4) - trace.telemetry.at(0, 4);
   const double dz = trace.telemetry.at(last, 5) - trace.telemetry.at(0, 5);
-  CHECK(std::sqrt(dx * dx + dy * dy + dz * dz) < 0.01);
+  const double drift = std::sqrt(dx * dx + dy * dy + dz * dz);
+  MESSAGE("stand drift (m): " << drift);
+  CHECK(drift < 0.01);
 }
 
-TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s for 20 s without falling") {
+TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s for 20 s: the arc and the turn are the commanded ones") {
+  // The commanded planar twist: 0.05 m/s forward turning at 0.05 / 0.1524 rad/s, a circle one foot
+  // across; over 20 s that is an arc of 1 m and a turn of 6.56 rad.
   Params params;
   params.forward_speed = 0.05;
   params.yaw_rate = 0.05 / (0.5 * 0.3048);
-  const Trace trace = nominal_trace(params, 20.0);
-  CHECK(trace.outcome == Outcome::success);
+  const double duration = 20.0;
+  const Trace trace = nominal_trace(params, duration);
+  REQUIRE(trace.outcome == Outcome::success);
+  const double turn = unwrapped_yaw(trace).back() - unwrapped_yaw(trace).front();
+  const double arc = travelled_arc(trace, params.gait_period);
+  MESSAGE("circle walk: turn " << turn << " rad of " << params.yaw_rate * duration << ", arc " << arc << " m of " << params.forward_speed * duration);
+  CHECK(turn == doctest::Approx(params.yaw_rate * duration).epsilon(0.2));
+  CHECK(arc == doctest::Approx(params.forward_speed * duration).epsilon(0.2));
 }
 
 TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns; with 0.02 m it strikes it and stops turning") {
@@ -135,6 +185,7 @@ TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns
   REQUIRE(low.outcome == Outcome::success);
   CHECK_FALSE(strikes_obstacle(high));
   CHECK(strikes_obstacle(low));
+  MESSAGE("curb: final yaw " << final_yaw(high) << " rad (0.04 m), " << final_yaw(low) << " rad (0.02 m)");
   CHECK(final_yaw(high) < -1.2);
   CHECK(final_yaw(low) > -0.5);
 }
@@ -176,6 +227,7 @@ TEST_CASE("a short Links ensemble is bit-identical on 1 and 2 threads") {
     REQUIRE(serial[i].telemetry.values.size() == parallel[i].telemetry.values.size());
     CHECK(std::memcmp(serial[i].telemetry.values.data(), parallel[i].telemetry.values.data(),
                       serial[i].telemetry.values.size() * sizeof(double)) == 0);
-    CHECK(serial[i].events.size() == parallel[i].events.size());
+    CHECK(serial[i].events.size() > 0);
+    CHECK(same_events(serial[i].events, parallel[i].events));
   }
 }

@@ -16,8 +16,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <string>
+#include <vector>
 
 using namespace partrace;
 using namespace partrace::robots::walker;
@@ -43,6 +45,23 @@ std::string validation_error(const Params& params) {
     return error.what();
   }
   return "";
+}
+
+bool same_bits(const double a, const double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
+bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
+        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
+      return false;
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
+    }
+  }
+  return true;
 }
 
 double relative_error(double measured, double expected) { return std::abs(measured - expected) / std::abs(expected); }
@@ -166,6 +185,7 @@ TEST_CASE("walker: the stance foot rolls without slip and its contact is where t
   for (const contact::ContactConstraint& point : stepper.contact_problem().contacts()) {
     if (point.body_a == right || point.body_b == right) {
       found = true;
+      MESSAGE("stance contact point error (l): " << (point.position - contact).norm());
       CHECK((point.position - contact).norm() < 1e-9);
     }
   }
@@ -311,6 +331,12 @@ TEST_CASE("walker particles: the nominal walker walks 30 time units, a doubled s
   const Trace nominal_trace = WalkerParticle(walker_spread, nominal(), options).run(1, 0);
   CHECK(nominal_trace.outcome == Outcome::success);
   CHECK(nominal_trace.end_time == doctest::Approx(30.0));
+  // On its limit cycle it walks one step length per period down the ramp.
+  const Stride& stride = nominal_fixed_point().stride;
+  const double expected_distance = options.duration / stride.period * stride.step_length;
+  const double distance = *nominal_trace.metric("distance_down_ramp");
+  MESSAGE("walker particle: " << distance << " l down the ramp, limit cycle " << expected_distance << " l");
+  CHECK(distance == doctest::Approx(expected_distance).epsilon(0.05));
   Params steep = nominal();
   steep.alpha *= 2.0;
   const Trace steep_trace = WalkerParticle(walker_spread, steep, options).run(1, 0);
@@ -331,7 +357,8 @@ TEST_CASE("walker particles: a short run is bit-identical on 1 and 2 threads") {
     CHECK(one[i].end_time == two[i].end_time);
     CHECK(one[i].final_state == two[i].final_state);
     CHECK(one[i].telemetry.values == two[i].telemetry.values);
-    CHECK(one[i].events.size() == two[i].events.size());
+    CHECK(one[i].events.size() > 0);
+    CHECK(same_events(one[i].events, two[i].events));
   }
 }
 
@@ -377,9 +404,10 @@ TEST_CASE("walker: legs of unequal mass walk from their two-stride cycle, not fr
   FixedPointOptions one_stride;
   one_stride.strides_per_cycle = 1;
   const FixedPoint mirrored = find_fixed_point(params, reference_fixed_point, one_stride);
-  if (mirrored.converged) {
-    const WalkResult fell = walk(world, params, make_state(params, mirrored.state, Leg::left), Leg::left, options);
-    CHECK(fell.outcome == WalkOutcome::fell);
-  }
+  CAPTURE(mirrored.failure);
+  REQUIRE(mirrored.converged);
+  const WalkResult fell = walk(world, params, make_state(params, mirrored.state, Leg::left), Leg::left, options);
+  MESSAGE("mirrored one-stride cycle: " << fell.heel_strikes.size() << " heel strikes before the fall");
+  CHECK(fell.outcome == WalkOutcome::fell);
   CHECK_THROWS_WITH_AS(CycleMap(params, 3), doctest::Contains("strides must be 1 or 2"), std::invalid_argument);
 }
