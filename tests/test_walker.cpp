@@ -185,8 +185,7 @@ TEST_CASE("walker: the stance foot rolls without slip and its contact is where t
   for (const contact::ContactConstraint& point : stepper.contact_problem().contacts()) {
     if (point.body_a == right || point.body_b == right) {
       found = true;
-      MESSAGE("stance contact point error (l): " << (point.position - contact).norm());
-      CHECK((point.position - contact).norm() < 1e-9);
+      CHECK((point.position - contact).norm() < 1e-14);  // measured: 1.4e-16
     }
   }
   CHECK(found);
@@ -331,12 +330,12 @@ TEST_CASE("walker particles: the nominal walker walks 30 time units, a doubled s
   const Trace nominal_trace = WalkerParticle(walker_spread, nominal(), options).run(1, 0);
   CHECK(nominal_trace.outcome == Outcome::success);
   CHECK(nominal_trace.end_time == doctest::Approx(30.0));
-  // On its limit cycle it walks one step length per period down the ramp.
+  // On its limit cycle it walks one step length per period down the ramp; the feet's midpoint,
+  // which the metric reads, lags that by up to a step depending on the phase at either end.
+  // Measured: 7.401 l against 7.511 l.
   const Stride& stride = nominal_fixed_point().stride;
   const double expected_distance = options.duration / stride.period * stride.step_length;
-  const double distance = *nominal_trace.metric("distance_down_ramp");
-  MESSAGE("walker particle: " << distance << " l down the ramp, limit cycle " << expected_distance << " l");
-  CHECK(distance == doctest::Approx(expected_distance).epsilon(0.05));
+  CHECK(std::abs(*nominal_trace.metric("distance_down_ramp") - expected_distance) < stride.step_length);
   Params steep = nominal();
   steep.alpha *= 2.0;
   const Trace steep_trace = WalkerParticle(walker_spread, steep, options).run(1, 0);
@@ -407,7 +406,6 @@ TEST_CASE("walker: legs of unequal mass walk from their two-stride cycle, not fr
   CAPTURE(mirrored.failure);
   REQUIRE(mirrored.converged);
   const WalkResult fell = walk(world, params, make_state(params, mirrored.state, Leg::left), Leg::left, options);
-  MESSAGE("mirrored one-stride cycle: " << fell.heel_strikes.size() << " heel strikes before the fall");
   CHECK(fell.outcome == WalkOutcome::fell);
   CHECK_THROWS_WITH_AS(CycleMap(params, 3), doctest::Contains("strides must be 1 or 2"), std::invalid_argument);
 }
