@@ -172,8 +172,7 @@ TEST_CASE("both plans pick and lift the ball on the nominal robot") {
     CHECK(trace.outcome == Outcome::success);
     CHECK(*trace.metric("held") == 1.0);
     // The nominal arm puts the grasp point where it plans to, and the pads hold the ball there.
-    MESSAGE("nominal miss (m): " << *trace.metric("miss"));
-    CHECK(*trace.metric("miss") < 5e-3);
+    CHECK(*trace.metric("miss") < 5e-3);  // measured: 8.7e-4 (path A), 8.8e-4 (path B)
     CHECK_FALSE(classify_pick(params, trace).has_value());
   }
 }
@@ -212,8 +211,7 @@ TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its 
     } else {
       CHECK(report->first_touch.empty());
       CHECK(trace.outcome_detail == "missed: ball left on the table");
-      MESSAGE("missed ball moved (m): " << moved);
-      CHECK(moved < 1e-6);  // untouched, the ball still lies where it was
+      CHECK(moved < 1e-12);  // untouched, the ball still lies where it was (measured: 0)
       // Judged at the end of the hold.
       CHECK(trace.end_time == doctest::Approx(judgement_time(robot_model(params), params)).epsilon(1e-3));
     }
@@ -271,15 +269,14 @@ TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
     largest_excursion = std::max(largest_excursion, (ball - *start).norm());
     ++samples;
   }
-  MESSAGE("hold excursion (m): " << largest_excursion);
   CHECK(samples > 150);
-  CHECK(largest_excursion < 5e-4);
+  CHECK(largest_excursion < 5e-4);  // measured: 2.5e-4
 }
 
-TEST_CASE("a short two-particle run of the arm is the same bits on 1 and 2 threads") {
+TEST_CASE("a two-particle run of the arm is the same bits on 1 and 2 threads") {
   using P = Particle<Arm, decltype(pick_uncertainty), PickController>;
   ParticleOptions options;
-  options.duration = 1.0;
+  options.duration = trace_duration(nominal(Plan::path_b));  // the whole pick: the fingers touch the ball
   options.sensor_noise.joint_position = 1e-4;
   options.control_lag = {0.002, 0.001};
   const Ensemble<P> ensemble(P(pick_uncertainty, nominal(Plan::path_b), options), 2, 11);
@@ -295,7 +292,7 @@ TEST_CASE("a short two-particle run of the arm is the same bits on 1 and 2 threa
     CHECK(serial[i].outcome == parallel[i].outcome);
     CHECK(same_bits(serial[i].end_time, parallel[i].end_time));
     MESSAGE("arm particle " << i << ": " << serial[i].events.size() << " contact events");
-    CHECK(serial[i].events.size() > 0);
+    CHECK(serial[i].events.size() >= 3);
     CHECK(same_events(serial[i].events, parallel[i].events));
   }
 }
