@@ -291,8 +291,7 @@ TEST_CASE("a two-particle run of the arm is the same bits on 1 and 2 threads") {
     for (std::size_t k = 0; k < serial[i].telemetry.values.size(); ++k) CHECK(same_bits(serial[i].telemetry.values[k], parallel[i].telemetry.values[k]));
     CHECK(serial[i].outcome == parallel[i].outcome);
     CHECK(same_bits(serial[i].end_time, parallel[i].end_time));
-    MESSAGE("arm particle " << i << ": " << serial[i].events.size() << " contact events");
-    CHECK(serial[i].events.size() >= 3);
+    CHECK(serial[i].events.size() >= 10);  // measured: 28 and 36
     CHECK(same_events(serial[i].events, parallel[i].events));
   }
 }
