@@ -4,9 +4,12 @@ include(doctest)
 # One executable for every suite keeps the build short; CTest sees each TEST_CASE on its own.
 file(GLOB partrace_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 if(PARTRACE_SANITIZE)
-  # The sanitized run covers the library's layers (math to io). The robot suites compile for
-  # minutes each under the sanitizers and run the same layers; they run in the Release tree.
-  list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm)\\.cpp$")
+  # The sanitized run covers the library's layers (math to io, the MJCF parser, the report writer
+  # and the fuzz slice). The robot suites compile for minutes each under the sanitizers and run
+  # the same layers; the search suite's coverage checks run thousands of closed-form evaluations
+  # through code the other suites exercise. Those run in the Release tree, keeping CI under its
+  # 30 minutes.
+  list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm|search)\\.cpp$")
 endif()
 if(NOT TARGET partrace::mjcf)
   list(FILTER partrace_test_sources EXCLUDE REGEX "test_mjcf\\.cpp$")
