@@ -98,7 +98,8 @@ class SensorSuite {
     if (base_ >= 0) {
       const Body& base = model.bodies[base_];
       const Quaternion attitude = Quaternion(x.q(base.q_index + 3), x.q(base.q_index + 4), x.q(base.q_index + 5), x.q(base.q_index + 6)).normalized();
-      readings_.orientation = noise_.orientation > 0.0 ? (attitude * quaternion_exp(noise3(noise_.orientation))).normalized() : attitude;
+      // Normalised once more without noise too, so a noise-free reading keeps its former bits.
+      readings_.orientation = noise_.orientation > 0.0 ? (attitude * quaternion_exp(noise3(noise_.orientation))).normalized() : attitude.normalized();
       const Vector3 omega = x.v.segment<3>(base.v_index);
       readings_.angular_velocity = omega + noise3(noise_.angular_velocity);
       const Vector3 velocity = x.v.segment<3>(base.v_index + 3);
