@@ -22,6 +22,8 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace partrace::io {
@@ -32,56 +34,63 @@ template <class P>
 std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::vector<Trace>& traces, const SearchOptions& search,
                                       const CommonOptions& options) {
   using Model = typename P::model_type;
+  using Set = std::remove_cvref_t<decltype(std::declval<const P&>().distributions())>;
   std::vector<GroupSearch> results;
   if (search.method == "none") return results;
-  const std::size_t per_level = (options.particles + 9) / 10 * 10;
-  for (int g = 0; g < static_cast<int>(ensemble.groups().size()); ++g) {
-    const P& particle = ensemble.groups()[g].particle;
-    GroupSearch result;
-    result.group = g;
-    const std::size_t first_index = static_cast<std::size_t>(g + 1) << 32;
-    if (search.method == "boundary") {
-      std::vector<Trace> group_traces;
-      for (const Trace& trace : traces) {
-        if (trace.group == g) group_traces.push_back(trace);
-      }
-      search::BoundaryOptions boundary;
-      boundary.normal_iterations = 1;
-      boundary.threads = static_cast<int>(options.threads);
-      result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary);
-      for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
-    } else if constexpr (HasMargin<Model>) {
-      const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());
-      const std::size_t steps_per_level = per_level - per_level / 10;
-      const std::size_t levels = search.budget > per_level ? 1 + (search.budget - per_level) / steps_per_level : (search.budget > 0 ? 1 : 20);
-      if (search.method == "subset") {
-        search::SubsetSimulationOptions subset;
-        subset.samples_per_level = per_level;
-        subset.max_levels = levels;
-        subset.seed = ensemble.seed();
-        subset.first_index = first_index;
-        subset.threads = static_cast<int>(options.threads);
-        result.failure_probability = search::subset_simulation(limit_state, subset);
+  if constexpr (!requires { Set::value_count(); }) {
+    throw std::invalid_argument("--search " + search.method +
+                                ": the searches need distributions bound at compile time (distributions(field<...>(...), ...)); "
+                                "a set bound at run time, such as an MJCF model's RuntimeFields, cannot be searched yet");
+  } else {
+    const std::size_t per_level = (options.particles + 9) / 10 * 10;
+    for (int g = 0; g < static_cast<int>(ensemble.groups().size()); ++g) {
+      const P& particle = ensemble.groups()[g].particle;
+      GroupSearch result;
+      result.group = g;
+      const std::size_t first_index = static_cast<std::size_t>(g + 1) << 32;
+      if (search.method == "boundary") {
+        std::vector<Trace> group_traces;
+        for (const Trace& trace : traces) {
+          if (trace.group == g) group_traces.push_back(trace);
+        }
+        search::BoundaryOptions boundary;
+        boundary.normal_iterations = 1;
+        boundary.threads = static_cast<int>(options.threads);
+        result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary);
+        for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
+      } else if constexpr (HasMargin<Model>) {
+        const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());
+        const std::size_t steps_per_level = per_level - per_level / 10;
+        const std::size_t levels = search.budget > per_level ? 1 + (search.budget - per_level) / steps_per_level : (search.budget > 0 ? 1 : 20);
+        if (search.method == "subset") {
+          search::SubsetSimulationOptions subset;
+          subset.samples_per_level = per_level;
+          subset.max_levels = levels;
+          subset.seed = ensemble.seed();
+          subset.first_index = first_index;
+          subset.threads = static_cast<int>(options.threads);
+          result.failure_probability = search::subset_simulation(limit_state, subset);
+        } else {
+          search::CrossEntropyOptions entropy;
+          entropy.samples_per_level = per_level;
+          entropy.final_samples = per_level;
+          entropy.max_levels = search.budget > 0 ? std::max<std::size_t>(1, search.budget / per_level - 1) : 20;
+          entropy.seed = ensemble.seed();
+          entropy.first_index = first_index;
+          entropy.threads = static_cast<int>(options.threads);
+          result.failure_probability = search::cross_entropy(limit_state, entropy);
+        }
+        for (const search::Sample& sample : result.failure_probability->failing) {
+          result.failing.push_back({sample.index, sample.margin, particle.distributions().values(limit_state.params(sample.z))});
+        }
       } else {
-        search::CrossEntropyOptions entropy;
-        entropy.samples_per_level = per_level;
-        entropy.final_samples = per_level;
-        entropy.max_levels = search.budget > 0 ? std::max<std::size_t>(1, search.budget / per_level - 1) : 20;
-        entropy.seed = ensemble.seed();
-        entropy.first_index = first_index;
-        entropy.threads = static_cast<int>(options.threads);
-        result.failure_probability = search::cross_entropy(limit_state, entropy);
+        throw std::invalid_argument("--search " + search.method + ": the model declares no margin; add `static double margin(const Params& truth, "
+                                    "const Trace&)` to it");
       }
-      for (const search::Sample& sample : result.failure_probability->failing) {
-        result.failing.push_back({sample.index, sample.margin, particle.distributions().values(limit_state.params(sample.z))});
-      }
-    } else {
-      throw std::invalid_argument("--search " + search.method + ": the model declares no margin; add `static double margin(const Params& truth, "
-                                  "const Trace&)` to it");
+      results.push_back(std::move(result));
     }
-    results.push_back(std::move(result));
+    return results;
   }
-  return results;
 }
 
 }  // namespace partrace::io
