@@ -2,7 +2,7 @@
 // one JSON object per line:
 //
 //   {"fuzz": "lcp", "class", "problems", "solved_correct", "rejected", "claimed_solved_but_wrong",
-//    "wrong_from_fallback" (of those, claimed by projected Gauss-Seidel), "solvable_rejected", "fallbacks", "worst_wrong_error", "reasons": {status: count}}   (per class)
+//    "solvable_rejected", "worst_wrong_error", "reasons": {status: count}}   (per class)
 //   {"fuzz": "scenes", "kind": "drop"|"throw", "time_steps": "<=2ms"|"5ms", "scenes", "ok",
 //    "failure_reported", "penetration_over_1cm", "energy_gain_over_10pct", "non_finite",
 //    "deepest_penetration_m", "largest_energy_gain", "failures": {status: count}}
@@ -116,9 +116,9 @@ int main(int argc, char** argv) {
       const test::LcpFuzzCounts counts = test::fuzz_lcp(kind, count, seed);
       std::printf(
           "{\"fuzz\": \"lcp\", \"class\": \"%s\", \"problems\": %ld, \"solved_correct\": %ld, \"rejected\": %ld, "
-          "\"claimed_solved_but_wrong\": %ld, \"wrong_from_fallback\": %ld, \"solvable_rejected\": %ld, \"fallbacks\": %ld, \"worst_wrong_error\": %.3g, \"reasons\": %s}\n",
+          "\"claimed_solved_but_wrong\": %ld, \"solvable_rejected\": %ld, \"worst_wrong_error\": %.3g, \"reasons\": %s}\n",
           std::string(test::to_string(kind)).c_str(), counts.problems, counts.solved_correct, counts.rejected, counts.claimed_solved_but_wrong,
-          counts.wrong_from_fallback, counts.solvable_rejected, counts.fallbacks, counts.worst_wrong_error, json_counts(counts.reasons).c_str());
+          counts.solvable_rejected, counts.worst_wrong_error, json_counts(counts.reasons).c_str());
       std::fflush(stdout);
     }
     test::SceneFuzzCounts counts[2][2];  // [thrown][time step above 2 ms]
