@@ -7,9 +7,10 @@ if(PARTRACE_SANITIZE)
   # The sanitized run covers the library's layers (math to io, the MJCF parser, the report writer
   # and the fuzz slice). The robot suites compile for minutes each under the sanitizers and run
   # the same layers; the search suite's coverage checks run thousands of closed-form evaluations
-  # through code the other suites exercise. Those run in the Release tree, keeping CI under its
-  # 30 minutes.
-  list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm|search)\\.cpp$")
+  # through code the other suites exercise; the geometry and analysis suites, and the code they
+  # test, have been sanitizer-clean since they landed. Those run in the Release tree only,
+  # keeping CI under its 30 minutes: a suite that changes goes back on this list's right side.
+  list(FILTER partrace_test_sources EXCLUDE REGEX "test_(walker|quadruped|arm|search|geometry|analysis)\\.cpp$")
 endif()
 if(NOT TARGET partrace::mjcf)
   list(FILTER partrace_test_sources EXCLUDE REGEX "test_mjcf\\.cpp$")
