@@ -15,8 +15,16 @@ struct CartPole {
     double pole_mass = 0.2;      ///< kg
     double pole_length = 0.6;    ///< m
     double initial_angle = 0.0;  ///< rad from upright
+    void validate() const {      // a bad number is refused naming its field
+      const FieldCheck check("CartPole::Params");
+      for (const auto& [field, value] : {std::pair{"cart_mass", cart_mass}, {"pole_mass", pole_mass}, {"pole_length", pole_length}}) {
+        check.positive(field, value);
+      }
+      check.finite("initial_angle", initial_angle);
+    }
   };
   static World build_world(const Params& p) {
+    p.validate();
     ModelBuilder builder;
     builder.add_body("cart", "world", JointSpec::prismatic("rail", Vector3::UnitX(), Transform::from_translation({0, 0, 0.1})),
                      point_mass(p.cart_mass, Vector3::Zero(), 0.05));

@@ -16,6 +16,17 @@ if(NOT TARGET partrace::mjcf)
   list(FILTER partrace_test_sources EXCLUDE REGEX "test_mjcf\\.cpp$")
 endif()
 add_executable(partrace_tests main.cpp ${partrace_test_sources})
+# The suites compile in two unity batches: each batch generates the library's code once instead of
+# once per suite, which halves the suites' build. Every suite therefore keeps its names in a
+# namespace of its own (namespace test_<file>). -DPARTRACE_UNITY_TESTS=OFF compiles them one by one,
+# quicker when working on a single suite.
+option(PARTRACE_UNITY_TESTS "Compile the test suites in two unity batches" ON)
+if(PARTRACE_UNITY_TESTS)
+  list(LENGTH partrace_test_sources partrace_test_count)
+  math(EXPR partrace_unity_batch "(${partrace_test_count} + 1) / 2")
+  set_target_properties(partrace_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${partrace_unity_batch})
+  set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_link_libraries(partrace_tests PRIVATE partrace::partrace partrace_project_options doctest::doctest)
 if(TARGET partrace::mjcf)
   # The MJCF suite: its fixtures, the project's MJCF scenes, and MuJoCo as the oracle when it is

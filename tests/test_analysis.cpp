@@ -19,6 +19,8 @@
 #include <tuple>
 #include <vector>
 
+namespace test_analysis {
+
 namespace {
 
 using namespace partrace;
@@ -434,3 +436,5 @@ TEST_CASE("analyse splits groups and rejects bad options naming the field") {
   std::vector<Trace> duplicated = {outcome_trace(4, Outcome::success, 1.0), outcome_trace(4, Outcome::success, 1.0)};
   CHECK_THROWS_WITH_AS(analyse(duplicated), doctest::Contains("particle index 4"), std::invalid_argument);
 }
+
+}  // namespace test_analysis

@@ -8,11 +8,14 @@
 #include <partrace/particle.hpp>
 #include <partrace/robots/arm/arm.hpp>
 
+#include "fixtures/trace_equality.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstring>
 #include <vector>
+
+namespace test_arm {
 
 using namespace partrace;
 using namespace partrace::robots::arm;
@@ -27,23 +30,6 @@ Trace trace_nominal(const Params& params) {
   ParticleOptions options;
   options.duration = trace_duration(params);
   return NominalPick(no_uncertainty, params, options).run(1, 0);
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-
-// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
-bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
-        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
-      return false;
-    }
-    for (int k = 0; k < 3; ++k) {
-      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
-    }
-  }
-  return true;
 }
 
 // The nominal hand's grasp frame at time `time` (s) of the plan of `params`.
@@ -285,13 +271,9 @@ TEST_CASE("a two-particle run of the arm is the same bits on 1 and 2 threads") {
   REQUIRE(serial.size() == 2);
   REQUIRE(parallel.size() == 2);
   for (std::size_t i = 0; i < serial.size(); ++i) {
-    REQUIRE(serial[i].final_state.size() == parallel[i].final_state.size());
-    for (std::size_t k = 0; k < serial[i].final_state.size(); ++k) CHECK(same_bits(serial[i].final_state[k], parallel[i].final_state[k]));
-    REQUIRE(serial[i].telemetry.values.size() == parallel[i].telemetry.values.size());
-    for (std::size_t k = 0; k < serial[i].telemetry.values.size(); ++k) CHECK(same_bits(serial[i].telemetry.values[k], parallel[i].telemetry.values[k]));
-    CHECK(serial[i].outcome == parallel[i].outcome);
-    CHECK(same_bits(serial[i].end_time, parallel[i].end_time));
     CHECK(serial[i].events.size() >= 10);  // measured: 28 and 36
-    CHECK(same_events(serial[i].events, parallel[i].events));
+    CHECK(test::first_trace_difference(serial[i], parallel[i]) == "");
   }
 }
+
+}  // namespace test_arm

@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+namespace test_contact {
+
 using namespace partrace;
 using namespace partrace::test;
 
@@ -365,3 +367,5 @@ TEST_CASE("the step loop allocates nothing") {
   CHECK(allocations.count() == 0);
   CHECK(stepper.statistics().contact_solves > 0);
 }
+
+}  // namespace test_contact

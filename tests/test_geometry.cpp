@@ -21,6 +21,8 @@
 #include <variant>
 #include <vector>
 
+namespace test_geometry {
+
 namespace {
 
 using namespace partrace;
@@ -624,3 +626,5 @@ TEST_CASE("collide, signed distance and the broad phase allocate nothing") {
   CHECK(near_points == 1);
   CHECK(distance == doctest::Approx(0.6));
 }
+
+}  // namespace test_geometry

@@ -23,6 +23,8 @@
 #include <sstream>
 #include <string>
 
+namespace test_html_report {
+
 using namespace partrace;
 namespace fs = std::filesystem;
 
@@ -316,3 +318,5 @@ TEST_CASE("--poses takes auto, all or none") {
   CHECK(result.option == "--poses");
   CHECK(result.message.find("sometimes") != std::string::npos);
 }
+
+}  // namespace test_html_report

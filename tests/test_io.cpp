@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+namespace test_io {
+
 namespace {
 
 using namespace partrace;
@@ -714,3 +716,5 @@ TEST_CASE("progress line: counts from several threads, silent when quiet") {
   CHECK(text.find("/s") != std::string::npos);
   CHECK(text.back() == '\n');
 }
+
+}  // namespace test_io

@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <string>
 
+namespace test_lcp {
+
 namespace {
 
 using partrace::contact::complementarity_residual;
@@ -477,3 +479,5 @@ TEST_SUITE("contact/lcp") {
     CHECK(block.status == LcpStatus::solved);
   }
 }
+
+}  // namespace test_lcp

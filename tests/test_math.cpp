@@ -7,6 +7,8 @@
 
 #include <random>
 
+namespace test_math {
+
 using namespace partrace;
 
 namespace {
@@ -166,7 +168,7 @@ TEST_CASE("twist exponential equals the integral of a constant body twist") {
 }
 
 TEST_CASE("roll, pitch and yaw invert Rz(yaw) Ry(pitch) Rx(roll)") {
-  for (const Vector3 angles : {Vector3(0.3, -0.4, 2.5), Vector3(-3.0, 1.2, -0.1), Vector3(0.0, 0.0, 0.0)}) {
+  for (const Vector3& angles : {Vector3(0.3, -0.4, 2.5), Vector3(-3.0, 1.2, -0.1), Vector3(0.0, 0.0, 0.0)}) {
     const Matrix3 rotation = rotation_from_roll_pitch_yaw(angles);
     const Matrix3 by_hand = (Eigen::AngleAxisd(angles.z(), Vector3::UnitZ()) * Eigen::AngleAxisd(angles.y(), Vector3::UnitY()) *
                              Eigen::AngleAxisd(angles.x(), Vector3::UnitX()))
@@ -177,3 +179,5 @@ TEST_CASE("roll, pitch and yaw invert Rz(yaw) Ry(pitch) Rx(roll)") {
   // A pure roll of 0.5 rad tips the body's y axis toward world z by sin 0.5.
   CHECK(rotation_from_roll_pitch_yaw(Vector3(0.5, 0.0, 0.0))(2, 1) == doctest::Approx(std::sin(0.5)).epsilon(1e-15));
 }
+
+}  // namespace test_math

@@ -29,6 +29,8 @@
 #include <utility>
 #include <vector>
 
+namespace test_mjcf {
+
 using namespace partrace;
 
 namespace {
@@ -648,3 +650,5 @@ TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's
 TEST_CASE("mjcf: comparisons with MuJoCo") { MESSAGE("skipped: MuJoCo is not installed (libmujoco-dev), so there is no oracle"); }
 
 #endif
+
+}  // namespace test_mjcf

@@ -15,6 +15,8 @@
 #include <random>
 #include <vector>
 
+namespace test_multibody {
+
 using namespace partrace;
 namespace odeint = boost::numeric::odeint;
 
@@ -447,3 +449,5 @@ TEST_CASE("bodies may be added child first and the model orders parents first") 
   CHECK(model.bodies[1].parent == 0);
   CHECK(model.dof_parent[1] == 0);
 }
+
+}  // namespace test_multibody

@@ -9,13 +9,16 @@
 #include <partrace/sampling.hpp>
 #include <partrace/sim/free_body.hpp>
 
+#include "fixtures/trace_equality.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
+
+namespace test_particle {
 
 using namespace partrace;
 
@@ -80,19 +83,7 @@ constexpr auto no_uncertainty = distributions();
 constexpr auto slider_uncertainty = distributions(field<&Slider::Params::mass>("mass", normal_relative(0.1)),
                                                   field<&Slider::Params::initial_velocity>("initial_velocity", uniform(-0.2, 0.2)));
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-
-void check_identical(const Trace& a, const Trace& b) {
-  CHECK(a.index == b.index);
-  CHECK(a.outcome == b.outcome);
-  CHECK(same_bits(a.end_time, b.end_time));
-  REQUIRE(a.telemetry.values.size() == b.telemetry.values.size());
-  for (std::size_t i = 0; i < a.telemetry.values.size(); ++i) REQUIRE(same_bits(a.telemetry.values[i], b.telemetry.values[i]));
-  REQUIRE(a.final_state.size() == b.final_state.size());
-  for (std::size_t i = 0; i < a.final_state.size(); ++i) CHECK(same_bits(a.final_state[i], b.final_state[i]));
-  REQUIRE(a.parameters.size() == b.parameters.size());
-  for (std::size_t i = 0; i < a.parameters.size(); ++i) CHECK(same_bits(a.parameters[i].value, b.parameters[i].value));
-}
+void check_identical(const Trace& a, const Trace& b) { CHECK(test::first_trace_difference(a, b) == ""); }
 
 }  // namespace
 
@@ -182,6 +173,8 @@ TEST_CASE("a failure predicate ends the trace early and records the time") {
   CHECK(trace.telemetry.times.back() <= trace.end_time);
 }
 
+namespace {
+
 // The slider whose failures are classed by how fast the block passed the end, read from the
 // finished trace's metrics, as a model's failure_class reads a whole record.
 struct ClassedSlider : Slider {
@@ -191,6 +184,8 @@ struct ClassedSlider : Slider {
     return *speed * nominal.mass > 0.4 ? "overrun" : "creep";  // momentum, kg m/s
   }
 };
+
+}  // namespace
 
 TEST_CASE("a model's failure class leads the outcome detail of a failed trace, and only of a failed one") {
   using P = Particle<ClassedSlider, decltype(no_uncertainty), StepPusher>;
@@ -468,12 +463,38 @@ TEST_CASE("a sensor with zero sigma draws nothing from the noise stream") {
   sampling::RandomStream used(4, 2, sampling::StreamId::sensor_noise);
   sampling::RandomStream fresh(4, 2, sampling::StreamId::sensor_noise);
   for (int i = 0; i < 10; ++i) quiet.read(world, state, 0.01 * i, 0.01, [](int) { return 0.0; }, used);
-  CHECK(same_bits(used.normal(), fresh.normal()));
+  CHECK(test::same_bits(used.normal(), fresh.normal()));
   // One noisy channel draws exactly its own: three per read for the gyro.
   SensorSuite gyro(world, {.angular_velocity = 0.1});
   gyro.read(world, state, 0.0, 0.01, [](int) { return 0.0; }, used);
   for (int i = 0; i < 3; ++i) fresh.normal();
-  CHECK(same_bits(used.normal(), fresh.normal()));
+  CHECK(test::same_bits(used.normal(), fresh.normal()));
+}
+
+TEST_CASE("each joint sensor channel names the dof its command acts on") {
+  // A floating base (dofs 0-5) carrying a hinge (dof 6) carrying a slider (dof 7).
+  ModelBuilder builder;
+  builder.add_body("base", "world", JointSpec::free("root"), solid_box(100.0, Vector3(0.2, 0.2, 0.2)));
+  builder.add_body("arm", "base", JointSpec::revolute("hinge", Vector3::UnitY()), solid_box(100.0, Vector3(0.1, 0.1, 0.3)));
+  builder.add_body("tip", "arm", JointSpec::prismatic("slide", Vector3::UnitZ()), solid_sphere(100.0, 0.05));
+  Model model = builder.build();
+  geometry::CollisionModel collision(model);
+  const World world(std::move(model), std::move(collision));
+  State state = State::neutral(world.model());
+  state.q(7) = 0.25;   // the hinge's angle follows the base's 7 configuration entries
+  state.q(8) = -0.1;   // the slider's extension
+  state.v(6) = 1.5;
+  state.v(7) = -0.5;
+  SensorSuite sensors(world, {});
+  sampling::RandomStream stream(1, 0, sampling::StreamId::sensor_noise);
+  const SensorReadings& readings = sensors.read(world, state, 0.0, 0.01, [](int) { return 0.0; }, stream);
+  REQUIRE(readings.joint_dof.size() == 2);
+  CHECK(readings.joint_dof[0] == 6);
+  CHECK(readings.joint_dof[1] == 7);
+  CHECK(readings.joint_position(0) == 0.25);
+  CHECK(readings.joint_position(1) == -0.1);
+  CHECK(readings.joint_velocity(0) == state.v(readings.joint_dof[0]));
+  CHECK(readings.joint_velocity(1) == state.v(readings.joint_dof[1]));
 }
 
 TEST_CASE("meaningless particle options and initial states are refused naming the field") {
@@ -513,3 +534,5 @@ TEST_CASE("meaningless particle options and initial states are refused naming th
   CHECK(trace.outcome == Outcome::numerical_failure);
   CHECK(trace.outcome_detail.find("quaternion of free joint 'left_root'") != std::string::npos);
 }
+
+}  // namespace test_particle

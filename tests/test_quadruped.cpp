@@ -5,12 +5,15 @@
 #include <partrace/particle.hpp>
 #include <partrace/robots/quadruped/quadruped.hpp>
 
+#include "fixtures/trace_equality.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <vector>
+
+namespace test_quadruped {
 
 using namespace partrace;
 using namespace partrace::robots::quadruped;
@@ -68,23 +71,6 @@ double travelled_arc(const Trace& trace, double period) {
     arc += std::hypot(trace.telemetry.at(i, 3) - trace.telemetry.at(i - stride, 3), trace.telemetry.at(i, 4) - trace.telemetry.at(i - stride, 4));
   }
   return arc;
-}
-
-bool same_bits(const double a, const double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-
-// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
-bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
-        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
-      return false;
-    }
-    for (int k = 0; k < 3; ++k) {
-      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
-    }
-  }
-  return true;
 }
 
 // The joint angles (rad) a controller's joint PD drives leg `leg` to, read back from its first
@@ -222,13 +208,9 @@ TEST_CASE("a short Links ensemble is bit-identical on 1 and 2 threads") {
   REQUIRE(serial.size() == 3);
   REQUIRE(parallel.size() == 3);
   for (std::size_t i = 0; i < serial.size(); ++i) {
-    CHECK(serial[i].outcome == parallel[i].outcome);
-    REQUIRE(serial[i].final_state.size() == parallel[i].final_state.size());
-    CHECK(std::memcmp(serial[i].final_state.data(), parallel[i].final_state.data(), serial[i].final_state.size() * sizeof(double)) == 0);
-    REQUIRE(serial[i].telemetry.values.size() == parallel[i].telemetry.values.size());
-    CHECK(std::memcmp(serial[i].telemetry.values.data(), parallel[i].telemetry.values.data(),
-                      serial[i].telemetry.values.size() * sizeof(double)) == 0);
     CHECK(serial[i].events.size() > 0);
-    CHECK(same_events(serial[i].events, parallel[i].events));
+    CHECK(test::first_trace_difference(serial[i], parallel[i]) == "");
   }
 }
+
+}  // namespace test_quadruped

@@ -13,6 +13,8 @@
 #include <cmath>
 #include <string>
 
+namespace test_robustness {
+
 using namespace partrace;
 
 namespace {
@@ -166,3 +168,5 @@ TEST_CASE("scene fuzz slice: random drops and throws at dt <= 2 ms end no step n
   // bring these to zero; benchmarks/robustness counts them).
   CHECK(drops.failure_reported == drops.failures["contact_solver_failure"]);
 }
+
+}  // namespace test_robustness

@@ -21,6 +21,8 @@
 #include <utility>
 #include <vector>
 
+namespace test_sampling {
+
 using namespace partrace;
 
 namespace {
@@ -609,3 +611,5 @@ TEST_CASE("design fields map unit coordinates through each field's quantile") {
   CHECK(invalid_argument_message([&] { map.params(nominal, std::array{1.5, 0.0, 0.0, 0.0, 0.0, 0.0}); }) ==
         "field 'length': uniform: the quantile's probability must be in [0, 1], got 1.5");
 }
+
+}  // namespace test_sampling

@@ -19,6 +19,8 @@
 #include <span>
 #include <vector>
 
+namespace test_search {
+
 using namespace partrace;
 using namespace partrace::search;
 
@@ -382,3 +384,5 @@ TEST_CASE("search: --until-ci grows each group in batches until its interval is 
   CHECK(finished.size() + rest.size() == serial.size());
   CHECK_THROWS_WITH_AS(run_until_interval(ensemble, StoppingRule{1.5, 0}, {}), doctest::Contains("1.5"), std::invalid_argument);
 }
+
+}  // namespace test_search

@@ -13,13 +13,16 @@
 #include <partrace/robots/walker/walker.hpp>
 #include <partrace/sampling.hpp>
 
+#include "fixtures/trace_equality.hpp"
+
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
+
+namespace test_walker {
 
 using namespace partrace;
 using namespace partrace::robots::walker;
@@ -45,23 +48,6 @@ std::string validation_error(const Params& params) {
     return error.what();
   }
   return "";
-}
-
-bool same_bits(const double a, const double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
-
-// Whether two traces' contact events agree bit for bit: time, kind, pair, bodies, point, normal, impulse.
-bool same_events(const std::vector<TraceEvent>& a, const std::vector<TraceEvent>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!same_bits(a[i].time, b[i].time) || a[i].kind != b[i].kind || a[i].shape_a != b[i].shape_a || a[i].shape_b != b[i].shape_b ||
-        a[i].body_a != b[i].body_a || a[i].body_b != b[i].body_b || !same_bits(a[i].impulse, b[i].impulse)) {
-      return false;
-    }
-    for (int k = 0; k < 3; ++k) {
-      if (!same_bits(a[i].point(k), b[i].point(k)) || !same_bits(a[i].normal(k), b[i].normal(k))) return false;
-    }
-  }
-  return true;
 }
 
 double relative_error(double measured, double expected) { return std::abs(measured - expected) / std::abs(expected); }
@@ -353,11 +339,8 @@ TEST_CASE("walker particles: a short run is bit-identical on 1 and 2 threads") {
   const std::vector<Trace> two = ensemble.run({.threads = 2});
   REQUIRE(one.size() == two.size());
   for (std::size_t i = 0; i < one.size(); ++i) {
-    CHECK(one[i].end_time == two[i].end_time);
-    CHECK(one[i].final_state == two[i].final_state);
-    CHECK(one[i].telemetry.values == two[i].telemetry.values);
     CHECK(one[i].events.size() > 0);
-    CHECK(same_events(one[i].events, two[i].events));
+    CHECK(test::first_trace_difference(one[i], two[i]) == "");
   }
 }
 
@@ -409,3 +392,5 @@ TEST_CASE("walker: legs of unequal mass walk from their two-stride cycle, not fr
   CHECK(fell.outcome == WalkOutcome::fell);
   CHECK_THROWS_WITH_AS(CycleMap(params, 3), doctest::Contains("strides must be 1 or 2"), std::invalid_argument);
 }
+
+}  // namespace test_walker

@@ -2,6 +2,7 @@
 /// \file
 /// The math layer: frames, transforms, spatial vectors, inertias, quaternions.
 
+#include <partrace/math/field_check.hpp>
 #include <partrace/math/frames.hpp>
 #include <partrace/math/inertia.hpp>
 #include <partrace/math/quaternion.hpp>

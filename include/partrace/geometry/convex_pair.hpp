@@ -82,6 +82,73 @@ inline void add_if_within(const DistanceResult& result, double margin, ContactMa
   }
 }
 
+/// A bounded shape placed in the world and seen only through its support functions. Every pair
+/// of shape types goes through this one type, so that GJK, MPR and the penetration refinement
+/// are compiled once instead of once per pair of shape types; the support functions are reached
+/// through a pointer, for the same values an inlined call would give.
+struct PlacedConvex {
+  const void* shape = nullptr;                                     ///< the shape (its type is known to the pointers below)
+  Vector3 (*core_support_in_shape)(const void*, const Vector3&) = nullptr;  ///< core support point, shape frame (m)
+  Vector3 (*full_support_in_shape)(const void*, const Vector3&) = nullptr;  ///< full support point, shape frame (m)
+  Transform X_WS;                                                  ///< the shape's pose in the world
+  double sweep_radius = 0.0;                                       ///< m, the radius swept over the core
+  double bounding_radius = 0.0;                                    ///< m, about the shape-frame origin
+  Vector3 interior = Vector3::Zero();                              ///< a world point inside the shape, where MPR starts (m)
+
+  template <typename S>
+  static PlacedConvex of(const S& shape, const Transform& X_WS) {
+    PlacedConvex placed;
+    placed.shape = &shape;
+    placed.core_support_in_shape = [](const void* s, const Vector3& d) { return detail::core_support(*static_cast<const S*>(s), d); };
+    placed.full_support_in_shape = [](const void* s, const Vector3& d) { return detail::full_support(*static_cast<const S*>(s), d); };
+    placed.X_WS = X_WS;
+    placed.sweep_radius = detail::sweep_radius(shape);
+    placed.bounding_radius = bounding_radius_of(shape);
+    placed.interior = interior_point(shape, X_WS);
+    return placed;
+  }
+  /// The core's support point along world direction `d` (world, m).
+  Vector3 core_support(const Vector3& d) const { return X_WS.apply(core_support_in_shape(shape, X_WS.rotation.transpose() * d)); }
+  /// The full shape's support point along world direction `d` (world, m).
+  Vector3 full_support(const Vector3& d) const { return X_WS.apply(full_support_in_shape(shape, X_WS.rotation.transpose() * d)); }
+};
+
+/// `convex_signed_distance` of two placed shapes.
+inline DistanceResult placed_signed_distance(const PlacedConvex& a, const PlacedConvex& b, double stop_beyond) {
+  auto core_a = [&](const Vector3& d) { return a.core_support(d); };
+  auto core_b = [&](const Vector3& d) { return b.core_support(d); };
+  const GjkResult core = gjk_distance(core_a, core_b, a.interior - b.interior, stop_beyond + a.sweep_radius + b.sweep_radius);
+
+  DistanceResult result;
+  const Vector3 centre_line = b.interior - a.interior;
+  const Vector3 fallback_normal = centre_line.squaredNorm() > 0.0 ? Vector3(centre_line.normalized()) : Vector3::UnitZ();
+  if (!core.overlapping) {
+    const Vector3 gap = core.point_on_b - core.point_on_a;
+    result.normal = gap.squaredNorm() > 0.0 ? Vector3(gap.normalized()) : fallback_normal;
+    result.distance = core.distance - a.sweep_radius - b.sweep_radius;
+    result.point_on_a = core.point_on_a + a.sweep_radius * result.normal;
+    result.point_on_b = core.point_on_b - b.sweep_radius * result.normal;
+    return result;
+  }
+  auto full_a = [&](const Vector3& d) { return a.full_support(d); };
+  auto full_b = [&](const Vector3& d) { return b.full_support(d); };
+  const Penetration penetration = mpr_penetration(full_a, a.interior, full_b, b.interior);
+  if (penetration.overlapping && penetration.direction.squaredNorm() > 0.0) {
+    result.normal = penetration.direction;
+    result.distance = -penetration.depth;
+    result.point_on_a = penetration.position + (0.5 * penetration.depth) * result.normal;
+    result.point_on_b = penetration.position - (0.5 * penetration.depth) * result.normal;
+  } else {
+    // The cores touch and MPR found no depth beyond them: only the swept radii overlap.
+    result.normal = fallback_normal;
+    result.distance = -(a.sweep_radius + b.sweep_radius);
+    result.point_on_a = core.point_on_a + a.sweep_radius * result.normal;
+    result.point_on_b = core.point_on_b - b.sweep_radius * result.normal;
+  }
+  const double clearance = 0.01 * std::min(a.bounding_radius, b.bounding_radius);
+  return refine_penetration(full_a, full_b, result, clearance);
+}
+
 }  // namespace detail
 
 /// Signed distance of two bounded convex shapes `a` at `X_WA` and `b` at `X_WB` (see
@@ -94,42 +161,7 @@ DistanceResult convex_signed_distance(const A& a, const Transform& X_WA, const B
                                       double stop_beyond = std::numeric_limits<double>::infinity()) {
   static_assert(!std::is_same_v<A, HalfSpace> && !std::is_same_v<B, HalfSpace>,
                 "A half-space is unbounded: use the closed-form half-space pair tests instead.");
-  const double radius_a = detail::sweep_radius(a);
-  const double radius_b = detail::sweep_radius(b);
-  auto core_a = [&](const Vector3& d) { return X_WA.apply(detail::core_support(a, X_WA.rotation.transpose() * d)); };
-  auto core_b = [&](const Vector3& d) { return X_WB.apply(detail::core_support(b, X_WB.rotation.transpose() * d)); };
-  const Vector3 interior_a = detail::interior_point(a, X_WA);
-  const Vector3 interior_b = detail::interior_point(b, X_WB);
-  const GjkResult core = gjk_distance(core_a, core_b, interior_a - interior_b, stop_beyond + radius_a + radius_b);
-
-  DistanceResult result;
-  const Vector3 centre_line = interior_b - interior_a;
-  const Vector3 fallback_normal = centre_line.squaredNorm() > 0.0 ? Vector3(centre_line.normalized()) : Vector3::UnitZ();
-  if (!core.overlapping) {
-    const Vector3 gap = core.point_on_b - core.point_on_a;
-    result.normal = gap.squaredNorm() > 0.0 ? Vector3(gap.normalized()) : fallback_normal;
-    result.distance = core.distance - radius_a - radius_b;
-    result.point_on_a = core.point_on_a + radius_a * result.normal;
-    result.point_on_b = core.point_on_b - radius_b * result.normal;
-    return result;
-  }
-  auto full_a = [&](const Vector3& d) { return X_WA.apply(detail::full_support(a, X_WA.rotation.transpose() * d)); };
-  auto full_b = [&](const Vector3& d) { return X_WB.apply(detail::full_support(b, X_WB.rotation.transpose() * d)); };
-  const detail::Penetration penetration = detail::mpr_penetration(full_a, interior_a, full_b, interior_b);
-  if (penetration.overlapping && penetration.direction.squaredNorm() > 0.0) {
-    result.normal = penetration.direction;
-    result.distance = -penetration.depth;
-    result.point_on_a = penetration.position + (0.5 * penetration.depth) * result.normal;
-    result.point_on_b = penetration.position - (0.5 * penetration.depth) * result.normal;
-  } else {
-    // The cores touch and MPR found no depth beyond them: only the swept radii overlap.
-    result.normal = fallback_normal;
-    result.distance = -(radius_a + radius_b);
-    result.point_on_a = core.point_on_a + radius_a * result.normal;
-    result.point_on_b = core.point_on_b - radius_b * result.normal;
-  }
-  const double clearance = 0.01 * std::min(detail::bounding_radius_of(a), detail::bounding_radius_of(b));
-  return detail::refine_penetration(full_a, full_b, result, clearance);
+  return detail::placed_signed_distance(detail::PlacedConvex::of(a, X_WA), detail::PlacedConvex::of(b, X_WB), stop_beyond);
 }
 
 /// Adds the contact of the general convex pair to `out` when its signed distance is below

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct SensorReadings {
   double time = 0.0;                               ///< s, when read
   Eigen::VectorXd joint_position;                  ///< rad or m, one per actuated-type dof
   Eigen::VectorXd joint_velocity;                  ///< rad/s or m/s
+  /// Per joint channel i, the generalised-velocity index (dof) it reads, which is also where the
+  /// command (one entry per dof) acts on that joint: `command(joint_dof[i])` drives channel i.
+  std::span<const int> joint_dof;
   Quaternion orientation = Quaternion::Identity(); ///< base attitude in the world
   Vector3 angular_velocity = Vector3::Zero();      ///< base angular velocity, base frame, rad/s
   Vector3 linear_acceleration = Vector3::Zero();   ///< specific force (a - g) in the base frame, m/s^2
@@ -90,6 +94,7 @@ class SensorSuite {
       return Vector3(sigma * x_draw, sigma * y_draw, sigma * z_draw);
     };
     readings_.time = time;
+    readings_.joint_dof = joint_dofs_;
     for (std::size_t i = 0; i < joint_dofs_.size(); ++i) {
       const int dof = joint_dofs_[i];
       readings_.joint_position(static_cast<Eigen::Index>(i)) = x.q(model.bodies[model.dof_body[dof]].q_index) + noise(noise_.joint_position);

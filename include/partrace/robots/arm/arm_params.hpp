@@ -30,6 +30,7 @@
 /// from straight down toward +x, closing along y), keeping the seed whose plans run smoothest.
 
 #include <partrace/contact/contact_settings.hpp>
+#include <partrace/math/field_check.hpp>
 #include <partrace/math/frames.hpp>
 
 #include <array>
@@ -132,52 +133,49 @@ struct Params {
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const {
-    auto positive = [](std::string_view name, double value) {
-      if (!(std::isfinite(value) && value > 0.0)) throw std::invalid_argument("arm::Params: " + std::string(name) + " must be positive and finite, got " + std::to_string(value));
-    };
-    auto finite = [](std::string_view name, double value) {
-      if (!std::isfinite(value)) throw std::invalid_argument("arm::Params: " + std::string(name) + " must be finite");
-    };
-    positive("base_size", base_size);
-    positive("base_mass", base_mass);
-    for (double length : link_length) positive("link_length", length);
-    positive("link_width", link_width);
-    positive("link_density", link_density);
-    for (const Vector3& axis : joint_axis) {
-      if (!(axis.allFinite() && axis.norm() > 1e-9)) throw std::invalid_argument("arm::Params: joint_axis must be finite and non-zero");
+    const FieldCheck check("arm::Params");
+    check.positive("base_size", base_size);
+    check.positive("base_mass", base_mass);
+    check.positive("link_length", link_length);
+    check.positive("link_width", link_width);
+    check.positive("link_density", link_density);
+    for (std::size_t j = 0; j < joint_axis.size(); ++j) {
+      const double length = joint_axis[j].norm();
+      check.require(joint_axis[j].allFinite() && length > 1e-9, "joint_axis[" + std::to_string(j) + "]", length, "a finite non-zero axis");
     }
-    for (double offset : joint_zero_offset) finite("joint_zero_offset", offset);
-    for (double angle : start_arm_angles) finite("start_arm_angles", angle);
-    positive("arm_armature", arm_armature);
-    positive("finger_armature", finger_armature);
-    finite("joint_damping", joint_damping);
-    positive("proximal_length", proximal_length);
-    positive("distal_length", distal_length);
-    positive("finger_width", finger_width);
-    positive("finger_link_mass", finger_link_mass);
-    positive("tip_radius", tip_radius);
-    for (int k = 0; k < 3; ++k) positive("pad_size", pad_size(k));
-    if (pad_size.x() > distal_length) throw std::invalid_argument("arm::Params: pad_size's length must not exceed distal_length");
-    positive("ball_radius", ball_radius);
-    positive("ball_mass", ball_mass);
-    positive("table_top_height", table_top_height);
-    for (double extent : table_extent) positive("table_extent", extent);
-    positive("lift_height", lift_height);
-    positive("hold_duration", hold_duration);
-    positive("approach_height", approach_height);
-    positive("side_offset", side_offset);
-    positive("gains.period", gains.period);
-    positive("gains.cruise_speed", gains.cruise_speed);
-    positive("gains.turn_rate", gains.turn_rate);
-    positive("gains.shortest_move", gains.shortest_move);
-    positive("gains.close_duration", gains.close_duration);
-    positive("gains.ik_sample_spacing", gains.ik_sample_spacing);
-    for (double value : {finger_friction, ball_friction, table_friction}) {
-      if (!(std::isfinite(value) && value >= 0.0)) throw std::invalid_argument("arm::Params: friction must be finite and >= 0");
-    }
-    if (!(std::abs(ball_radius + tip_radius - finger_base_offset) < proximal_length)) {
-      throw std::invalid_argument("arm::Params: the fingers cannot reach the ball's surface (|ball_radius + tip_radius - finger_base_offset| >= proximal_length)");
-    }
+    check.finite("joint_zero_offset", joint_zero_offset);
+    check.finite("start_arm_angles", start_arm_angles);
+    check.positive("arm_armature", arm_armature);
+    check.positive("finger_armature", finger_armature);
+    check.non_negative("joint_damping", joint_damping);
+    check.positive("proximal_length", proximal_length);
+    check.positive("distal_length", distal_length);
+    check.positive("finger_width", finger_width);
+    check.positive("finger_link_mass", finger_link_mass);
+    check.positive("tip_radius", tip_radius);
+    check.positive("pad_size", pad_size);
+    check.require(pad_size.x() <= distal_length, "pad_size[0]", pad_size.x(), "a pad no longer than distal_length");
+    check.positive("ball_radius", ball_radius);
+    check.positive("ball_mass", ball_mass);
+    check.positive("table_top_height", table_top_height);
+    check.positive("table_extent", table_extent);
+    check.positive("lift_height", lift_height);
+    check.positive("hold_duration", hold_duration);
+    check.positive("approach_height", approach_height);
+    check.positive("side_offset", side_offset);
+    check.positive("gains.period", gains.period);
+    check.positive("gains.cruise_speed", gains.cruise_speed);
+    check.positive("gains.turn_rate", gains.turn_rate);
+    check.positive("gains.shortest_move", gains.shortest_move);
+    check.positive("gains.close_duration", gains.close_duration);
+    check.positive("gains.ik_sample_spacing", gains.ik_sample_spacing);
+    check.non_negative("finger_friction", finger_friction);
+    check.non_negative("ball_friction", ball_friction);
+    check.non_negative("table_friction", table_friction);
+    const double reach = std::abs(ball_radius + tip_radius - finger_base_offset);
+    check.require(reach < proximal_length, "|ball_radius + tip_radius - finger_base_offset|", reach,
+                  "less than proximal_length, or the fingers cannot reach the ball's surface");
+    check.nested("contact", contact);
   }
 };
 

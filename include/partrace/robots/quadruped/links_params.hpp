@@ -12,11 +12,12 @@
 /// steel-and-servo links are denser than the paper's sampled ranges, which would make a 1.6 kg
 /// robot, so the uncertainty is applied relative to these values instead.
 
+#include <partrace/math/field_check.hpp>
 #include <partrace/robots/quadruped/leg_kinematics.hpp>
 
 #include <array>
 #include <cmath>
-#include <sstream>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -155,59 +156,45 @@ inline double total_mass(const Params& params) {
 }
 
 inline void Params::validate() const {
-  auto fail = [](const std::string& field, double value, const char* need) {
-    std::ostringstream message;
-    message << "Links::Params: " << field << " = " << value << " is invalid; need " << need;
-    throw std::invalid_argument(message.str());
-  };
-  auto positive = [&](const std::string& field, double value) {
-    if (!(std::isfinite(value) && value > 0.0)) fail(field, value, "a finite value > 0");
-  };
-  auto finite = [&](const std::string& field, double value) {
-    if (!std::isfinite(value)) fail(field, value, "a finite value");
-  };
-  auto indexed = [](const char* name, int i) { return std::string(name) + "[" + std::to_string(i) + "]"; };
-  positive("base_density", base_density);
-  for (int i = 0; i < 3; ++i) positive(indexed("base_size", i), base_size(i));
-  for (int i = 0; i < 3; ++i) finite(indexed("hip_position", i), hip_position(i));
-  for (int leg = 0; leg < leg_count; ++leg) {
-    for (const auto& [name, values] : {std::pair{"hip_length", &hip_length}, std::pair{"thigh_length", &thigh_length},
-                                       std::pair{"shin_length", &shin_length}, std::pair{"hip_radius", &hip_radius},
-                                       std::pair{"thigh_radius", &thigh_radius}, std::pair{"shin_radius", &shin_radius},
-                                       std::pair{"foot_radius", &foot_radius}, std::pair{"hip_density", &hip_density},
-                                       std::pair{"thigh_density", &thigh_density}, std::pair{"shin_density", &shin_density},
-                                       std::pair{"foot_density", &foot_density}}) {
-      positive(indexed(name, leg), (*values)[leg]);
-    }
+  const FieldCheck check("Links::Params");
+  check.positive("base_density", base_density);
+  check.positive("base_size", base_size);
+  check.finite("hip_position", hip_position);
+  for (const auto& [name, values] : {std::pair{"hip_length", &hip_length}, std::pair{"thigh_length", &thigh_length},
+                                     std::pair{"shin_length", &shin_length}, std::pair{"hip_radius", &hip_radius},
+                                     std::pair{"thigh_radius", &thigh_radius}, std::pair{"shin_radius", &shin_radius},
+                                     std::pair{"foot_radius", &foot_radius}, std::pair{"hip_density", &hip_density},
+                                     std::pair{"thigh_density", &thigh_density}, std::pair{"shin_density", &shin_density},
+                                     std::pair{"foot_density", &foot_density}}) {
+    check.positive(name, *values);
   }
   for (int j = 0; j < joint_count; ++j) {
-    if (!(joint_axis[j].allFinite() && joint_axis[j].norm() > 0.5)) fail(indexed("joint_axis", j), joint_axis[j].norm(), "a finite unit axis");
-    finite(indexed("joint_zero_offset", j), joint_zero_offset[j]);
-    finite(indexed("initial_joint_angles", j), initial_joint_angles[j]);
-    finite(indexed("initial_joint_velocities", j), initial_joint_velocities[j]);
+    const double length = joint_axis[j].norm();
+    check.require(joint_axis[j].allFinite() && length > 0.5, "joint_axis[" + std::to_string(j) + "]", length, "a finite unit axis");
   }
-  if (!(std::isfinite(joint_armature) && joint_armature >= 0.0)) fail("joint_armature", joint_armature, "a finite value >= 0");
-  if (!(std::isfinite(joint_damping) && joint_damping >= 0.0)) fail("joint_damping", joint_damping, "a finite value >= 0");
-  if (!(std::isfinite(ground_friction) && ground_friction >= 0.0)) fail("ground_friction", ground_friction, "a finite value >= 0");
-  positive("curb_height", curb_height);
-  positive("curb_depth", curb_depth);
-  positive("curb_length", curb_length);
-  for (int i = 0; i < 2; ++i) finite(indexed("curb_centre", i), curb_centre(i));
-  finite("curb_heading", curb_heading);
-  for (int i = 0; i < 3; ++i) {
-    finite(indexed("initial_base_offset", i), initial_base_offset(i));
-    finite(indexed("initial_base_rotation", i), initial_base_rotation(i));
-    finite(indexed("initial_base_velocity", i), initial_base_velocity(i));
-    finite(indexed("initial_base_angular_velocity", i), initial_base_angular_velocity(i));
-  }
-  positive("gait_period", gait_period);
-  if (!(std::isfinite(step_height) && step_height >= 0.0)) fail("step_height", step_height, "a finite value >= 0");
-  if (!(std::isfinite(sway) && sway >= 0.0)) fail("sway", sway, "a finite value >= 0");
-  finite("forward_speed", forward_speed);
-  finite("yaw_rate", yaw_rate);
-  positive("control_period", control_period);
-  positive("joint_stiffness", joint_stiffness);
-  if (!(std::isfinite(joint_damping_gain) && joint_damping_gain >= 0.0)) fail("joint_damping_gain", joint_damping_gain, "a finite value >= 0");
+  check.finite("joint_zero_offset", joint_zero_offset);
+  check.finite("initial_joint_angles", initial_joint_angles);
+  check.finite("initial_joint_velocities", initial_joint_velocities);
+  check.non_negative("joint_armature", joint_armature);
+  check.non_negative("joint_damping", joint_damping);
+  check.non_negative("ground_friction", ground_friction);
+  check.positive("curb_height", curb_height);
+  check.positive("curb_depth", curb_depth);
+  check.positive("curb_length", curb_length);
+  check.finite("curb_centre", curb_centre);
+  check.finite("curb_heading", curb_heading);
+  check.finite("initial_base_offset", initial_base_offset);
+  check.finite("initial_base_rotation", initial_base_rotation);
+  check.finite("initial_base_velocity", initial_base_velocity);
+  check.finite("initial_base_angular_velocity", initial_base_angular_velocity);
+  check.positive("gait_period", gait_period);
+  check.non_negative("step_height", step_height);
+  check.non_negative("sway", sway);
+  check.finite("forward_speed", forward_speed);
+  check.finite("yaw_rate", yaw_rate);
+  check.positive("control_period", control_period);
+  check.positive("joint_stiffness", joint_stiffness);
+  check.non_negative("joint_damping_gain", joint_damping_gain);
 }
 
 }  // namespace partrace::robots::quadruped

@@ -15,11 +15,11 @@
 /// x downhill, z normal to the ramp, gravity (sin alpha, 0, -cos alpha).
 
 #include <partrace/contact/contact_settings.hpp>
+#include <partrace/math/field_check.hpp>
 #include <partrace/math/inertia.hpp>
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -101,34 +101,22 @@ inline Vector3 left_leg_com(const Params& params) { return {params.xcm, params.y
 inline Vector3 right_leg_com(const Params& params) { return {params.xcm, -params.ycm, params.zcm}; }
 
 inline void Params::validate() const {
-  auto fail = [](std::string_view field, double value, std::string_view need) {
-    std::ostringstream message;
-    message << "walker::Params: " << field << " = " << value << " is invalid; need " << need;
-    throw std::invalid_argument(message.str());
-  };
-  const std::pair<std::string_view, double> all_fields[] = {
+  const FieldCheck check("walker::Params");
+  const std::pair<std::string_view, double> every_field[] = {
       {"Ixx", Ixx}, {"Iyy", Iyy}, {"Izz", Izz}, {"Ixy", Ixy}, {"Ixz", Ixz}, {"Iyz", Iyz}, {"m1", m1}, {"alpha", alpha},
       {"xcm", xcm}, {"ycm", ycm}, {"zcm", zcm}, {"l", l},     {"w", w},     {"r", r},     {"m2", m2}, {"friction", friction},
       {"restitution", restitution}, {"time_step", time_step}};
-  for (const auto& [field, value] : all_fields) {
-    if (!std::isfinite(value)) fail(field, value, "a finite value");
-  }
+  for (const auto& [field, value] : every_field) check.finite(field, value);
   const std::pair<std::string_view, double> positive_fields[] = {{"m1", m1}, {"m2", m2}, {"l", l}, {"w", w}, {"r", r},
                                                                  {"Ixx", Ixx}, {"Iyy", Iyy}, {"Izz", Izz}, {"time_step", time_step}};
-  for (const auto& [field, value] : positive_fields) {
-    if (!(value > 0.0)) fail(field, value, "a value > 0");
-  }
-  if (!(r < l)) fail("r", r, "a foot radius smaller than the leg length l");
-  if (!(std::abs(alpha) < 0.5 * std::numbers::pi)) fail("alpha", alpha, "a slope in (-pi/2, pi/2)");
-  if (friction < 0.0) fail("friction", friction, "a value >= 0");
-  if (!(restitution >= 0.0 && restitution <= 1.0)) fail("restitution", restitution, "a value in [0, 1]");
+  for (const auto& [field, value] : positive_fields) check.positive(field, value);
+  check.require(r < l, "r", r, "a foot radius smaller than the leg length l");
+  check.require(std::abs(alpha) < 0.5 * std::numbers::pi, "alpha", alpha, "a slope in (-pi/2, pi/2)");
+  check.non_negative("friction", friction);
+  check.within("restitution", restitution, 0.0, 1.0);
   validate_rotational_inertia(left_leg_inertia(*this),
                               "walker::Params: Ixx, Iyy, Izz, Ixy, Ixz, Iyz (padded by inertia_diagonal_padding)");
-  try {
-    contact.validate();
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(std::string("walker::Params: contact: ") + error.what());
-  }
+  check.nested("contact", contact);
 }
 
 }  // namespace partrace::robots::walker
