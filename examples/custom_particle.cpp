@@ -43,10 +43,10 @@ struct CartPole {
     x.q(1) = p.initial_angle;
     return x;
   }
-  static std::vector<std::string> channel_names() { return {"angle", "cart_position"}; }
-  static void record(const World&, const State& x, double, std::span<double> channels) {
-    channels[0] = x.q(1);
-    channels[1] = x.q(0);
+  // The telemetry: each channel named where it is written.
+  static void record(const World&, const State& x, double, TelemetryChannels& channels) {
+    channels.add("angle", x.q(1));          // rad
+    channels.add("cart_position", x.q(0));  // m
   }
   // The task fails when the pole has fallen past 80 degrees.
   static std::optional<std::string> failure(const World&, const State& x, double) {

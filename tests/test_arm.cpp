@@ -47,7 +47,7 @@ Transform planned_hand(const Params& params, double time) {
 Trace synthetic_failure(const std::vector<std::pair<double, Vector3>>& ball, std::vector<TraceEvent> events, bool held) {
   Trace trace;
   trace.outcome = Outcome::failure;
-  trace.telemetry.channel_names = Arm::channel_names();
+  trace.telemetry.channel_names = {"ball_x", "ball_y", "ball_z", "gripper_opening"};
   for (const auto& [time, centre] : ball) {
     trace.telemetry.times.push_back(time);
     trace.telemetry.values.insert(trace.telemetry.values.end(), {centre.x(), centre.y(), centre.z(), 0.05});
@@ -74,7 +74,7 @@ TEST_CASE("the arm has 11 robot dofs plus the ball's free joint") {
   CHECK(world.model().nq == robot_dof + 7);
   CHECK(world.model().nv == robot_dof + 6);
   CHECK(robot_model(nominal()).nv == robot_dof);
-  CHECK(Arm::channel_names().size() == 4);
+  CHECK(partrace::detail::channel_names<Arm>(nominal(), world) == std::vector<std::string>{"ball_x", "ball_y", "ball_z", "gripper_opening"});
   Params bad = nominal();
   bad.ball_radius = -1.0;
   CHECK_THROWS_AS(build_world(bad), std::invalid_argument);

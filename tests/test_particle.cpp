@@ -329,6 +329,36 @@ TEST_CASE("bad ensemble input is refused before anything runs") {
 }
 
 namespace {
+// The slider with its channels named where they are written; and one that swaps two after 0.1 s.
+struct NamedSlider : Slider {
+  static void record(const World&, const State& x, double, TelemetryChannels& channels) {
+    channels.add("position", x.q(0));  // m
+    channels.add("velocity", x.v(0));  // m/s
+  }
+};
+struct SwappingSlider : Slider {
+  static void record(const World&, const State& x, double time, TelemetryChannels& channels) {
+    if (time > 0.1) channels.add("velocity", x.v(0));
+    channels.add("position", x.q(0));
+    if (time <= 0.1) channels.add("velocity", x.v(0));
+  }
+};
+}  // namespace
+
+TEST_CASE("telemetry named where it is written gives the traces of a name list, and a change of order stops the run") {
+  ParticleOptions options;
+  options.duration = 0.3;
+  const Trace listed = Particle<Slider, decltype(slider_uncertainty), StepPusher>(slider_uncertainty, {}, options).run(3, 1);
+  const Trace named = Particle<NamedSlider, decltype(slider_uncertainty), StepPusher>(slider_uncertainty, {}, options).run(3, 1);
+  CHECK(named.telemetry.channel_names == std::vector<std::string>{"position", "velocity"});
+  CHECK(named.telemetry.sample_count() > 20);
+  CHECK(test::first_trace_difference(listed, named) == "");
+  using Swapping = Particle<SwappingSlider, decltype(slider_uncertainty), StepPusher>;
+  CHECK_THROWS_WITH_AS(Swapping(slider_uncertainty, {}, options).run(3, 1),
+                       doctest::Contains("channel 'velocity' added where 'position' was declared"), std::logic_error);
+}
+
+namespace {
 // A controller with a programming error: it writes past the command's end.
 struct OutOfRangeController {
   explicit OutOfRangeController(const Slider::Params&) {}

@@ -7,4 +7,5 @@
 #include <partrace/particle/ensemble.hpp>
 #include <partrace/particle/particle.hpp>
 #include <partrace/particle/sensors.hpp>
+#include <partrace/particle/telemetry_channels.hpp>
 #include <partrace/particle/trace.hpp>

@@ -11,8 +11,11 @@
 ///     throw std::exception: the particle then ends as a numerical failure); it may return a
 ///     `TraceStart` instead, the state plus labels found while making it (e.g. whether the
 ///     particle has a stable walking cycle), which lead the trace's metrics;
-///   - `static std::vector<std::string> channel_names()`: the telemetry channels;
-///   - `static void record(const World&, const State&, double time, std::span<double> channels)`;
+///   - its telemetry: `static void record(const World&, const State&, double time,
+///     TelemetryChannels& channels)` calling `channels.add("name", value)` per channel
+///     (particle/telemetry_channels.hpp), or a `static std::vector<std::string> channel_names()`
+///     with `static void record(const World&, const State&, double time, std::span<double>
+///     channels)` writing them in that order;
 ///   - `static std::optional<std::string> failure(const World&, const State&, double time)`: a
 ///     task failure (a fall...) ends the trace when it returns a reason;
 ///   - optionally `static std::vector<NamedValue> metrics(const World&, const State&, double time)`
@@ -37,6 +40,7 @@
 /// command)` writing an nv-sized command.
 
 #include <partrace/particle/sensors.hpp>
+#include <partrace/particle/telemetry_channels.hpp>
 #include <partrace/particle/trace.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/world.hpp>
@@ -92,6 +96,19 @@ template <class M>
 concept Records = RecordsWithParams<M> || requires(const World& w, const State& x, double t, std::span<double> c) {
   M::record(w, x, t, c);
 };
+
+template <class M>
+concept RecordsNamedWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t, TelemetryChannels& c) {
+  M::record(p, w, x, t, c);
+};
+template <class M>
+concept RecordsNamed = RecordsNamedWithParams<M> || requires(const World& w, const State& x, double t, TelemetryChannels& c) {
+  M::record(w, x, t, c);
+};
+
+/// Telemetry named where it is written, or a list of names and a record in that order.
+template <class M>
+concept HasTelemetry = RecordsNamed<M> || (NamesChannels<M> && Records<M>);
 
 template <class M>
 concept FailsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t) {
@@ -169,7 +186,7 @@ concept HasMargin = requirement::HasMargin<M>;
 /// A model a particle can simulate (see the file comment).
 template <class M>
 concept ParticleModel = requirement::HasParams<M> && requirement::BuildsWorld<M> && requirement::HasInitialState<M> &&
-                        requirement::NamesChannels<M> && requirement::Records<M> && requirement::HasFailure<M> &&
+                        requirement::HasTelemetry<M> && requirement::HasFailure<M> &&
                         requirement::HooksWellFormed<M>;
 
 /// A controller for model M: made from the nominal Params, with a period and a control law.
@@ -190,11 +207,39 @@ TraceStart trace_start(const typename M::Params& params, const World& world) {
 
 // Calls the model's record, failure and metrics in whichever form it provides.
 template <class M>
-void record_channels(const typename M::Params& params, const World& world, const State& state, double time, std::span<double> channels) {
-  if constexpr (requirement::RecordsWithParams<M>) {
+void record_channels(const typename M::Params& params, const World& world, const State& state, double time,
+                     std::span<const std::string> names, std::span<double> channels) {
+  if constexpr (requirement::RecordsNamed<M>) {
+    TelemetryChannels writer = TelemetryChannels::writing(names, channels);
+    if constexpr (requirement::RecordsNamedWithParams<M>) {
+      M::record(params, world, state, time, writer);
+    } else {
+      M::record(world, state, time, writer);
+    }
+    writer.check_complete();
+  } else if constexpr (requirement::RecordsWithParams<M>) {
     M::record(params, world, state, time, channels);
   } else {
     M::record(world, state, time, channels);
+  }
+}
+
+// The model's telemetry channel names: its channel_names(), or the names its record adds at the
+// start of a trace of `params` in `world`.
+template <class M>
+std::vector<std::string> channel_names(const typename M::Params& params, const World& world) {
+  if constexpr (requirement::RecordsNamed<M>) {
+    std::vector<std::string> names;
+    TelemetryChannels declaring = TelemetryChannels::declaring(names);
+    const State start = trace_start<M>(params, world).state;
+    if constexpr (requirement::RecordsNamedWithParams<M>) {
+      M::record(params, world, start, 0.0, declaring);
+    } else {
+      M::record(world, start, 0.0, declaring);
+    }
+    return names;
+  } else {
+    return M::channel_names();
   }
 }
 template <class M>
@@ -252,11 +297,11 @@ consteval void check_particle_model() {
     static_assert(requirement::HasInitialState<M>,
                   "a particle model needs `static State initial_state(const Params&, const World&)` (or one returning a "
                   "TraceStart): where a trace starts");
-    static_assert(requirement::NamesChannels<M>,
-                  "a particle model needs `static std::vector<std::string> channel_names()` naming its telemetry channels");
-    static_assert(requirement::Records<M>,
+    static_assert(requirement::HasTelemetry<M>,
                   "a particle model needs `static void record([const Params&,] const World&, const State&, double time, "
-                  "std::span<double> channels)`");
+                  "TelemetryChannels& channels)` adding each telemetry channel by name, or `static std::vector<std::string> "
+                  "channel_names()` with `static void record([const Params&,] const World&, const State&, double time, "
+                  "std::span<double> channels)` writing them in that order");
     static_assert(requirement::HasFailure<M>,
                   "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const "
                   "State&, double time)`; return std::nullopt while the task goes on");

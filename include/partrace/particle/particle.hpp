@@ -108,7 +108,8 @@ class Particle {
   Particle(distributions_type distributions, params_type nominal, ParticleOptions options)
       : distributions_(std::move(distributions)), nominal_(std::move(nominal)), options_(options) {
     options_.validate();
-    Model::build_world(nominal_);
+    const World nominal_world = Model::build_world(nominal_);
+    channel_names_ = detail::channel_names<Model>(nominal_, nominal_world);
     const double period = Controller(nominal_).period();
     if (std::isfinite(period) && period > 0.0) {
       const double lag = options_.control_lag.delay + options_.control_lag.jitter;
@@ -156,7 +157,7 @@ class Particle {
     Trace trace;
     trace.index = index;
     trace.parameters = distributions_.values(truth);
-    trace.telemetry.channel_names = Model::channel_names();
+    trace.telemetry.channel_names = channel_names_;
     std::optional<World> world;
     TraceStart start_state;
     try {
@@ -241,7 +242,7 @@ class Particle {
     try {
       while (true) {
         if (next_sample() <= time + resolution) {
-          detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
+          detail::record_channels<Model>(truth, world, state, time, channel_names_, std::span<double>(channels));
           trace.telemetry.times.push_back(time);
           trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
           if (poses) poses->record(state, time);
@@ -289,6 +290,7 @@ class Particle {
   distributions_type distributions_;
   params_type nominal_;
   ParticleOptions options_;
+  std::vector<std::string> channel_names_;  // the model's telemetry channels, learnt from the nominal model
 };
 
 }  // namespace partrace

@@ -7,6 +7,7 @@
 /// ball that got away has had the hold to come to rest (or fall to the ground) where the final
 /// positions show it. Units and frames as in arm_params.hpp.
 
+#include <partrace/particle/telemetry_channels.hpp>
 #include <partrace/robots/arm/arm_failures.hpp>
 #include <partrace/robots/arm/arm_model.hpp>
 #include <partrace/robots/arm/arm_plan.hpp>
@@ -76,15 +77,13 @@ struct Arm {
   }
 
   /// Telemetry: the ball's centre (m, world) and the gripper's opening (m).
-  static std::vector<std::string> channel_names() { return {"ball_x", "ball_y", "ball_z", "gripper_opening"}; }
-
-  /// Writes the channels of channel_names() for state `x`.
-  static void record(const World& world, const State& x, double, std::span<double> channels) {
+  /// The telemetry: the ball's centre (world, m) and the gripper's opening (m).
+  static void record(const World& world, const State& x, double, TelemetryChannels& channels) {
     const Vector3 ball = ball_centre(x);
-    channels[0] = ball.x();
-    channels[1] = ball.y();
-    channels[2] = ball.z();
-    channels[3] = gripper_opening(world, x);
+    channels.add("ball_x", ball.x());
+    channels.add("ball_y", ball.y());
+    channels.add("ball_z", ball.z());
+    channels.add("gripper_opening", gripper_opening(world, x));
   }
 
   /// "ball on the ground" at any time (its lowest point within ground_margin of z = 0); from

@@ -122,15 +122,15 @@ struct Links {
   }
 
   /// Telemetry: base roll, pitch, yaw (rad) and base position x, y, z (m).
-  static std::vector<std::string> channel_names() { return {"roll", "pitch", "yaw", "x", "y", "z"}; }
-
-  /// Writes the channels of `channel_names` for `state`.
-  static void record(const World&, const State& state, double, std::span<double> channels) {
+  /// The telemetry: the base's roll, pitch and yaw (rad) and its position x, y, z (world, m).
+  static void record(const World&, const State& state, double, TelemetryChannels& channels) {
     const Vector3 angles = roll_pitch_yaw(detail::base_attitude(state).toRotationMatrix());
-    for (int i = 0; i < 3; ++i) {
-      channels[i] = angles(i);
-      channels[3 + i] = state.q(i);
-    }
+    channels.add("roll", angles(0));
+    channels.add("pitch", angles(1));
+    channels.add("yaw", angles(2));
+    channels.add("x", state.q(0));
+    channels.add("y", state.q(1));
+    channels.add("z", state.q(2));
   }
 
   /// A fall: the base rolled (or pitched) beyond pi/2, so that its top faces the ground.

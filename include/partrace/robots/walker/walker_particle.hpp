@@ -82,15 +82,14 @@ struct WalkerModel {
   }
 
   /// Telemetry: roll and yaw of the hinge axis (rad), hip height and foot heights (l).
-  static std::vector<std::string> channel_names() { return {"roll", "yaw", "hip_height", "left_foot_height", "right_foot_height"}; }
-
-  static void record(const Params& params, const World&, const State& state, double, std::span<double> channels) {
+  /// The telemetry: roll and yaw (rad), the hip's and the feet's heights (l).
+  static void record(const Params& params, const World&, const State& state, double, TelemetryChannels& channels) {
     const Posture pose = posture(params, state);  // geometry only: r, w, l
-    channels[0] = pose.roll;
-    channels[1] = pose.yaw;
-    channels[2] = pose.hip_height;
-    channels[3] = pose.left_foot.z();
-    channels[4] = pose.right_foot.z();
+    channels.add("roll", pose.roll);
+    channels.add("yaw", pose.yaw);
+    channels.add("hip_height", pose.hip_height);
+    channels.add("left_foot_height", pose.left_foot.z());
+    channels.add("right_foot_height", pose.right_foot.z());
   }
 
   /// A fall: roll beyond pi/2 or the hip below 0.8 l (FallCriteria).
