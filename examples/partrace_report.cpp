@@ -1,11 +1,11 @@
 // Re-analyses a finished (or interrupted) output folder without simulating again: reads the
-// traces back, runs the divergence analysis, and rewrites summary.json, the plots and report.html
-// (with the 3D replay of the traces in poses.jsonl; a folder without one gets the summary alone). A folder
-// that is missing, broken or from another partrace format is reported, naming the file, and
-// nothing in it is touched. So is a folder cut short by an interrupted run, unless --partial asks
-// to analyse the traces it did finish.
+// traces back, runs the divergence analysis, and rewrites summary.json (keeping the results of a
+// --search), the plots and report.html (with the 3D replay of the traces in poses.jsonl; a
+// folder without one gets the summary alone). A folder that is missing, broken or from another
+// partrace format is reported, naming the file, and nothing in it is touched. So is a folder cut
+// short by an interrupted run, unless --partial asks to analyse the traces it did finish.
 //
-//   partrace_report DIR [--channel NAME] [--heat-map X,Y] [--partial] [--help]
+//   partrace_report DIR [--channel NAME] [--heat-map X,Y] [--max-replayed N] [--partial] [--help]
 
 #include <partrace/analysis.hpp>
 #include <partrace/io.hpp>
@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +30,7 @@ struct ReportOptions {
   std::string channel;
   std::optional<io::HeatMapPlot> heat_map;
   bool partial = false;
+  std::size_t max_replayed = io::HtmlReportOptions{}.max_replayed_traces;
 };
 
 /// Parses the command line into `options`; returns the exit status when the program should stop.
@@ -40,6 +43,8 @@ std::optional<int> parse(int argc, char** argv, ReportOptions& options) {
   parser.set_positionals("DIR", "the output folder", &folders, 1, 1);
   parser.add_option("--channel", "NAME", "telemetry channel of the fan plot (default: the first channel)", &options.channel);
   parser.add_option("--heat-map", "X,Y", "also plot the end time over the sampled parameters X and Y (grid designs)", &heat_map);
+  parser.add_option("--max-replayed", "N", "traces report.html's replay embeds at most (nominal, failures, divergent first)",
+                    &options.max_replayed, {.min = 1});
   parser.add_flag("--partial", "analyse a folder cut short by an interrupted run (its finished traces)", &options.partial);
   io::ParseResult result = parser.parse(argc, argv);
   if (result.status == io::ParseStatus::run && !heat_map.empty()) {
@@ -53,6 +58,23 @@ std::optional<int> parse(int argc, char** argv, ReportOptions& options) {
   if (const std::optional<int> exit_status = parser.handle(result)) return exit_status;
   options.directory = folders.front();
   return std::nullopt;
+}
+
+/// `summary` with the search results (failure_probability, boundaries) of the groups of the
+/// summary.json in `directory` it replaces: a re-analysis does not redo a --search.
+void keep_search_results(const std::string& directory, nlohmann::ordered_json& summary) {
+  std::ifstream input(std::filesystem::path(directory) / io::summary_file_name);
+  if (!input) return;
+  const nlohmann::ordered_json earlier = nlohmann::ordered_json::parse(input, nullptr, false);
+  if (earlier.is_discarded() || !earlier.contains("groups") || !summary.contains("groups")) return;
+  for (const auto& old_group : earlier["groups"]) {
+    for (auto& group : summary["groups"]) {
+      if (!old_group.contains("group") || group["group"] != old_group["group"]) continue;
+      for (const char* key : {"failure_probability", "boundaries"}) {
+        if (old_group.contains(key)) group[key] = old_group[key];
+      }
+    }
+  }
 }
 
 /// A sequence as the paper writes it, its middle elided when it is long.
@@ -130,7 +152,8 @@ int main(int argc, char** argv) {
 
   try {
     const std::vector<analysis::GroupReport> reports = analysis::analyse(loaded.traces);
-    const auto summary_document = io::summary_json(loaded.run, loaded.traces, reports);
+    auto summary_document = io::summary_json(loaded.run, loaded.traces, reports);
+    keep_search_results(options.directory, summary_document);
     if (summary_document.contains("complete") && !summary_document["complete"].get<bool>()) {
       std::fprintf(stderr, "partrace_report: warning: %s is incomplete: %zu of its particles are missing (summary.json says \"complete\": false)\n",
                    options.directory.c_str(), summary_document["missing_particles"].get<std::size_t>());
@@ -147,9 +170,14 @@ int main(int argc, char** argv) {
     for (const std::string& skipped : plots.skipped) std::printf("  skipped %s\n", skipped.c_str());
     for (const std::string& image : plots.rendering.rendered) std::printf("  rendered %s\n", image.c_str());
     if (const int status = io::report_rendering("partrace_report", plots.rendering); status != 0) return status;
-    const io::HtmlReport page = io::write_html_report(options.directory, loaded.run, loaded.traces, reports);
+    io::HtmlReportOptions page_options;
+    page_options.max_replayed_traces = options.max_replayed;
+    const io::HtmlReport page = io::write_html_report(options.directory, loaded.run, loaded.traces, reports, page_options);
     std::printf("wrote %s (%.1f MB, %s)\n", page.file.string().c_str(), static_cast<double>(page.bytes) / 1e6,
-                page.replay ? (std::to_string(page.replayed) + " traces in the replay").c_str() : page.why_no_replay.c_str());
+                page.replay ? (std::to_string(page.replayed) + " traces in the replay" +
+                               (page.left_out ? ", " + std::to_string(page.left_out) + " left out" : std::string()))
+                                  .c_str()
+                            : page.why_no_replay.c_str());
   } catch (const std::exception& error) {
     std::fprintf(stderr, "partrace_report: %s\n", error.what());
     return 1;

@@ -1,10 +1,12 @@
 // Body poses for the replay and report.html: poses recorded with the telemetry against the closed
-// form of a free-flying ball, recording leaves the trace's bits alone, poses.jsonl round trip,
-// the default selection, the summary-only fallbacks and the --poses option. The page itself is
-// checked in a browser by report_in_browser.sh.
+// form of a free-flying ball, a coarser pose period, recording leaves the trace's bits alone (and
+// --poses none records none), poses.jsonl round trip, the default selection, the replay's cap,
+// the search results on the page, the summary-only fallbacks and the --poses option. The page
+// itself is checked in a browser by report_in_browser.sh.
 
 #include <partrace/analysis.hpp>
 #include <partrace/io/command_line.hpp>
+#include <partrace/io/experiment.hpp>
 #include <partrace/io/html_report.hpp>
 #include <partrace/io/load_traces.hpp>
 #include <partrace/io/pose_file.hpp>
@@ -105,7 +107,9 @@ Trace trace_with(std::size_t index, int group, Outcome outcome) {
 }  // namespace
 
 TEST_CASE("body poses are recorded at the telemetry samples and match the thrown ball's closed form") {
-  const BallParticle particle(radius_uncertainty, {}, ball_options());
+  ParticleOptions every_sample = ball_options();
+  every_sample.pose_period = every_sample.telemetry_period;
+  const BallParticle particle(radius_uncertainty, {}, every_sample);
   const Trace trace = particle.run(5, 0);
   REQUIRE(trace.outcome == Outcome::success);
   const BodyPoses& poses = trace.poses;
@@ -145,6 +149,30 @@ TEST_CASE("body poses are recorded at the telemetry samples and match the thrown
   CHECK(poses.shapes[2].quaternion(3) == doctest::Approx(std::sin(0.15)).epsilon(1e-12));
 }
 
+TEST_CASE("a coarser pose period keeps every n-th telemetry sample and the end, and is validated") {
+  ParticleOptions options = ball_options();
+  options.duration = 0.505;  // ends between two samples: the end state is recorded too
+  options.pose_period = 0.035;  // 3.5 telemetry periods: every 3rd sample
+  const Trace trace = BallParticle(radius_uncertainty, {}, options).run(5, 0);
+  const BodyPoses& poses = trace.poses;
+  REQUIRE(trace.telemetry.sample_count() == 51);
+  REQUIRE(poses.sample_count() == 17 + 1);
+  for (std::size_t sample = 0; sample < 17; ++sample) CHECK(same_bits(poses.times[sample], trace.telemetry.times[3 * sample]));
+  CHECK(same_bits(poses.times.back(), trace.end_time));
+  CHECK(trace.end_time == doctest::Approx(0.505).epsilon(1e-12));
+  // The end pose is the final state's (float32 of the free joint's position).
+  CHECK(poses.pose(17, 0)[0] == static_cast<float>(trace.final_state[0]));
+  CHECK(poses.pose(17, 0)[2] == static_cast<float>(trace.final_state[2]));
+  // The default of 1/30 s keeps every 3rd of 10 ms samples; a period finer than the telemetry's keeps them all.
+  CHECK(BallParticle(radius_uncertainty, {}, ball_options()).run(5, 0).poses.sample_count() == 17 + 1);
+  options.pose_period = 1e-4;
+  CHECK(BallParticle(radius_uncertainty, {}, options).run(5, 0).poses.sample_count() == 51 + 1);
+  for (double bad : {0.0, -0.1, std::nan("")}) {
+    options.pose_period = bad;
+    CHECK_THROWS_WITH_AS(BallParticle(radius_uncertainty, {}, options), doctest::Contains("pose_period"), std::invalid_argument);
+  }
+}
+
 TEST_CASE("recording a pose allocates nothing once the recorder has reserved its samples") {
   const World world = ThrownBall::build_world({});
   State state = ThrownBall::initial_state({}, world);
@@ -179,6 +207,21 @@ TEST_CASE("recording poses leaves the trace's bits alone, on any thread count") 
   REQUIRE(one.size() == 4);
   REQUIRE(two.size() == 4);
   for (std::size_t k = 0; k < one.size(); ++k) CHECK(one[k].poses.values == two[k].poses.values);
+  // --poses none hands the ensemble over without recording: no poses, the same bits otherwise.
+  const Ensemble<BallParticle> unrecorded = io::detail::without_pose_recording(ensemble);
+  REQUIRE(unrecorded.groups().size() == 1);
+  CHECK_FALSE(unrecorded.groups()[0].particle.options().record_poses);
+  CHECK(unrecorded.size() == ensemble.size());
+  const std::vector<Trace> plain = unrecorded.run({.threads = 2});
+  REQUIRE(plain.size() == 4);
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    CHECK(plain[k].poses.empty());
+    REQUIRE(plain[k].telemetry.values.size() == one[k].telemetry.values.size());
+    for (std::size_t i = 0; i < plain[k].telemetry.values.size(); ++i) {
+      REQUIRE(same_bits(plain[k].telemetry.values[i], one[k].telemetry.values[i]));
+    }
+    CHECK(plain[k].parameters.front().value == one[k].parameters.front().value);
+  }
 }
 
 TEST_CASE("poses.jsonl reads back to the float, and keeps only the selected traces") {
@@ -247,6 +290,72 @@ TEST_CASE("the default selection keeps the nominal, the failures, the divergent 
   CHECK(io::pose_selection(traces, reports, io::PoseRecording::none).empty());
 }
 
+TEST_CASE("the replay takes each group's nominal, then the failures, the divergent and the rest, groups in turn") {
+  std::vector<Trace> traces;
+  for (std::size_t i = 0; i < 12; ++i) traces.push_back(trace_with(i, i < 8 ? 0 : 1, i == 6 || i == 3 || i == 10 ? Outcome::failure : Outcome::success));
+  std::vector<analysis::GroupReport> reports(2);
+  reports[0].group = 0;
+  reports[1].group = 1;
+  reports[0].outliers.push_back({.particle = 5});
+  reports[1].novel_events.push_back({.particle = 11});
+  const std::vector<io::PoseKey> order = io::detail::replay_priority(traces, reports);
+  const std::vector<io::PoseKey> expected{{0, 0}, {1, 8},                   // nominal
+                                          {0, 3}, {1, 10}, {0, 6},          // failures, groups in turn
+                                          {0, 5}, {1, 11},                  // divergent
+                                          {0, 1}, {1, 9}, {0, 2}, {0, 4}, {0, 7}};
+  CHECK(order == expected);
+}
+
+TEST_CASE("report.html shows the search results of summary.json") {
+  const fs::path folder = scratch_folder("search");
+  const Ensemble<BallParticle> ensemble(BallParticle(radius_uncertainty, {}, ball_options(false)), 3, 2);
+  const std::vector<Trace> traces = ensemble.run();
+  const std::vector<analysis::GroupReport> reports = analysis::analyse(traces);
+  const io::RunDescription run{"thrown_ball", 2, {}};
+  io::write_summary(folder, io::summary_json(run, traces, reports));
+  io::GroupSearch searched;
+  searched.group = 0;
+  searched.failure_probability.emplace();
+  searched.failure_probability->method = "subset";
+  searched.failure_probability->estimate = 0.0123;
+  searched.failure_probability->cv = 0.25;
+  searched.failure_probability->ci95 = {0.0075, 0.0201};
+  searched.failure_probability->simulations = 1900;
+  searched.parameter_names = {"radius"};
+  search::BoundaryPoint boundary;
+  boundary.point = {0.0875};
+  boundary.inside_label = "success";
+  boundary.outside_label = "failure";
+  boundary.evaluations = 9;
+  searched.boundaries = {boundary};
+  io::add_search_results(folder, {searched});
+  io::write_html_report(folder, run, traces, reports);
+  const std::string html = read_text(folder / io::html_report_file_name);
+  const std::string opening = "<script type=\"application/json\" id=\"partrace-report\">";
+  const std::size_t start = html.find(opening);
+  REQUIRE(start != std::string::npos);
+  const std::size_t end = html.find("</script>", start);
+  const auto data = nlohmann::ordered_json::parse(html.substr(start + opening.size(), end - start - opening.size()));
+  const auto& search = data.at("groups").at(0).at("search");
+  const auto& estimate = search.at("failure_probability");
+  CHECK(estimate.at("method") == "subset");
+  CHECK(estimate.at("estimate").get<double>() == 0.0123);
+  CHECK(estimate.at("cv").get<double>() == 0.25);
+  CHECK(estimate.at("ci95").at(0).get<double>() == 0.0075);
+  CHECK(estimate.at("ci95").at(1).get<double>() == 0.0201);
+  CHECK(estimate.at("simulations").get<std::size_t>() == 1900);
+  CHECK_FALSE(estimate.contains("failing"));  // the samples stay in summary.json
+  REQUIRE(search.at("boundaries").size() == 1);
+  CHECK(search.at("boundaries").at(0).at("point").at("radius").get<double>() == 0.0875);
+  CHECK(search.at("boundaries").at(0).at("outside") == "failure");
+  CHECK(html.find("Search: failure probability") != std::string::npos);  // the script's table
+  CHECK(html.find("Search: boundary points") != std::string::npos);
+  // A folder whose summary.json holds no search shows none.
+  io::write_summary(folder, io::summary_json(run, traces, reports));
+  io::write_html_report(folder, run, traces, reports);
+  CHECK(read_text(folder / io::html_report_file_name).find("\"search\"") == std::string::npos);
+}
+
 TEST_CASE("report.html: the replay with three.js and poses, otherwise a summary saying why") {
   const fs::path folder = scratch_folder("page");
   const Ensemble<BallParticle> ensemble(BallParticle(radius_uncertainty, {}, ball_options()), 4, 2);
@@ -285,6 +394,23 @@ TEST_CASE("report.html: the replay with three.js and poses, otherwise a summary 
   CHECK(html.find("id=\"partrace-poses\"") != std::string::npos);
   CHECK(html.find("OrbitControls") != std::string::npos);
   CHECK(html.find("src=\"http") == std::string::npos);  // nothing fetched at view time
+  CHECK(html.find("were left out") == std::string::npos);
+
+  // A cap of 2: the nominal and the failure are kept, and the page says 2 were left out.
+  traces[2].outcome = Outcome::failure;
+  page = io::write_html_report(folder, run, traces, reports, {.max_replayed_traces = 2});
+  CHECK(page.replayed == 2);
+  CHECK(page.left_out == 2);
+  html = read_text(folder / io::html_report_file_name);
+  CHECK(html.find("holds 2 of the 4 traces") != std::string::npos);
+  CHECK(html.find("2 were left out") != std::string::npos);
+  const std::size_t poses_block = html.find("id=\"partrace-poses\"");
+  REQUIRE(poses_block != std::string::npos);
+  const std::string embedded = html.substr(poses_block, html.find("</script>", poses_block) - poses_block);
+  CHECK(embedded.find("{\"index\":0,") != std::string::npos);
+  CHECK(embedded.find("{\"index\":2,") != std::string::npos);
+  CHECK(embedded.find("{\"index\":1,") == std::string::npos);
+  CHECK(embedded.find("{\"index\":3,") == std::string::npos);
 }
 
 TEST_CASE("base64 of floats round-trips every padding, and broken text is refused") {

@@ -82,6 +82,19 @@ inline double physical_memory_bytes() {
 /// bookkeeping (its telemetry and events come on top).
 inline constexpr double bytes_per_particle_at_least = 512.0;
 
+/// `ensemble` with every group's particle recording no body poses (`--poses none`, and the
+/// searches, whose traces go to no replay); the traces are otherwise the same bits.
+template <class P>
+Ensemble<P> without_pose_recording(const Ensemble<P>& ensemble) {
+  Ensemble<P> copy(ensemble.seed());
+  for (const auto& group : ensemble.groups()) {
+    ParticleOptions particle_options = group.particle.options();
+    particle_options.record_poses = false;
+    copy.add_group(group.name, group.particles, P(group.particle.distributions(), group.particle.nominal(), particle_options));
+  }
+  return copy;
+}
+
 /// Throws std::invalid_argument when `particles` traces cannot fit in this machine's memory,
 /// saying what they would need.
 inline void check_memory(std::size_t particles) {
@@ -160,7 +173,10 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
   const auto fail = [](int status) { return status; };
 #endif
   try {
-    const auto ensemble = make_ensemble(options);
+    const auto ensemble = [&] {
+      auto made = make_ensemble(options);
+      return options.poses == PoseRecording::none ? detail::without_pose_recording(made) : made;
+    }();
     experiment.analysis.validate();
     detail::check_memory(ensemble.size() / options.shard.count + 1);
     nlohmann::ordered_json configuration = experiment.configuration;
@@ -240,17 +256,14 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     const std::vector<analysis::GroupReport> reports = analysis::analyse(traces, experiment.analysis);
     const FinishReport finished = folder.finish(traces, reports, experiment.plots);
     poses.keep(pose_selection(traces, reports, options.poses));
-    const HtmlReport page = write_html_report(options.out, folder.run(), traces, reports);
     if (!options.quiet) {
       for (const analysis::GroupReport& report : reports) {
         std::cerr << program << ": " << report.name << ": " << report.outcomes.success << " success, " << report.outcomes.failure
                   << " failure, " << report.outcomes.numerical_failure << " numerical failure\n";
       }
-      std::cerr << program << ": wrote " << finished.summary.string() << " and " << page.file.string()
-                << (page.replay ? "" : " (summary only: " + page.why_no_replay + ")") << "\n";
     }
     if (search.method != "none") {
-      const std::vector<GroupSearch> searches = run_searches(ensemble, traces, search, options);
+      const std::vector<GroupSearch> searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options);
       add_search_results(options.out, searches);
       write_search_plots(options.out, traces, searches, experiment.plots.render);
       if (!options.quiet) {
@@ -265,6 +278,12 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
           }
         }
       }
+    }
+    // After the searches: the page shows their results from summary.json.
+    const HtmlReport page = write_html_report(options.out, folder.run(), traces, reports);
+    if (!options.quiet) {
+      std::cerr << program << ": wrote " << finished.summary.string() << " and " << page.file.string()
+                << (page.replay ? "" : " (summary only: " + page.why_no_replay + ")") << "\n";
     }
     return report_rendering(program, finished.plots.rendering);
   } catch (const FolderInUse& error) {

@@ -2,9 +2,11 @@
 /// \file
 /// `write_html_report`: report.html, one self-contained page of an output folder that opens
 /// offline in any browser — the summary of every group as tables, the folder's PNG plots inline,
-/// and a 3D replay of the traces whose body poses are in poses.jsonl (three.js and its orbit
-/// controls inlined from Debian's libjs-three). A folder without poses, or a machine without
-/// three.js, gives the summary alone with a sentence saying why.
+/// the results of a `--search` when summary.json holds them, and a 3D replay of the traces whose
+/// body poses are in poses.jsonl (three.js and its orbit controls inlined from Debian's
+/// libjs-three), at most HtmlReportOptions::max_replayed_traces of them: the nominal ones, the
+/// failures and the divergent ones first; the page says how many were left out. A folder without
+/// poses, or a machine without three.js, gives the summary alone with a sentence saying why.
 ///
 /// ```cpp
 /// io::write_html_report(options.out, run, traces, analysis::analyse(traces));
@@ -16,6 +18,7 @@
 #include <partrace/io/detail/html_report_page.hpp>
 #include <partrace/io/detail/line_reader.hpp>
 #include <partrace/io/folder_format.hpp>
+#include <partrace/io/pose_file.hpp>
 #include <partrace/io/summary.hpp>
 
 #include <algorithm>
@@ -23,13 +26,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -46,6 +52,9 @@ struct HtmlReportOptions {
 #else
   std::filesystem::path three_js_directory;
 #endif
+  /// Traces the replay embeds at most (each group's first particle, the failures, the divergent
+  /// ones, then the rest): a 20 s quadruped trace takes about 0.3 MB of the page.
+  std::size_t max_replayed_traces = 48;
 };
 
 /// What write_html_report wrote.
@@ -54,6 +63,7 @@ struct HtmlReport {
   bool replay = false;          ///< true when it holds the 3D replay
   std::string why_no_replay;    ///< the sentence the page shows instead (empty with a replay)
   std::size_t replayed = 0;     ///< traces in the replay
+  std::size_t left_out = 0;     ///< traces with poses in poses.jsonl beyond the cap, not in the replay
   std::uintmax_t bytes = 0;     ///< size of the page
 };
 
@@ -98,8 +108,8 @@ inline std::string html_escaped(std::string_view text) {
 /// The report block of the page: run, group analyses, and per trace its outcome (and events when
 /// it is replayed).
 inline Json report_data(const RunDescription& run, const std::vector<Trace>& traces,
-                        const std::vector<analysis::GroupReport>& reports, const std::set<std::pair<int, std::size_t>>& replayed,
-                        const std::string& why_no_replay) {
+                        const std::vector<analysis::GroupReport>& reports, const std::set<PoseKey>& replayed,
+                        const std::string& why_no_replay, const Json& searches) {
   Json data;
   data["experiment"] = run.experiment;
   data["seed"] = run.seed;
@@ -107,7 +117,11 @@ inline Json report_data(const RunDescription& run, const std::vector<Trace>& tra
   data["replay"] = why_no_replay.empty();
   data["why_no_replay"] = why_no_replay;
   Json groups = Json::array();
-  for (const analysis::GroupReport& report : reports) groups.push_back(group_json(report));
+  for (const analysis::GroupReport& report : reports) {
+    Json group = group_json(report);
+    if (searches.contains(std::to_string(report.group))) group["search"] = searches.at(std::to_string(report.group));
+    groups.push_back(std::move(group));
+  }
   data["groups"] = std::move(groups);
   Json entries = Json::array();
   for (const Trace& trace : traces) {
@@ -130,20 +144,95 @@ inline Json report_data(const RunDescription& run, const std::vector<Trace>& tra
   return data;
 }
 
-/// The lines of poses.jsonl whose traces are among `traces` (a cut-off last line is dropped), and
-/// their keys.
+/// The search results of `directory`/summary.json (added by add_search_results) by group id as
+/// text: per group its failure-probability estimate without the samples, and its boundary points.
+/// Empty when the file is missing or holds none; throws std::runtime_error naming a malformed file.
+inline Json search_results(const std::filesystem::path& directory) {
+  Json results = Json::object();
+  const std::optional<std::string> text = read_whole_file(directory / summary_file_name);
+  if (!text) return results;
+  try {
+    const Json summary = Json::parse(*text);
+    if (!summary.contains("groups")) return results;
+    for (const Json& group : summary.at("groups")) {
+      const bool estimated = group.contains("failure_probability") && !group.at("failure_probability").is_null();
+      const bool bounded = group.contains("boundaries") && !group.at("boundaries").empty();
+      if (!estimated && !bounded) continue;
+      Json search = Json::object();
+      if (estimated) {
+        Json estimate = group.at("failure_probability");
+        for (const char* bulky : {"failing", "convergence", "thresholds"}) estimate.erase(bulky);
+        search["failure_probability"] = std::move(estimate);
+      }
+      search["boundaries"] = bounded ? group.at("boundaries") : Json::array();
+      results[std::to_string(group.at("group").get<int>())] = std::move(search);
+    }
+  } catch (const std::exception& problem) {
+    throw std::runtime_error((directory / summary_file_name).string() + ": malformed summary: " + problem.what());
+  }
+  return results;
+}
+
+/// The traces of `traces` in the order the replay takes them under a cap: each group's first
+/// particle (the nominal one), then the failures, then the divergent ones (a novel cluster's,
+/// novel event's or outlier's particle, a cluster's representative), then the rest; within each
+/// kind the groups take turns, each in index order.
+inline std::vector<PoseKey> replay_priority(const std::vector<Trace>& traces,
+                                                                const std::vector<analysis::GroupReport>& reports) {
+  const std::set<PoseKey> divergent = divergent_traces(reports);
+  std::map<int, std::size_t> first_of_group;
+  for (const Trace& trace : traces) {
+    const auto [place, added] = first_of_group.try_emplace(trace.group, trace.index);
+    if (!added) place->second = std::min(place->second, trace.index);
+  }
+  // (kind, turn within its group and kind, group, index)
+  std::vector<std::tuple<int, std::size_t, int, std::size_t>> order;
+  for (const Trace& trace : traces) {
+    const PoseKey id{trace.group, trace.index};
+    const int kind = first_of_group.at(trace.group) == trace.index ? 0 : trace.outcome != Outcome::success ? 1 : divergent.contains(id) ? 2 : 3;
+    order.emplace_back(kind, 0, trace.group, trace.index);
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return std::tie(std::get<2>(a), std::get<0>(a), std::get<3>(a)) < std::tie(std::get<2>(b), std::get<0>(b), std::get<3>(b));
+  });
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const bool same = std::get<2>(order[i]) == std::get<2>(order[i - 1]) && std::get<0>(order[i]) == std::get<0>(order[i - 1]);
+    if (same) std::get<1>(order[i]) = std::get<1>(order[i - 1]) + 1;
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<PoseKey> keys;
+  for (const auto& [kind, turn, group, index] : order) keys.emplace_back(group, index);
+  return keys;
+}
+
+/// The lines of poses.jsonl whose traces are among `traces` (a cut-off last line is dropped), at
+/// most `cap` of them chosen by replay_priority; their keys go to `keys`, and the number of
+/// replayable traces beyond the cap is returned in `left_out`.
 inline std::vector<std::string> replayable_pose_lines(const std::filesystem::path& path, const std::vector<Trace>& traces,
-                                                      std::set<std::pair<int, std::size_t>>& keys) {
-  std::set<std::pair<int, std::size_t>> known;
-  for (const Trace& trace : traces) known.insert({trace.group, trace.index});
+                                                      const std::vector<analysis::GroupReport>& reports, std::size_t cap,
+                                                      std::set<PoseKey>& keys, std::size_t& left_out) {
+  std::set<PoseKey> recorded;
+  {
+    LineReader reader(path);
+    std::string line;
+    while (reader.next(line) && reader.finished()) recorded.insert(pose_line_key(line));
+  }
+  left_out = 0;
+  for (const PoseKey& id : replay_priority(traces, reports)) {
+    if (!recorded.contains(id) || keys.contains(id)) continue;
+    if (keys.size() < cap) {
+      keys.insert(id);
+    } else {
+      ++left_out;
+    }
+  }
   std::vector<std::string> lines;
+  std::set<PoseKey> taken;
   LineReader reader(path);
   std::string line;
   while (reader.next(line) && reader.finished()) {
-    // A record starts {"index":..,"group":..,"bodies":...: its key is read without parsing the poses.
-    const Json key = Json::parse(line.substr(0, line.find(",\"bodies\"")) + "}");
-    const std::pair<int, std::size_t> id{key.at("group").get<int>(), key.at("index").get<std::size_t>()};
-    if (known.contains(id) && keys.insert(id).second) lines.push_back(std::move(line));
+    const PoseKey id = pose_line_key(line);
+    if (keys.contains(id) && taken.insert(id).second) lines.push_back(std::move(line));
   }
   return lines;
 }
@@ -188,7 +277,7 @@ inline HtmlReport write_html_report(const std::filesystem::path& directory, cons
     three = detail::read_whole_file(three_path);
     controls = detail::read_whole_file(controls_path);
   }
-  std::set<std::pair<int, std::size_t>> replayed;
+  std::set<PoseKey> replayed;
   std::vector<std::string> pose_lines;
   if (!std::filesystem::exists(poses_path, error)) {
     written.why_no_replay = std::string("This folder has no ") + poses_file_name +
@@ -202,7 +291,7 @@ inline HtmlReport write_html_report(const std::filesystem::path& directory, cons
                             "partrace_report on this folder.";
   } else {
     try {
-      pose_lines = detail::replayable_pose_lines(poses_path, traces, replayed);
+      pose_lines = detail::replayable_pose_lines(poses_path, traces, reports, options.max_replayed_traces, replayed, written.left_out);
     } catch (const std::exception& problem) {
       throw std::runtime_error(poses_path.string() + ": malformed pose record: " + problem.what());
     }
@@ -213,14 +302,21 @@ inline HtmlReport write_html_report(const std::filesystem::path& directory, cons
   }
   written.replay = written.why_no_replay.empty();
   written.replayed = replayed.size();
-  const detail::Json data = detail::report_data(run, traces, reports, replayed, written.why_no_replay);
+  std::string replay_note = written.why_no_replay;
+  if (written.replay && written.left_out > 0) {
+    replay_note = "This replay holds " + std::to_string(written.replayed) + " of the " + std::to_string(written.replayed + written.left_out) +
+                  " traces whose poses are in " + poses_file_name + " (at most " + std::to_string(options.max_replayed_traces) +
+                  ": the nominal, failing and divergent ones first); " + std::to_string(written.left_out) + " were left out.";
+  }
+  detail::Json data = detail::report_data(run, traces, reports, replayed, written.why_no_replay, detail::search_results(directory));
+  data["replay_left_out"] = written.left_out;
   const std::string title = detail::html_escaped("partrace report: " + run.experiment);
   detail::replace_file(written.file, [&](std::ostream& page) {
     page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << title
          << "</title>\n<style>" << detail::html_report_style << "</style>\n</head>\n<body>\n<header><h1>" << title
          << " (seed " << run.seed << ", partrace " << version_text() << ")</h1></header>\n<main>\n"
-         << "<h2>Replay</h2>\n<p id=\"replay-note\"" << (written.replay ? "" : " class=\"note\"") << ">"
-         << detail::html_escaped(written.why_no_replay) << "</p>\n";
+         << "<h2>Replay</h2>\n<p id=\"replay-note\"" << (replay_note.empty() ? "" : " class=\"note\"") << ">"
+         << detail::html_escaped(replay_note) << "</p>\n";
     if (written.replay) {
       page << "<div id=\"replay\"><div id=\"viewer\"><div id=\"scene\"></div>\n<div id=\"controls\"><button id=\"play\">play</button>"
               "<input id=\"time-slider\" type=\"range\" min=\"0\" value=\"0\"><span id=\"time-label\">0 s</span>"

@@ -39,6 +39,33 @@ using PoseKey = std::pair<int, std::size_t>;
 /// under PoseRecording::automatic.
 inline constexpr std::size_t pose_sample_per_group = 16;
 
+namespace detail {
+/// The key (group, index) of a poses.jsonl record, read without parsing the poses: a record
+/// starts {"index":..,"group":..,"bodies":...
+inline PoseKey pose_line_key(const std::string& line) {
+  const Json key = Json::parse(line.substr(0, line.find(",\"bodies\"")) + "}");
+  return {key.at("group").get<int>(), key.at("index").get<std::size_t>()};
+}
+}  // namespace detail
+
+/// The divergent traces of the analysis `reports`: every particle of a novel cluster, of a novel
+/// event or of an outcome outlier, and every cluster's representative.
+inline std::set<PoseKey> divergent_traces(const std::vector<analysis::GroupReport>& reports) {
+  std::set<PoseKey> divergent;
+  for (const analysis::GroupReport& report : reports) {
+    const int group = report.group;
+    for (const analysis::SequenceCluster& cluster : report.clusters) {
+      divergent.insert({group, cluster.representative});
+      if (cluster.novel) {
+        for (std::size_t particle : cluster.particles) divergent.insert({group, particle});
+      }
+    }
+    for (const analysis::NovelEvent& event : report.novel_events) divergent.insert({group, event.particle});
+    for (const analysis::OutcomeOutlier& outlier : report.outliers) divergent.insert({group, outlier.particle});
+  }
+  return divergent;
+}
+
 /// The traces whose poses `recording` keeps, given the analysis `reports` of `traces`.
 inline std::set<PoseKey> pose_selection(const std::vector<Trace>& traces, const std::vector<analysis::GroupReport>& reports,
                                         PoseRecording recording, std::size_t sample_per_group = pose_sample_per_group) {
@@ -50,17 +77,7 @@ inline std::set<PoseKey> pose_selection(const std::vector<Trace>& traces, const 
     indices_by_group[trace.group].push_back(trace.index);
   }
   if (recording == PoseRecording::all) return selected;
-  for (const analysis::GroupReport& report : reports) {
-    const int group = report.group;
-    for (const analysis::SequenceCluster& cluster : report.clusters) {
-      selected.insert({group, cluster.representative});
-      if (cluster.novel) {
-        for (std::size_t particle : cluster.particles) selected.insert({group, particle});
-      }
-    }
-    for (const analysis::NovelEvent& event : report.novel_events) selected.insert({group, event.particle});
-    for (const analysis::OutcomeOutlier& outlier : report.outliers) selected.insert({group, outlier.particle});
-  }
+  selected.merge(divergent_traces(reports));
   for (auto& [group, indices] : indices_by_group) {
     std::sort(indices.begin(), indices.end());
     selected.insert({group, indices.front()});
@@ -124,9 +141,7 @@ class PoseFile {
       detail::LineReader reader(path_);
       std::string line;
       while (reader.next(line) && reader.finished()) {
-        // A record starts {"index":..,"group":..,"bodies":...: its key is read without parsing the poses.
-        const detail::Json key = detail::Json::parse(line.substr(0, line.find(",\"bodies\"")) + "}");
-        if (selected.contains({key.at("group").get<int>(), key.at("index").get<std::size_t>()})) output << line << '\n';
+        if (selected.contains(detail::pose_line_key(line))) output << line << '\n';
       }
     });
     if (output_.is_open()) {

@@ -19,6 +19,7 @@
 #include <partrace/sampling/random_stream.hpp>
 #include <partrace/sim/time_stepper.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -42,7 +43,10 @@ struct ParticleOptions {
   bool nominal_first = false;      ///< particle 0 is the unperturbed nominal robot, as the paper compares with it
   int command_capacity = 64;       ///< commands that may be in flight at once
   int event_capacity = 4096;       ///< contact events reserved up front; a trace with more grows its buffer (allocating)
-  bool record_poses = true;        ///< record every body's pose with the telemetry, for the replay (Trace::poses)
+  bool record_poses = true;        ///< record every body's pose for the replay (Trace::poses)
+  /// Period of the recorded poses: every n-th telemetry sample, n = max(1, floor(pose_period /
+  /// telemetry_period)), and the end state; the default gives a replay of about 30 frames a second.
+  double pose_period = 1.0 / 30.0;
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const {
@@ -63,6 +67,7 @@ struct ParticleOptions {
     positive("duration", duration);
     positive("time_step", time_step);
     positive("telemetry_period", telemetry_period);
+    positive("pose_period", pose_period);
     within("duration", duration, 0.0, max_duration, "the loop's time resolution is 1e-12 of the duration");
     within("time_step", time_step, min_time_step, max_time_step, "rigid contact needs steps of at most 20 ms");
     within("telemetry samples (duration / telemetry_period)", duration / telemetry_period, 0.0, max_telemetry_samples,
@@ -223,8 +228,10 @@ class Particle {
     const std::size_t expected_samples = static_cast<std::size_t>(options_.duration / options_.telemetry_period) + 2;
     trace.telemetry.times.reserve(expected_samples);
     trace.telemetry.values.reserve(expected_samples * channels.size());
+    const double samples_per_pose = std::min(options_.pose_period / options_.telemetry_period, ParticleOptions::max_telemetry_samples);
+    const long pose_stride = std::max(1L, static_cast<long>(std::floor(samples_per_pose + 1e-9)));
     std::optional<detail::PoseRecorder> poses;
-    if (options_.record_poses) poses.emplace(world, trace.poses, expected_samples);
+    if (options_.record_poses) poses.emplace(world, trace.poses, expected_samples / static_cast<std::size_t>(pose_stride) + 2);
 
     const double period = controller.period();
     const bool controlled = std::isfinite(period) && period > 0.0;
@@ -244,7 +251,7 @@ class Particle {
           detail::record_channels<Model>(truth, world, state, time, std::span<double>(channels));
           trace.telemetry.times.push_back(time);
           trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
-          if (poses) poses->record(state, time);
+          if (poses && sample_index % pose_stride == 0) poses->record(state, time);
           ++sample_index;
         }
         if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {
@@ -279,6 +286,7 @@ class Particle {
       throw;
     }
     name_events(world, events, trace);
+    if (poses && trace.poses.times.back() < time) poses->record(state, time);
     trace.end_time = time;
     trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
     trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());

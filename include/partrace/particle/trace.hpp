@@ -82,7 +82,7 @@ struct ShapeRecord {
   Eigen::Vector4d quaternion{1, 0, 0, 0};    ///< (w, x, y, z): orientation of the shape frame in the body frame
 };
 
-/// World poses of every body, sampled with the telemetry (same times), and the shapes once. Kept
+/// World poses of every body, at telemetry samples (ParticleOptions::pose_period), and the shapes once. Kept
 /// in single precision: it is for drawing, and it keeps long traces small.
 struct BodyPoses {
   static constexpr std::size_t floats_per_pose = 7;  ///< x, y, z (m, world), then the quaternion w, x, y, z

@@ -3,9 +3,9 @@
 /// The style and script of report.html (see io/html_report.hpp), as raw string literals. Internal
 /// to io/.
 ///
-/// The script reads two JSON blocks of the page: `partrace-report` (run, group analyses, traces
-/// with the events of those that have poses) and `partrace-poses` (the records of poses.jsonl).
-/// It draws the summary tables and, when three.js is on the page and there are poses, the replay.
+/// The script reads two JSON blocks of the page: `partrace-report` (run, group analyses with their
+/// search results, traces with the events of those that have poses) and `partrace-poses` (the
+/// records of poses.jsonl). It draws the summary tables and, when three.js is on the page and there are poses, the replay.
 /// When it is done it writes a JSON status into `#partrace-status` (ready, bodies drawn,
 /// particles listed, timeline events, ...), which the browser test reads; the URL hash
 /// `#probe=PARTICLE,BODY,TIME` shows only that particle at that time (s) and adds the drawn world
@@ -53,7 +53,7 @@ inline constexpr const char* html_report_script = R"partrace(
 (function () {
   'use strict';
   const report = JSON.parse(document.getElementById('partrace-report').textContent);
-  const status = { ready: false, replay: false, particles_listed: 0, bodies_drawn: 0, timeline_events: 0 };
+  const status = { ready: false, replay: false, particles_listed: 0, bodies_drawn: 0, timeline_events: 0, search_groups: 0 };
   const publish = () => { document.getElementById('partrace-status').textContent = JSON.stringify(status); };
   const esc = (text) => String(text).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
   const num = (value, digits = 3) => (value === null || value === undefined ? '–' : Number(value).toPrecision(digits));
@@ -93,6 +93,21 @@ inline constexpr const char* html_report_script = R"partrace(
       html += '<b>Sensitivity</b>' + (group.sensitivity.length ? table(['parameter', 'AUC', 'rank-biserial', 'direction', 'failures', 'successes'],
         group.sensitivity.map((s) => [esc(s.parameter), num(s.auc), num(s.rank_biserial), esc(s.direction), s.failures, s.successes]))
         : ' none (needs failures and successes)<br>');
+      const search = group.search;
+      if (search) {
+        status.search_groups += 1;
+        const p = search.failure_probability;
+        if (p) {
+          html += '<b>Search: failure probability (' + esc(p.method) + ')</b>' + table(
+            ['P(margin < 0)', 'CV', '95 % interval', 'simulations', 'numerical failures'],
+            [[num(p.estimate), num(p.cv), num(p.ci95[0]) + ' – ' + num(p.ci95[1]), p.simulations, p.numerical_failures]]);
+        }
+        if (search.boundaries.length) {
+          html += '<b>Search: boundary points</b>' + table(['#', 'point', 'inside', 'outside', 'evaluations', 'differing events'],
+            search.boundaries.map((b, i) => [i, Object.entries(b.point).map(([name, x]) => esc(name) + ' = ' + num(x, 4)).join('<br>'),
+              esc(b.inside), esc(b.outside), b.evaluations, esc((b.differing_events || []).join('; '))]));
+        }
+      }
     }
     document.getElementById('summary').innerHTML = html;
   }
