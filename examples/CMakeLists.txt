@@ -18,9 +18,14 @@ if(PARTRACE_BUILD_TESTS)
             $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
   set_tests_properties(custom_particle_interrupt_resume_and_merge PROPERTIES TIMEOUT 300)
   # report.html opened in headless Chromium (skipped, exit 77, when no browser is installed).
+  set(partrace_browser_test_mjcf none)
+  if(TARGET mjcf_particles)
+    set(partrace_browser_test_mjcf $<TARGET_FILE:mjcf_particles>)
+  endif()
   add_test(NAME report_html_in_headless_chromium
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/report_in_browser.sh $<TARGET_FILE:custom_particle>
-            $<TARGET_FILE:walker_particles> $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/report_in_browser)
+            $<TARGET_FILE:walker_particles> $<TARGET_FILE:partrace_report> $<TARGET_FILE:arm_pick> $<TARGET_FILE:quadruped_curb>
+            ${partrace_browser_test_mjcf} ${CMAKE_CURRENT_BINARY_DIR}/report_in_browser)
   set_tests_properties(report_html_in_headless_chromium PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endif()
 

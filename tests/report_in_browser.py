@@ -2,7 +2,7 @@
 report.html wrote into the DOM Chromium dumped, and Chromium's screenshot (PNG, decoded here).
 
   report_in_browser.py probe-of DIR                      prints PARTICLE,BODY,TIME to probe
-  report_in_browser.py replay DIR DOM PROBE_DOM SCREENSHOT
+  report_in_browser.py replay DIR DOM PROBE_DOM SCREENSHOT   (PROBE_DOM "-": no probe; contact events expected)
   report_in_browser.py summary-only DIR DOM
 """
 import base64
@@ -108,8 +108,8 @@ def check_replay(folder, dom, probe_dom, screenshot):
     status = status_of(dom)
     if not status.get("replay") or not status.get("webgl"):
         fail(dom + ": no replay drawn: " + json.dumps(status))
-    if status["particles_listed"] != len(records):
-        fail("%s lists %d particles, poses.jsonl holds %d" % (dom, status["particles_listed"], len(records)))
+    if status["particles_listed"] + status["left_out"] != len(records):
+        fail("%s lists %d particles and left out %d, poses.jsonl holds %d" % (dom, status["particles_listed"], status["left_out"], len(records)))
     expected_bodies = sum(len(by_index[i]["bodies"]) for i in status["shown"])
     if status["bodies_drawn"] != expected_bodies or expected_bodies == 0:
         fail("%s draws %d bodies, its shown particles %s have %d" % (dom, status["bodies_drawn"], status["shown"], expected_bodies))
@@ -119,7 +119,12 @@ def check_replay(folder, dom, probe_dom, screenshot):
     selected_events = len(traces[status["timeline_particle"]]["events"])
     if status["timeline_events"] != selected_events:
         fail("%s marks %d events for particle %d, traces.jsonl has %d" % (dom, status["timeline_events"], status["timeline_particle"], selected_events))
-
+    if probe_dom == "-":
+        if selected_events == 0:
+            fail("%s: particle %d has no contact events to list" % (dom, status["timeline_particle"]))
+        check_screenshot(screenshot, status)
+        print("%s: %d particles listed, %d bodies drawn, %d events on the timeline" % (folder, len(records), expected_bodies, selected_events))
+        return
     probe = status_of(probe_dom).get("probe")
     if not probe or "error" in probe:
         fail(probe_dom + ": no probe in the status: " + json.dumps(probe))
@@ -137,7 +142,13 @@ def check_replay(folder, dom, probe_dom, screenshot):
     sign = 1.0 if sum(a * b for a, b in zip(probe["quaternion"], quaternion)) >= 0 else -1.0
     if max(abs(sign * a - b) for a, b in zip(probe["quaternion"], quaternion)) > 1e-6:
         fail("probe body %s drawn with quaternion %s, recorded %s" % (probe["body"], probe["quaternion"], quaternion))
+    drawn_share = check_screenshot(screenshot, status)
+    print("%s: %d particles listed, %d bodies drawn, %d events on the timeline, probe %s at %r s matches, "
+          "%.0f %% of the scene drawn" % (folder, len(records), expected_bodies, selected_events, probe["body"], probe["time"], 100.0 * drawn_share))
 
+
+def check_screenshot(screenshot, status):
+    """Fails when the scene area of the screenshot is blank; returns the share of pixels drawn."""
     width, height, rows = png_pixels(screenshot)
     x0, y0, w, h = (int(round(v)) for v in status["scene_rect"])
     region = [rows[y][x] for y in range(max(y0, 0), min(y0 + h, height)) for x in range(max(x0, 0), min(x0 + w, width))]
@@ -147,8 +158,7 @@ def check_replay(folder, dom, probe_dom, screenshot):
     colours = len(set(region))
     if drawn < 0.05 * len(region) or colours < 16:
         fail("%s: the scene looks blank (%d of %d pixels differ from the background, %d colours)" % (screenshot, drawn, len(region), colours))
-    print("%s: %d particles listed, %d bodies drawn, %d events on the timeline, probe %s at %r s matches, "
-          "%.0f %% of the scene drawn" % (folder, len(records), expected_bodies, selected_events, probe["body"], probe["time"], 100.0 * drawn / len(region)))
+    return drawn / len(region)
 
 
 def check_summary_only(folder, dom):

@@ -167,6 +167,7 @@ inline constexpr const char* html_report_script = R"partrace(
     }
     list.innerHTML = html + '</table>';
     status.particles_listed = traces.length;
+    status.left_out = report.replay_left_out;
   }
   list.addEventListener('click', (event) => {
     const row = event.target.closest('tr[data-key]');
