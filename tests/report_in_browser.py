@@ -49,6 +49,18 @@ def trace_records(folder):
         return {record["index"]: record for record in map(json.loads, lines)}
 
 
+def check_searches(folder, dom, status):
+    """Fails unless the page shows the search results of every group summary.json has them for."""
+    with open(folder + "/summary.json", encoding="utf-8") as summary:
+        groups = json.load(summary)["groups"]
+    searched = sum(1 for g in groups if g.get("failure_probability") or g.get("boundaries"))
+    if status.get("search_groups") != searched:
+        fail("%s shows search results for %s groups, summary.json has them for %d" % (dom, status.get("search_groups"), searched))
+    if searched and "Search: " not in open(dom, encoding="utf-8").read():
+        fail(dom + ": the search results are missing from the summary")
+    return searched
+
+
 def png_pixels(path):
     """(width, height, rows of (r, g, b)) of an 8-bit RGB or RGBA PNG."""
     data = open(path, "rb").read()
@@ -116,6 +128,7 @@ def check_replay(folder, dom, probe_dom, screenshot):
     first = min(traces)
     if first not in status["shown"]:
         fail("%s does not show the nominal particle %d: %s" % (dom, first, status["shown"]))
+    searched = check_searches(folder, dom, status)
     selected_events = len(traces[status["timeline_particle"]]["events"])
     if status["timeline_events"] != selected_events:
         fail("%s marks %d events for particle %d, traces.jsonl has %d" % (dom, status["timeline_events"], status["timeline_particle"], selected_events))
@@ -123,7 +136,8 @@ def check_replay(folder, dom, probe_dom, screenshot):
         if selected_events == 0:
             fail("%s: particle %d has no contact events to list" % (dom, status["timeline_particle"]))
         check_screenshot(screenshot, status)
-        print("%s: %d particles listed, %d bodies drawn, %d events on the timeline" % (folder, len(records), expected_bodies, selected_events))
+        print("%s: %d particles listed, %d bodies drawn, %d events on the timeline, %d groups with search results"
+              % (folder, len(records), expected_bodies, selected_events, searched))
         return
     probe = status_of(probe_dom).get("probe")
     if not probe or "error" in probe:
@@ -143,8 +157,9 @@ def check_replay(folder, dom, probe_dom, screenshot):
     if max(abs(sign * a - b) for a, b in zip(probe["quaternion"], quaternion)) > 1e-6:
         fail("probe body %s drawn with quaternion %s, recorded %s" % (probe["body"], probe["quaternion"], quaternion))
     drawn_share = check_screenshot(screenshot, status)
-    print("%s: %d particles listed, %d bodies drawn, %d events on the timeline, probe %s at %r s matches, "
-          "%.0f %% of the scene drawn" % (folder, len(records), expected_bodies, selected_events, probe["body"], probe["time"], 100.0 * drawn_share))
+    print("%s: %d particles listed, %d bodies drawn, %d events on the timeline, %d groups with search results, probe %s at %r s "
+          "matches, %.0f %% of the scene drawn" % (folder, len(records), expected_bodies, selected_events, searched, probe["body"], probe["time"],
+                                                   100.0 * drawn_share))
 
 
 def check_screenshot(screenshot, status):
@@ -168,7 +183,8 @@ def check_summary_only(folder, dom):
     text = open(dom, encoding="utf-8").read()
     if "Group 0" not in text or "Contact-sequence clusters" not in text:
         fail(dom + ": the summary tables are missing")
-    print("%s: summary only (%s)" % (folder, status["why_no_replay"]))
+    searched = check_searches(folder, dom, status)
+    print("%s: summary only (%s), %d groups with search results" % (folder, status["why_no_replay"], searched))
 
 
 if __name__ == "__main__":

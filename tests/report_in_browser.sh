@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Opens report.html of small runs in headless Chromium and checks, through the status the page
 # writes into its DOM once it is ready, that it shows what the folder holds: the particles listed
-# are those of poses.jsonl, the bodies drawn those of the particles shown, the events on the
-# timeline those of the selected particle in traces.jsonl; that stepping to a time draws the
-# recorded pose of a probe body (to float precision); that a screenshot of the scene is not
-# blank; and that a folder without poses.jsonl gets a summary-only report saying why. The arm,
+# are those of poses.jsonl (less those the page says it left out), the bodies drawn those of the
+# particles shown, the events on the timeline those of the selected particle in traces.jsonl, the
+# search results those of summary.json; that stepping to a time draws the recorded pose of a
+# probe body (to float precision); that a screenshot of the scene is not blank; and that a folder
+# without poses.jsonl gets a summary-only report saying why. The arm,
 # quadruped and MJCF (humanoid) pages are opened too: ready, bodies drawn, contact events listed
 # and a scene that is not blank. MJCF_PARTICLES is "none" when partrace was built without MuJoCo.
 # Exits 77 (CTest's skip) when no browser or no python3 is installed.
@@ -41,8 +42,9 @@ run_browser() {  # URL then --dump-dom and/or --screenshot=FILE (one launch does
   rm -rf "$profile"
 }
 
-# The tutorial (bodies without shapes, no contacts) and the walker (contact events), with a probe.
-"$custom_particle" --particles 12 --duration 3 --seed 3 --out "$work/cart_pole" --quiet
+# The tutorial (bodies without shapes, no contacts; a search in its summary) and the walker
+# (contact events), with a probe.
+"$custom_particle" --particles 12 --duration 3 --seed 3 --search subset --budget 60 --out "$work/cart_pole" --quiet
 "$walker_particles" --particles 6 --duration 4 --out "$work/walker" --quiet
 for folder in cart_pole walker; do
   dir="$work/$folder"
@@ -53,8 +55,8 @@ for folder in cart_pole walker; do
 done
 
 # The arm (two plans), the quadruped at the curb (three step heights) and an MJCF model, tiny runs.
-"$arm_pick" --particles 2 --duration 0.1 --out "$work/arm" --quiet
-"$quadruped_curb" --particles 1 --duration 0.5 --out "$work/quadruped" --quiet
+"$arm_pick" --particles 2 --duration 0.1 --out "$work/arm" --quiet > /dev/null
+"$quadruped_curb" --particles 1 --duration 0.5 --out "$work/quadruped" --quiet > /dev/null
 folders="arm quadruped"
 if [ "$mjcf_particles" != none ]; then
   "$mjcf_particles" --particles 2 --duration 0.3 --out "$work/mjcf" --quiet 2> "$work/mjcf.log"
