@@ -53,7 +53,7 @@ struct HtmlReportOptions {
   std::filesystem::path three_js_directory;
 #endif
   /// Traces the replay embeds at most (each group's first particle, the failures, the divergent
-  /// ones, then the rest): a 20 s quadruped trace takes about 0.3 MB of the page.
+  /// ones, then the rest): a 20 s quadruped trace takes about 0.25 MB of the page.
   std::size_t max_replayed_traces = 48;
 };
 
