@@ -18,8 +18,9 @@
 /// - `poses.jsonl`: body poses for the report's replay (see PoseRecording for which traces), one
 ///   JSON object per trace: index, group, bodies (names), parents (per body, -1 for the world), shapes ([{name, type, size, body,
 ///   position, quaternion}], body -1 for the fixed environment, pose on the body, quaternion
-///   w, x, y, z), times (s, of telemetry samples every pose_period, and the end), poses (base64 of little-endian float32: per sample,
-///   per body x, y, z in m then the quaternion w, x, y, z). A folder without it (an older run, or
+///   w, x, y, z), times (s: telemetry samples every ParticleOptions::pose_period, and the end),
+///   poses (base64 of little-endian float32: per sample, per body x, y, z in m then the
+///   quaternion w, x, y, z). A folder without it (an older run, or
 ///   `--poses none`) still reads back; its report has no replay.
 ///
 /// Numbers are written as the shortest decimal that reads back to the same double; non-finite

@@ -177,8 +177,7 @@ inline Json search_results(const std::filesystem::path& directory) {
 /// particle (the nominal one), then the failures, then the divergent ones (a novel cluster's,
 /// novel event's or outlier's particle, a cluster's representative), then the rest; within each
 /// kind the groups take turns, each in index order.
-inline std::vector<PoseKey> replay_priority(const std::vector<Trace>& traces,
-                                                                const std::vector<analysis::GroupReport>& reports) {
+inline std::vector<PoseKey> replay_priority(const std::vector<Trace>& traces, const std::vector<analysis::GroupReport>& reports) {
   const std::set<PoseKey> divergent = divergent_traces(reports);
   std::map<int, std::size_t> first_of_group;
   for (const Trace& trace : traces) {

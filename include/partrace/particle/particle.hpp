@@ -44,7 +44,7 @@ struct ParticleOptions {
   int command_capacity = 64;       ///< commands that may be in flight at once
   int event_capacity = 4096;       ///< contact events reserved up front; a trace with more grows its buffer (allocating)
   bool record_poses = true;        ///< record every body's pose for the replay (Trace::poses)
-  /// Period of the recorded poses: every n-th telemetry sample, n = max(1, floor(pose_period /
+  /// Period of the recorded poses (s): every n-th telemetry sample, n = max(1, floor(pose_period /
   /// telemetry_period)), and the end state; the default gives a replay of about 30 frames a second.
   double pose_period = 1.0 / 30.0;
 

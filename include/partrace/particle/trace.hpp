@@ -82,8 +82,9 @@ struct ShapeRecord {
   Eigen::Vector4d quaternion{1, 0, 0, 0};    ///< (w, x, y, z): orientation of the shape frame in the body frame
 };
 
-/// World poses of every body, at telemetry samples (ParticleOptions::pose_period), and the shapes once. Kept
-/// in single precision: it is for drawing, and it keeps long traces small.
+/// World poses of every body, at telemetry samples (every ParticleOptions::pose_period) and the
+/// end, and the shapes once. Kept in single precision: it is for drawing, and it keeps long traces
+/// small.
 struct BodyPoses {
   static constexpr std::size_t floats_per_pose = 7;  ///< x, y, z (m, world), then the quaternion w, x, y, z
   std::vector<std::string> body_names;  ///< one per body, in the model's order
