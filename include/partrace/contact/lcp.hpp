@@ -34,6 +34,9 @@ enum class LcpStatus {
   /// Lemke's method left along an unbounded ray: for copositive-plus M (for example positive
   /// semi-definite M) this proves the LCP has no solution; for other M it is inconclusive.
   ray_termination,
+  /// The solver reached what should be a solution (for Lemke's method a complementary basis),
+  /// but the answer fails the residual check, as with a numerically singular basis.
+  inaccurate,
   /// M, q or the warm start contain a non-finite value, or M violates a solver requirement
   /// (such as a positive diagonal for projected Gauss-Seidel).
   invalid_input,
@@ -48,6 +51,8 @@ enum class LcpStatus {
       return "max_iterations";
     case LcpStatus::ray_termination:
       return "ray_termination";
+    case LcpStatus::inaccurate:
+      return "inaccurate";
     case LcpStatus::invalid_input:
       return "invalid_input";
   }

@@ -28,6 +28,15 @@ struct LemkeOptions {
   /// Two ratios closer than tie_tolerance * max(1, |smallest ratio|) are treated as a tie and
   /// resolved by the lexicographic rule. Finite and >= 0.
   double tie_tolerance = 1e-12;
+  /// An answer is `solved` only if its relative residual (LcpResult::relative_residual, on the
+  /// equilibrated problem) is at most this; a complementary basis whose answer misses it is
+  /// `inaccurate`. Finite and > 0.
+  double residual_tolerance = 1e-9;
+  /// When the first path ends without an answer within residual_tolerance, the solve is repeated
+  /// on the equilibrated problem with this added to its diagonal (a positive-definite nearby
+  /// problem for a positive semi-definite M), and the better answer, judged on the original
+  /// problem, is kept. 0 disables the second path. Finite and >= 0.
+  double retry_regularization = 1e-10;
 };
 
 /// Lemke's complementary pivoting method with covering vector d = (1, ..., 1).
@@ -58,6 +67,15 @@ struct LemkeOptions {
 /// After a successful solve the values of the basic variables are polished by iterative
 /// refinement of the basis system B x_B = q, using the B^-1 kept in the tableau.
 ///
+/// Verification: the answer is judged by its relative residual on the original M and q, never by
+/// the path's label. With a rank-deficient M (redundant contact rows, e.g. the four corners of a
+/// box face) the path can reach a complementary basis that is numerically singular, and its
+/// answer is then far off. Such a solve, or one that ends on a ray or the pivot budget, is
+/// repeated once on the regularised problem D M D + r I (LemkeOptions::retry_regularization),
+/// which is positive definite when M is semi-definite; its answer solves the original problem to
+/// a relative residual of about r |z'|. The better of the two answers is returned, `solved` only
+/// when it is within residual_tolerance.
+///
 /// All workspace is reserved by the constructor for problems of size up to `capacity()`;
 /// `solve` allocates no memory. Pass M as a column-major matrix or block of one, so that
 /// Eigen::Ref binds to it without a copy.
@@ -76,7 +94,9 @@ class LemkeSolver {
         basis_residual_(capacity),
         basis_correction_(capacity),
         scale_(capacity),
-        scale_update_(capacity) {}
+        scale_update_(capacity),
+        scaled_offset_(capacity),
+        best_z_(capacity) {}
 
   /// Largest problem size this solver has workspace for.
   [[nodiscard]] int capacity() const noexcept { return capacity_; }
@@ -121,7 +141,44 @@ class LemkeSolver {
 
     size_ = M.rows();
     equilibrate(M, q);
-    load_tableau(M, q);
+    diagonal_shift_ = 0.0;
+    LcpResult result = run_path(M, q, z);
+    if (result.relative_residual <= options_.residual_tolerance || options_.retry_regularization == 0.0) {
+      return verified(result);
+    }
+    auto best = best_z_.head(size_);
+    best = z;
+    diagonal_shift_ = options_.retry_regularization;
+    const LcpResult retry = run_path(M, q, z);
+    diagonal_shift_ = 0.0;
+    const int pivots = result.iterations + retry.iterations;
+    if (retry.relative_residual <= result.relative_residual) {
+      result = retry;
+    } else {
+      z = best;
+    }
+    result.iterations = pivots;
+    return verified(result);
+  }
+
+ private:
+  /// The result with its status judged by the residual: a path that reached a complementary
+  /// basis but whose answer misses residual_tolerance is `inaccurate`, and any path whose answer
+  /// meets it is `solved`.
+  [[nodiscard]] LcpResult verified(LcpResult result) const {
+    if (result.relative_residual <= options_.residual_tolerance) {
+      result.status = LcpStatus::solved;
+    } else if (result.status == LcpStatus::solved) {
+      result.status = LcpStatus::inaccurate;
+    }
+    return result;
+  }
+
+  /// One complementary pivoting path on the equilibrated problem (shifted by diagonal_shift_),
+  /// its answer written to z; the status is the path's own.
+  LcpResult run_path(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     Eigen::Ref<Eigen::VectorXd> z) {
+    load_tableau(M);
     const int pivot_budget = max_pivots(static_cast<int>(size_));
     LcpStatus status = LcpStatus::max_iterations;
     Eigen::Index entering = artificial_column();
@@ -147,13 +204,12 @@ class LemkeSolver {
     }
 
     if (status == LcpStatus::solved) {
-      refine_basic_values(M, q);
+      refine_basic_values(M);
     }
     write_z(z);
     return {status, pivots, complementarity_residual(M, q, z), relative_residual(M, q, z)};
   }
 
- private:
   /// Maximum number of iterative-refinement passes applied to a complementary basis.
   static constexpr int refinement_passes = 3;
   /// Most passes of the Ruiz equilibration, and the spread of row and column sizes (largest
@@ -182,6 +238,14 @@ class LemkeSolver {
       throw std::invalid_argument("LemkeOptions::tie_tolerance must be finite and >= 0, got " +
                                   detail::format_number(options.tie_tolerance));
     }
+    if (!std::isfinite(options.residual_tolerance) || options.residual_tolerance <= 0.0) {
+      throw std::invalid_argument("LemkeOptions::residual_tolerance must be finite and > 0, got " +
+                                  detail::format_number(options.residual_tolerance));
+    }
+    if (!std::isfinite(options.retry_regularization) || options.retry_regularization < 0.0) {
+      throw std::invalid_argument("LemkeOptions::retry_regularization must be finite and >= 0, got " +
+                                  detail::format_number(options.retry_regularization));
+    }
     return options;
   }
 
@@ -199,6 +263,12 @@ class LemkeSolver {
   [[nodiscard]] double scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index i,
                                     Eigen::Index j) const {
     return scale_(i) * M(i, j) * scale_(j);
+  }
+
+  /// Entry (i, j) of the matrix the path pivots on: D M D + diagonal_shift_ I.
+  [[nodiscard]] double path_entry(const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index i,
+                                  Eigen::Index j) const {
+    return scaled_entry(M, i, j) + (i == j ? diagonal_shift_ : 0.0);
   }
 
   /// Symmetric Ruiz equilibration: D starts at I and each pass divides D_k by the square root
@@ -228,22 +298,20 @@ class LemkeSolver {
       if (balanced) break;
     }
     rhs_scale_ = scale.cwiseProduct(q).cwiseAbs().maxCoeff();
+    scaled_offset_.head(size_) = scale.cwiseProduct(q) / rhs_scale_;
   }
 
-  /// Writes the starting tableau [I, -D M D, -d, D q / s] with basis w.
-  void load_tableau(const Eigen::Ref<const Eigen::MatrixXd>& M,
-                    const Eigen::Ref<const Eigen::VectorXd>& q) {
+  /// Writes the starting tableau [I, -(D M D + shift I), -d, D q / s] with basis w.
+  void load_tableau(const Eigen::Ref<const Eigen::MatrixXd>& M) {
     auto tableau = active_tableau();
     tableau.leftCols(size_).setIdentity();
     for (Eigen::Index j = 0; j < size_; ++j) {
       for (Eigen::Index i = 0; i < size_; ++i) {
-        tableau(i, size_ + j) = -scaled_entry(M, i, j);
+        tableau(i, size_ + j) = -path_entry(M, i, j);
       }
     }
     tableau.col(artificial_column()).setConstant(-1.0);
-    for (Eigen::Index i = 0; i < size_; ++i) {
-      tableau(i, rhs_column()) = scale_(i) * q(i) / rhs_scale_;
-    }
+    tableau.col(rhs_column()) = scaled_offset_.head(size_);
     for (Eigen::Index row = 0; row < size_; ++row) {
       basis_(row) = static_cast<int>(row);
     }
@@ -331,10 +399,9 @@ class LemkeSolver {
   }
 
   /// Iterative refinement of B x_B = D q / s for a complementary basis (z0 non-basic), B made of
-  /// columns of [I, -D M D]. The tableau's w columns hold B^-1; a pass whose correction does not
-  /// reduce the residual is undone.
-  void refine_basic_values(const Eigen::Ref<const Eigen::MatrixXd>& M,
-                           const Eigen::Ref<const Eigen::VectorXd>& q) {
+  /// columns of [I, -(D M D + shift I)]. The tableau's w columns hold B^-1; a pass whose
+  /// correction does not reduce the residual is undone.
+  void refine_basic_values(const Eigen::Ref<const Eigen::MatrixXd>& M) {
     auto tableau = active_tableau();
     auto basic_values = tableau.col(rhs_column());
     auto residual = basis_residual_.head(size_);
@@ -342,9 +409,7 @@ class LemkeSolver {
     correction.setZero();
     double previous_norm = std::numeric_limits<double>::infinity();
     for (int pass = 0; pass <= refinement_passes; ++pass) {
-      for (Eigen::Index i = 0; i < size_; ++i) {
-        residual(i) = scale_(i) * q(i) / rhs_scale_;
-      }
+      residual = scaled_offset_.head(size_);
       for (Eigen::Index row = 0; row < size_; ++row) {
         const Eigen::Index variable = basis_(row);
         if (variable < size_) {
@@ -352,7 +417,7 @@ class LemkeSolver {
         } else {
           const Eigen::Index column = variable - size_;
           for (Eigen::Index i = 0; i < size_; ++i) {
-            residual(i) += basic_values(row) * scaled_entry(M, i, column);
+            residual(i) += basic_values(row) * path_entry(M, i, column);
           }
         }
       }
@@ -423,8 +488,13 @@ class LemkeSolver {
   // equilibrate().
   Eigen::VectorXd scale_;
   Eigen::VectorXd scale_update_;
-  // s = |D q|_inf, filled by equilibrate().
+  // s = |D q|_inf and (capacity) D q / s, filled by equilibrate().
   double rhs_scale_ = 1.0;
+  Eigen::VectorXd scaled_offset_;
+  // Added to the diagonal of D M D on the regularised second path (see solve), else 0.
+  double diagonal_shift_ = 0.0;
+  // (capacity) the first path's answer while the second runs, solve().
+  Eigen::VectorXd best_z_;
 };
 
 }  // namespace partrace::contact

@@ -73,4 +73,46 @@ MidpointIterations midpoint_velocity(const Model& model, Data& data, const Eigen
   return midpoint_velocity(model, data, v, applied_force, h, v_next, max_iterations, tolerance);
 }
 
+/// How substepped_midpoint_velocity ended.
+struct MidpointSubsteps {
+  int pieces = 1;          ///< equal sub-intervals the step was split into
+  int iterations = 0;      ///< fixed-point sweeps over all attempts
+  bool converged = false;  ///< every sub-interval's iteration converged
+};
+
+/// v+ after `h` seconds with the velocity-product forces taken by the implicit midpoint rule, at
+/// the step's configuration, on 1, 2, 4, ... up to `max_pieces` equal sub-intervals: the first
+/// count whose every sub-interval's fixed-point iteration (midpoint_velocity) converges is used.
+/// The iteration contracts only while (h / pieces) |omega| stays below about 1, so a body spun up
+/// to 1000 rad/s by an impact at h = 2 ms needs 4 or more pieces; each piece keeps free
+/// rotation's kinetic energy and angular-momentum magnitude, so the whole step does. `v_next`
+/// holds the first guess for the single interval on entry and v+ on return; `piece_start` (nv)
+/// is scratch. When no count up to max_pieces converges, v_next holds the last attempt and
+/// `converged` is false.
+template <typename Velocity, typename Force>
+MidpointSubsteps substepped_midpoint_velocity(const Model& model, Data& data, const Eigen::MatrixBase<Velocity>& v,
+                                              const Eigen::MatrixBase<Force>& applied_force, double h, Eigen::VectorXd& v_next,
+                                              Eigen::VectorXd& piece_start, int max_pieces = 256, int max_iterations = 16,
+                                              double tolerance = 1e-8) {
+  detail::check_size(piece_start, model.nv, "piece_start", "substepped_midpoint_velocity");
+  MidpointSubsteps result;
+  const MidpointIterations whole = midpoint_velocity(model, data, v, applied_force, h, v_next, max_iterations, tolerance);
+  result.iterations = whole.iterations;
+  result.converged = whole.converged;
+  for (int pieces = 2; !result.converged && pieces <= max_pieces; pieces *= 2) {
+    const double piece = h / pieces;
+    piece_start = v;
+    result.pieces = pieces;
+    result.converged = true;
+    for (int k = 0; k < pieces && result.converged; ++k) {
+      v_next = piece_start;
+      const MidpointIterations part = midpoint_velocity(model, data, piece_start, applied_force, piece, v_next, max_iterations, tolerance);
+      result.iterations += part.iterations;
+      result.converged = part.converged;
+      piece_start = v_next;
+    }
+  }
+  return result;
+}
+
 }  // namespace partrace

@@ -60,6 +60,7 @@ struct StepperStatistics {
   long solver_fallbacks = 0;     ///< solves answered by the fallback solver
   long solver_failures = 0;      ///< solves that no solver answered
   long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
+  long midpoint_split = 0;       ///< free velocities whose mid-velocity iteration needed sub-intervals (fast spin)
   long midpoint_unconverged = 0; ///< free velocities whose mid-velocity iteration did not converge (explicit bias used)
   long events = 0;               ///< contact events emitted
   int most_contacts = 0;         ///< largest number of contact points in one mini-step
@@ -109,6 +110,7 @@ class TimeStepper {
         applied_force_(Eigen::VectorXd::Zero(world.model().nv)),
         free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
+        midpoint_piece_start_(Eigen::VectorXd::Zero(world.model().nv)),
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
         row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
     touched_pairs_.reserve(world.collision().candidate_pairs().size());
@@ -313,14 +315,17 @@ class TimeStepper {
 
   // v* after h without contact: from the explicit step, the velocity-product forces are iterated
   // to the mid velocity once a free body turns by more than midpoint_rotation_per_step in the step
-  // (below that the explicit step's energy error is negligible and the sweeps are saved); when the
-  // iteration does not converge (h |omega| beyond about 1) the explicit step stands and is counted.
+  // (below that the explicit step's energy error is negligible and the sweeps are saved). Where
+  // the iteration does not converge (h |omega| beyond about 1, a body spun up by an impact) the
+  // step's velocity update is split into up to midpoint_max_pieces midpoint sub-intervals; only
+  // if that fails too does the explicit step stand, and it is counted.
   void free_velocity(const State& x, double h) {
     velocity_next_ = x.v + h * free_acceleration_;
     if (!turns_fast(x, h)) return;
-    const MidpointIterations midpoint =
-        midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_, 16, midpoint_tolerance);
+    const MidpointSubsteps midpoint = substepped_midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_,
+                                                                   midpoint_piece_start_, midpoint_max_pieces, 16, midpoint_tolerance);
     statistics_.midpoint_sweeps += midpoint.iterations;
+    if (midpoint.pieces > 1) ++statistics_.midpoint_split;
     if (midpoint.converged) return;
     ++statistics_.midpoint_unconverged;
     velocity_next_ = x.v + h * free_acceleration_;
@@ -437,6 +442,9 @@ class TimeStepper {
   static constexpr double midpoint_rotation_per_step = 1e-3;
   // Relative change of v* at which the mid-velocity iteration has converged.
   static constexpr double midpoint_tolerance = 1e-8;
+  // Most sub-intervals the mid-velocity update of one mini-step is split into: enough for
+  // h |omega| up to about 100 (50,000 rad/s at 2 ms).
+  static constexpr int midpoint_max_pieces = 256;
 
   const World& world_;
   Data data_;
@@ -457,6 +465,7 @@ class TimeStepper {
   Eigen::VectorXd applied_force_;         // (nv) tau + passive; actuate
   Eigen::VectorXd free_acceleration_;     // (nv) M^-1 (tau + passive - bias); actuate
   Eigen::VectorXd velocity_next_;         // (nv) v+ ; solve
+  Eigen::VectorXd midpoint_piece_start_;  // (nv) velocity at a mid-velocity sub-interval's start; free_velocity
   Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record
   Eigen::VectorXd row_velocity_;          // (rows) constraint-row velocities after the impulses; record_modes
   StepperStatistics statistics_;
