@@ -187,21 +187,39 @@ class ContactProblem {
   }
 
   /// Sets the right-hand side for a mini-step of `h` seconds whose unconstrained velocity is
-  /// `free_velocity` (v*): J v* and the targets from gap closing, penetration removal and
-  /// restitution; then turns each contact's tangents toward its free sliding velocity (see the
-  /// file comment). Needs assemble.
+  /// `free_velocity` (v*): J v* and the targets from gap closing, penetration removal and, unless
+  /// `with_restitution` is false, restitution; then turns each contact's tangents toward its free
+  /// sliding velocity (see the file comment). Needs assemble.
   template <typename Vector>
-  void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h) {
+  void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h, bool with_restitution = true) {
     const int rows = row_count();
     free_row_velocity_.head(rows).noalias() = jacobian_.topRows(rows) * free_velocity;
+    restitution_contacts_ = 0;
     for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
     for (int c = 0; c < contact_count(); ++c) {
       const ContactConstraint& contact = contacts_[c];
       const int row = normal_row(c);
-      target_(row) = normal_target(contact.distance, velocity_before_(row), contact.restitution, h);
+      target_(row) = normal_target(contact.distance, velocity_before_(row), with_restitution ? contact.restitution : 0.0, h);
       target_.segment<2>(tangent_row(c)).setZero();
     }
     align_tangents_with_free_velocity();
+  }
+
+  /// Contacts whose target the last set_free_velocity raised to a restitution bounce.
+  int restitution_contacts() const { return restitution_contacts_; }
+
+  /// Kinetic energy the impulses add (J, negative when they dissipate): with v+ = v* + M^-1 J^T
+  /// impulse, KE(v+) - KE(v*) = impulse . (J v* + G impulse / 2). Newton restitution at several
+  /// simultaneous contacts can make this positive, which no collision with restitution below 1
+  /// may do. Needs a solve.
+  double impulse_work() const {
+    const int rows = active_row_count();
+    double work = 0.0;
+    for (int i = 0; i < rows; ++i) {
+      if (impulse_(i) == 0.0) continue;
+      work += impulse_(i) * (free_row_velocity_(i) + 0.5 * delassus_.row(i).head(rows).dot(impulse_.head(rows)));
+    }
+    return work;
   }
 
   /// v+ = v* + M^-1 J^T impulse, written into `velocity` (which holds v* on entry).
@@ -268,12 +286,13 @@ class ContactProblem {
 
   // The least normal velocity after the step: close a gap no faster than it can be closed in
   // h, push out a fraction of a penetration, and bounce with restitution when an impact happens.
-  double normal_target(double distance, double approach_velocity, double restitution, double h) const {
+  double normal_target(double distance, double approach_velocity, double restitution, double h) {
     double target = distance >= 0.0 ? -distance / h
                                     : std::min(settings_.stabilization * (-distance) / h, settings_.max_correction_speed);
     const bool impact = distance <= settings_.touch_distance || distance + h * approach_velocity < 0.0;
     if (restitution > 0.0 && impact && approach_velocity < -settings_.restitution_threshold) {
       target = std::max(target, -restitution * approach_velocity);
+      ++restitution_contacts_;
     }
     return target;
   }
@@ -281,6 +300,7 @@ class ContactProblem {
   ContactSettings settings_;
   int nv_;
   int active_contacts_ = 0;
+  int restitution_contacts_ = 0;
   int contact_capacity_;
   int limit_capacity_;
   std::vector<ContactConstraint> contacts_;

@@ -33,9 +33,9 @@ struct LemkeOptions {
   /// `inaccurate`. Finite and > 0.
   double residual_tolerance = 1e-9;
   /// When the first path ends without an answer within residual_tolerance, the solve is repeated
-  /// on the equilibrated problem with this added to its diagonal (a positive-definite nearby
-  /// problem for a positive semi-definite M), and the better answer, judged on the original
-  /// problem, is kept. 0 disables the second path. Finite and >= 0.
+  /// on the equilibrated problem with this (then 100 and 10^4 times this) added to its diagonal
+  /// (a positive-definite nearby problem for a positive semi-definite M), and the best answer,
+  /// judged on the original problem, is kept. 0 disables the retries. Finite and >= 0.
   double retry_regularization = 1e-10;
 };
 
@@ -73,8 +73,10 @@ struct LemkeOptions {
 /// answer is then far off. Such a solve, or one that ends on a ray or the pivot budget, is
 /// repeated once on the regularised problem D M D + r I (LemkeOptions::retry_regularization),
 /// which is positive definite when M is semi-definite; its answer solves the original problem to
-/// a relative residual of about r |z'|. The better of the two answers is returned, `solved` only
-/// when it is within residual_tolerance.
+/// a relative residual of about r |z'|. Up to three shifts r, 100 r, 10^4 r are tried until one
+/// meets residual_tolerance; the best answer is returned, `solved` only when it is within
+/// residual_tolerance (a caller with a looser tolerance, such as LemkeContactSolver, may accept an
+/// `inaccurate` answer by its residual).
 ///
 /// All workspace is reserved by the constructor for problems of size up to `capacity()`;
 /// `solve` allocates no memory. Pass M as a column-major matrix or block of one, so that
@@ -148,15 +150,19 @@ class LemkeSolver {
     }
     auto best = best_z_.head(size_);
     best = z;
+    int pivots = result.iterations;
     diagonal_shift_ = options_.retry_regularization;
-    const LcpResult retry = run_path(M, q, z);
-    diagonal_shift_ = 0.0;
-    const int pivots = result.iterations + retry.iterations;
-    if (retry.relative_residual <= result.relative_residual) {
-      result = retry;
-    } else {
-      z = best;
+    for (int retry = 0; retry < regularised_retries && !(result.relative_residual <= options_.residual_tolerance); ++retry) {
+      const LcpResult attempt = run_path(M, q, z);
+      pivots += attempt.iterations;
+      if (attempt.relative_residual <= result.relative_residual || std::isnan(result.relative_residual)) {
+        result = attempt;
+        best = z;
+      }
+      diagonal_shift_ *= retry_growth;
     }
+    diagonal_shift_ = 0.0;
+    z = best;
     result.iterations = pivots;
     return verified(result);
   }
@@ -210,6 +216,12 @@ class LemkeSolver {
     return {status, pivots, complementarity_residual(M, q, z), relative_residual(M, q, z)};
   }
 
+  /// Regularised paths tried after a failed first path, with shifts retry_regularization times
+  /// 1, retry_growth, retry_growth^2: a larger shift moves the path further from a singular basis
+  /// and the answer further from the exact one (residual about shift |z'|), so the shifts grow
+  /// only until an answer meets residual_tolerance, and the best answer is kept.
+  static constexpr int regularised_retries = 3;
+  static constexpr double retry_growth = 100.0;
   /// Maximum number of iterative-refinement passes applied to a complementary basis.
   static constexpr int refinement_passes = 3;
   /// Most passes of the Ruiz equilibration, and the spread of row and column sizes (largest

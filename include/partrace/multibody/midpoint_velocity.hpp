@@ -32,7 +32,8 @@ struct MidpointIterations {
 /// (the explicit step v + h M^-1 (f - bias) is a good one). `applied_force` (nv, N or N m) is
 /// every generalised force but the bias (actuation and passive forces); `h` is in seconds. Stops
 /// when a sweep changes no entry of v+ by more than `tolerance` times the largest |v| or |v+|, or
-/// after `max_iterations` sweeps; the iteration contracts while h |omega| stays below about 1.
+/// after `max_iterations` sweeps, or as soon as v+ is no longer finite (a diverging iteration,
+/// reported as not converged); the iteration contracts while h |omega| stays below about 1.
 /// Needs forward_kinematics and factor_mass_matrix at (q, v); overwrites data.tau,
 /// data.acceleration, data.body_force and the midpoint scratch fields, never the kinematics.
 template <typename Velocity, typename Force, typename VelocityOut>
@@ -52,12 +53,15 @@ MidpointIterations midpoint_velocity(const Model& model, Data& data, const Eigen
     solve_mass_matrix(model, data, data.midpoint_v);
     double change = 0.0;
     double scale = 0.0;
+    bool finite = true;
     for (int i = 0; i < model.nv; ++i) {
       const double next = v(i) + h * data.midpoint_v(i);
+      finite = finite && std::isfinite(next);
       change = std::max(change, std::abs(next - v_next(i)));
       scale = std::max({scale, std::abs(v(i)), std::abs(next)});
       v_next(i) = next;
     }
+    if (!finite) break;  // diverged (h |omega| too large): not converged
     if (!(change <= tolerance * scale)) continue;
     result.converged = true;
     break;

@@ -59,6 +59,7 @@ struct StepperStatistics {
   long contact_solves = 0;       ///< contact problems solved (with at least one row)
   long solver_fallbacks = 0;     ///< solves answered by the fallback solver
   long solver_failures = 0;      ///< solves that no solver answered
+  long inelastic_resolves = 0;   ///< impacts solved again without restitution, whose bounce would have added energy
   long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
   long midpoint_split = 0;       ///< free velocities whose mid-velocity iteration needed sub-intervals (fast spin)
   long midpoint_unconverged = 0; ///< free velocities whose mid-velocity iteration did not converge (explicit bias used)
@@ -300,8 +301,17 @@ class TimeStepper {
     free_velocity(x, h);
     if (problem_.row_count() == 0) return StepStatus::ok;
     problem_.set_free_velocity(velocity_next_, h);
-    const contact::ContactSolveReport report = solver_.solve(problem_);
+    contact::ContactSolveReport report = solver_.solve(problem_);
     ++statistics_.contact_solves;
+    // Restitution must not add energy: where Newton's rule at several simultaneous contacts (a
+    // light body squeezed between a heavy one and the ground, a spinning edge) would, the impact
+    // is taken as inelastic instead.
+    if (report.solved && problem_.restitution_contacts() > 0 && problem_.impulse_work() > 0.0) {
+      problem_.set_free_velocity(velocity_next_, h, false);
+      report = solver_.solve(problem_);
+      ++statistics_.contact_solves;
+      ++statistics_.inelastic_resolves;
+    }
     if (report.fell_back) ++statistics_.solver_fallbacks;
     if (!report.solved) {
       ++statistics_.solver_failures;
