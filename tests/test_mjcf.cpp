@@ -590,6 +590,45 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
   CHECK(compared >= 2);  // both feet
 }
 
+TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and lies still on the floor, at MuJoCo's torso height") {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+    MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
+    return;
+  }
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const double dt = description.timestep;
+  REQUIRE(dt == 0.005);
+  // The feet land at about 0.2 s and the torso reaches the floor at about 1.5 s; from there it
+  // lies for 2 s.
+  const double duration = 3.5;
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  Unactuated passive;
+  double deepest = 0.0;  // m
+  const long steps = std::lround(duration / dt);
+  for (long step = 0; step < steps; ++step) {
+    INFO("t = " << step * dt << " s: " << stepper.failure_detail());
+    REQUIRE(stepper.step(passive, x, step * dt, dt) == StepStatus::ok);
+    for (const contact::ContactConstraint& contact : stepper.contact_problem().contacts()) deepest = std::max(deepest, -contact.distance);
+  }
+  CHECK(stepper.statistics().solver_failures == 0);
+  // Rigid contact: measured 3.4e-5 m deepest (MuJoCo's soft contact sinks 7e-4 m).
+  CHECK(deepest < 1e-3);
+  // At rest: measured 5e-6 in |v| (rad/s and m/s mixed, every dof).
+  CHECK(x.v.norm() < 1e-3);
+  // The root free joint's height is the torso's (qpos[2] in both engines). MuJoCo's soft contact
+  // still creeps (0.28 m, lowering 0.2 mm per 0.1 s at 3.5 s, |qvel| 0.26); partrace lies 2.9 mm
+  // higher: 1 cm allows for the creep and the soft contact's sink.
+  MujocoModel mujoco(path);
+  for (long step = 0; step < steps; ++step) mj_step(mujoco.model, mujoco.data);
+  MESSAGE("humanoid torso height after " << duration << " s: partrace " << x.q(2) << " m, MuJoCo " << mujoco.data->qpos[2] << " m; deepest penetration "
+                                          << deepest << " m; " << stepper.statistics().solver_fallbacks << " fallbacks");
+  CHECK(x.q(2) < 0.4);  // lying, not standing (it starts at 1.5 m)
+  CHECK(std::abs(x.q(2) - mujoco.data->qpos[2]) < 0.01);
+}
+
 TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's RK4 does agrees with MuJoCo's") {
   const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
   if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {

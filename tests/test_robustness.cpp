@@ -131,10 +131,30 @@ TEST_CASE("LCP fuzz slice: non-finite problems are refused, solvable well-posed 
       CHECK(counts.rejected == counts.problems);
       CHECK(counts.reasons.at("invalid_input") == counts.problems);
     }
+    CHECK(counts.claimed_solved_but_wrong == 0);
     if (kind == test::LcpClass::positive_definite || kind == test::LcpClass::rank_deficient || kind == test::LcpClass::degenerate) {
       CHECK(counts.solvable_rejected == 0);
-      CHECK(counts.claimed_solved_but_wrong == 0);
     }
+  }
+  // The rank-deficient problem of the 1e6 fuzz that Lemke once claimed solved with relative error 1
+  // (n = 13, smallest singular value 1.5e-16): its first path ends on a numerically singular basis.
+  // Without the regularised retries that answer is reported inaccurate, not solved; with them it
+  // is solved, and correct by the independent judge.
+  {
+    sampling::RandomStream random(18, 116742, sampling::user_stream(static_cast<std::uint64_t>(test::LcpClass::rank_deficient)));
+    const test::FuzzedLcp problem = test::fuzzed_lcp(test::LcpClass::rank_deficient, random, 24);
+    REQUIRE(problem.q.size() == 13);
+    Eigen::VectorXd z(problem.q.size());
+    contact::LemkeOptions single_path;
+    single_path.retry_regularization = 0.0;
+    contact::LemkeSolver first_path_only(24, single_path);
+    const contact::LcpResult unverified = first_path_only.solve(problem.M, problem.q, z);
+    CHECK(unverified.status != contact::LcpStatus::solved);
+    CHECK(test::lcp_solution_error(problem.M, problem.q, z) > test::lcp_solution_tolerance);
+    contact::LemkeSolver retrying(24);
+    const contact::LcpResult result = retrying.solve(problem.M, problem.q, z);
+    CHECK(result.status == contact::LcpStatus::solved);
+    CHECK(test::lcp_solution_error(problem.M, problem.q, z) <= test::lcp_solution_tolerance);
   }
   // The judge is independent and strict: a perturbed solution is found wrong.
   sampling::RandomStream random(1, 2, sampling::user_stream(0));
@@ -162,7 +182,59 @@ TEST_CASE("scene fuzz slice: random drops and throws at dt <= 2 ms end no step n
   CHECK(all.non_finite == 0);
   CHECK(drops.penetration_over_limit == 0);
   CHECK(drops.energy_gain_over_limit == 0);
-  // A drop that fails today fails in the contact solver, and says so (issue 18's solver work is to
-  // bring these to zero; benchmarks/robustness counts them).
-  CHECK(drops.failure_reported == drops.failures["contact_solver_failure"]);
+  CHECK(drops.failure_reported == 0);
+}
+
+TEST_CASE("scene fuzz: the scenes of seed 18 that once failed, gained energy or went non-finite at dt <= 2 ms now end ok") {
+  // Found by benchmarks/robustness (2000 scenes) on the code before issue 18's solver work:
+  // - energy gains of 13 to 70 % in drops: a 2.7 g cylinder squeezed between a sphere and the
+  //   ground, where Newton restitution at both contacts did work (now re-solved inelastically);
+  // - contact solver failures in drops: redundant box-face contacts whose Lemke path ended on a ray
+  //   or on a numerically singular basis (now re-solved with growing regularisation);
+  // - non-finite throws: a 0.3 g box spun to 3000 rad/s by an impact, where the mid-velocity
+  //   iteration diverged (now split into midpoint sub-intervals), and energy blow-ups from the
+  //   explicit fallback at h |omega| > 1.
+  const struct {
+    std::uint64_t index;
+    const char* was;
+  } scenes[] = {{116, "energy +13 %"}, {761, "energy +21 %"}, {1066, "energy +70 %"}, {1737, "energy +14 %"},
+                {335, "solver failure"}, {453, "solver failure"}, {666, "solver failure"}, {1460, "solver failure"},
+                {1560, "solver failure"}, {1713, "solver failure"}, {1726, "solver failure"},
+                {73, "non-finite"}, {134, "non-finite"}, {848, "non-finite"}, {513, "energy x 1e9"}};
+  for (const auto& scene : scenes) {
+    const test::SceneFuzzResult result = test::fuzz_scene(18, scene.index, 1.0);
+    CAPTURE(scene.index);
+    CAPTURE(scene.was);
+    CAPTURE(result.failure_detail);
+    REQUIRE(result.time_step <= 2e-3);
+    CHECK(result.status == StepStatus::ok);
+    if (!result.thrown) {
+      CHECK(result.energy_gain <= test::fuzz_energy_gain_limit);
+      CHECK(result.deepest_penetration <= test::fuzz_penetration_limit);
+    }
+  }
+}
+
+TEST_CASE("free rotation spun far past h |omega| = 1 keeps its energy: the mid-velocity update splits into sub-intervals") {
+  const World world = spinning_body_world();
+  const Model& model = world.model();
+  Data data(model);
+  TimeStepper<> stepper(world);
+  State x = State::neutral(model);
+  // 2000 rad/s at 2 ms: h |omega| = 4, where one fixed-point iteration diverges.
+  x.set_free_body(model, 0, Vector3::Zero(), Quaternion::Identity(), 2000.0 * Vector3(1.0, 2.0, 3.0).normalized());
+  const Invariants start = invariants(model, data, x);
+  Unactuated torque_free;
+  double worst_energy = 0.0;
+  double worst_momentum = 0.0;
+  for (int i = 0; i < 500; ++i) {
+    REQUIRE(stepper.step(torque_free, x, i * 2e-3, 2e-3) == StepStatus::ok);
+    const Invariants now = invariants(model, data, x);
+    worst_energy = std::max(worst_energy, std::abs(now.energy / start.energy - 1.0));
+    worst_momentum = std::max(worst_momentum, std::abs(now.angular_momentum / start.angular_momentum - 1.0));
+  }
+  CHECK(stepper.statistics().midpoint_split > 0);
+  CHECK(stepper.statistics().midpoint_unconverged == 0);
+  CHECK(worst_energy < 1e-3);
+  CHECK(worst_momentum < 1e-3);
 }

@@ -74,9 +74,10 @@ struct LemkeOptions {
 /// repeated once on the regularised problem D M D + r I (LemkeOptions::retry_regularization),
 /// which is positive definite when M is semi-definite; its answer solves the original problem to
 /// a relative residual of about r |z'|. Up to three shifts r, 100 r, 10^4 r are tried until one
-/// meets residual_tolerance; the best answer is returned, `solved` only when it is within
-/// residual_tolerance (a caller with a looser tolerance, such as LemkeContactSolver, may accept an
-/// `inaccurate` answer by its residual).
+/// meets residual_tolerance (not after the pivot budget ran out: it bounds the whole solve); the
+/// best answer is returned, `solved` only when it is within residual_tolerance, and otherwise with
+/// the first path's status (`inaccurate` for a complementary basis). A caller with a looser
+/// tolerance, such as LemkeContactSolver, may accept such an answer by its residual.
 ///
 /// All workspace is reserved by the constructor for problems of size up to `capacity()`;
 /// `solve` allocates no memory. Pass M as a column-major matrix or block of one, so that
@@ -145,9 +146,11 @@ class LemkeSolver {
     equilibrate(M, q);
     diagonal_shift_ = 0.0;
     LcpResult result = run_path(M, q, z);
-    if (result.relative_residual <= options_.residual_tolerance || options_.retry_regularization == 0.0) {
+    if (result.relative_residual <= options_.residual_tolerance || options_.retry_regularization == 0.0 ||
+        result.status == LcpStatus::max_iterations) {
       return verified(result);
     }
+    const LcpStatus first_status = result.status;
     auto best = best_z_.head(size_);
     best = z;
     int pivots = result.iterations;
@@ -164,6 +167,9 @@ class LemkeSolver {
     diagonal_shift_ = 0.0;
     z = best;
     result.iterations = pivots;
+    // Unless an answer met the tolerance, the status is the first path's own (a ray still says
+    // what it says about the problem), while z and the residuals are the best answer's.
+    result.status = first_status;
     return verified(result);
   }
 
