@@ -380,6 +380,7 @@ TEST_SUITE("contact/lcp") {
     // Solving this problem takes the initial pivot, then z_0 and z_1 entering, and z0 leaving.
     LemkeOptions options;
     options.max_pivots = 1;
+    options.retry_regularization = 0.0;  // the first path alone (the regularised retries get a budget each)
     LemkeSolver solver(2, options);
     CHECK(solver.max_pivots(2) == 1);
     CHECK(LemkeSolver(2).max_pivots(10) == 600);

@@ -19,8 +19,9 @@ namespace partrace::contact {
 /// Tuning knobs of `LemkeSolver`. The tolerances apply to the equilibrated problem (see
 /// LemkeSolver), so they do not depend on the scale of M or q.
 struct LemkeOptions {
-  /// Pivot budget per solve; when empty, a problem of size n gets 50 n + 100 pivots. Must be
-  /// at least 1 when set.
+  /// Pivot budget of each complementary pivoting path (a solve runs one, and up to three more
+  /// regularised ones when the first fails; see LemkeSolver); when empty, a problem of size n gets
+  /// 50 n + 100 pivots per path. Must be at least 1 when set.
   std::optional<int> max_pivots;
   /// An entry of the entering column counts as positive (so its row can block) only if it
   /// exceeds pivot_tolerance * max(1, largest magnitude in that column). Finite and >= 0.
@@ -74,7 +75,8 @@ struct LemkeOptions {
 /// repeated once on the regularised problem D M D + r I (LemkeOptions::retry_regularization),
 /// which is positive definite when M is semi-definite; its answer solves the original problem to
 /// a relative residual of about r |z'|. Up to three shifts r, 100 r, 10^4 r are tried until one
-/// meets residual_tolerance (not after the pivot budget ran out: it bounds the whole solve); the
+/// meets residual_tolerance (also after a path spent its pivot budget: a path that cycles through
+/// degenerate bases of redundant contacts is the case regularisation helps most); the
 /// best answer is returned, `solved` only when it is within residual_tolerance, and otherwise with
 /// the first path's status (`inaccurate` for a complementary basis). A caller with a looser
 /// tolerance, such as LemkeContactSolver, may accept such an answer by its residual.
@@ -107,7 +109,7 @@ class LemkeSolver {
   /// Options fixed at construction.
   [[nodiscard]] const LemkeOptions& options() const noexcept { return options_; }
 
-  /// Pivot budget that `solve` uses for a problem of size `problem_size`.
+  /// Pivot budget of each path that `solve` runs for a problem of size `problem_size`.
   [[nodiscard]] int max_pivots(int problem_size) const noexcept {
     if (options_.max_pivots) {
       return *options_.max_pivots;
@@ -146,8 +148,7 @@ class LemkeSolver {
     equilibrate(M, q);
     diagonal_shift_ = 0.0;
     LcpResult result = run_path(M, q, z);
-    if (result.relative_residual <= options_.residual_tolerance || options_.retry_regularization == 0.0 ||
-        result.status == LcpStatus::max_iterations) {
+    if (result.relative_residual <= options_.residual_tolerance || options_.retry_regularization == 0.0) {
       return verified(result);
     }
     const LcpStatus first_status = result.status;
