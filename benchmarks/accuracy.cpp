@@ -1,9 +1,10 @@
 // Runs the contact validation scenes of issue 3 (tests/fixtures/contact_scenes.hpp, the same code
 // the tests assert) and prints one JSON object per line:
-//   {"scene": ..., "measured": x, "expected": y, "rel_error": e, "tolerance": t, "pass": true,
-//    "us_per_step": ..., "contacts_per_step": ...}
-// rel_error is relative to |expected| for relative checks and the absolute error for bounds
-// (expected 0), in the same units as tolerance.
+//   {"scene": ..., "measured": x, "expected": y, "rel_error": e, "tolerance": t, "tolerance_kind": "relative",
+//    "pass": true, "us_per_step": ..., "contacts_per_step": ...}
+// A relative check reports rel_error = |measured - expected| / |expected|; an absolute one (a bound,
+// often with expected 0) reports abs_error = |measured - expected| in the scene's unit instead, and
+// its tolerance_kind is "absolute".
 //
 //   build/release/benchmarks/accuracy
 
@@ -23,10 +24,10 @@ using partrace::test::SceneResult;
 
 void print(const SceneResult& result) {
   std::printf(
-      "{\"scene\": \"%s\", \"measured\": %.9g, \"expected\": %.9g, \"rel_error\": %.3g, \"tolerance\": %.3g, \"pass\": %s, "
-      "\"us_per_step\": %.3f, \"contacts_per_step\": %.2f}\n",
-      result.scene.c_str(), result.measured, result.expected, result.error(), result.tolerance, result.pass() ? "true" : "false",
-      result.microseconds_per_step, result.contacts_per_step);
+      "{\"scene\": \"%s\", \"measured\": %.9g, \"expected\": %.9g, \"%s\": %.3g, \"tolerance\": %.3g, \"tolerance_kind\": \"%s\", "
+      "\"pass\": %s, \"us_per_step\": %.3f, \"contacts_per_step\": %.2f}\n",
+      result.scene.c_str(), result.measured, result.expected, result.relative ? "rel_error" : "abs_error", result.error(), result.tolerance,
+      result.relative ? "relative" : "absolute", result.pass() ? "true" : "false", result.microseconds_per_step, result.contacts_per_step);
   std::fflush(stdout);
 }
 

@@ -112,36 +112,31 @@ void report_group(const analysis::TraceGroup& group, std::ostream& table) {
   }
 }
 
-/// Classifies the failures of the run in `folder`, prints them per plan and writes
-/// failure_classes.csv and the scatter of final ball positions (ball_scatter.gp, .png); returns the exit status (1 when the folder cannot be read or written).
-int report_failure_classes(const std::filesystem::path& folder) {
-  try {
-    const std::vector<Trace> traces = io::load_traces(folder);
-    const std::filesystem::path path = folder / "failure_classes.csv";
-    std::ofstream table(path);
-    table << "index,group,outcome,failure_class,first_touch,first_touch_time,ball_x,ball_y,ball_z\n";
-    std::string script = io::gnuplot_preamble("ball_scatter", "final ball positions (left on the table: z = table top + ball radius; fallen: z = ball radius)",
-                                              "ball x (m)", "ball z (m)");
-    script += "set datafile separator ','\nset key outside\nplot ";
-    int series = 0;
-    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) {
-      report_group(group, table);
-      for (const char* outcome : {"success", "failure"}) {
-        script += std::string(series > 0 ? ", \\\n     " : "") + "'failure_classes.csv' every ::1 using 7:(strcol(2) eq " +
-                  io::gnuplot_quoted(group.name) + " && strcol(3) eq '" + outcome + "' ? $9 : 1/0) with points pt " +
-                  (outcome[0] == 's' ? "7" : "6") + " lc " + std::to_string(series / 2 + 1) + " title " +
-                  io::gnuplot_quoted(group.name + " " + outcome);
-        ++series;
-      }
+/// Classifies the failures of the finished run, prints them per plan and writes
+/// failure_classes.csv and the scatter of final ball positions (ball_scatter.gp, .png) into its
+/// folder; throws std::runtime_error when a file cannot be written.
+void report_failure_classes(const io::FinishedRun& run) {
+  const std::filesystem::path& folder = run.folder;
+  const std::filesystem::path path = folder / "failure_classes.csv";
+  std::ofstream table(path);
+  table << "index,group,outcome,failure_class,first_touch,first_touch_time,ball_x,ball_y,ball_z\n";
+  std::string script = io::gnuplot_preamble("ball_scatter", "final ball positions (left on the table: z = table top + ball radius; fallen: z = ball radius)",
+                                            "ball x (m)", "ball z (m)");
+  script += "set datafile separator ','\nset key outside\nplot ";
+  int series = 0;
+  for (const analysis::TraceGroup& group : analysis::split_by_group(run.traces)) {
+    report_group(group, table);
+    for (const char* outcome : {"success", "failure"}) {
+      script += std::string(series > 0 ? ", \\\n     " : "") + "'failure_classes.csv' every ::1 using 7:(strcol(2) eq " +
+                io::gnuplot_quoted(group.name) + " && strcol(3) eq '" + outcome + "' ? $9 : 1/0) with points pt " +
+                (outcome[0] == 's' ? "7" : "6") + " lc " + std::to_string(series / 2 + 1) + " title " +
+                io::gnuplot_quoted(group.name + " " + outcome);
+      ++series;
     }
-    if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
-    std::ofstream(folder / "ball_scatter.gp") << script << "\n";
-    for (const std::string& problem : io::render_plots(folder, {"ball_scatter"}).failures) std::cerr << "arm_pick: " << problem << "\n";
-    return 0;
-  } catch (const std::exception& error) {
-    std::cerr << "arm_pick: " << error.what() << "\n";
-    return 1;
   }
+  if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+  std::ofstream(folder / "ball_scatter.gp") << script << "\n";
+  for (const std::string& problem : io::render_plots(folder, {"ball_scatter"}).failures) std::cerr << "arm_pick: " << problem << "\n";
 }
 
 }  // namespace
@@ -154,9 +149,8 @@ int main(int argc, char** argv) {
   experiment.configuration["duration_meaning"] = "seconds the arm holds the lifted ball after each plan before the pick is judged";
   experiment.configuration["success"] = "at the end of the hold, the ball held within 0.02 m of its planned position";
   experiment.plots.telemetry_channel = "ball_z";
-  std::filesystem::path folder;
-  const int status = io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [&folder](const io::CommonOptions& options) {
-    folder = options.out;
+  experiment.after_analysis = report_failure_classes;
+  return io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [](const io::CommonOptions& options) {
     ParticleOptions particle;
     particle.sensor_noise.joint_position = 2e-4;  // rad
     particle.sensor_noise.joint_velocity = 5e-3;  // rad/s
@@ -171,6 +165,4 @@ int main(int argc, char** argv) {
     }
     return ensemble;
   });
-  if (status != 0 || folder.empty() || !std::filesystem::exists(folder / io::summary_file_name)) return status;
-  return report_failure_classes(folder);
 }

@@ -121,25 +121,18 @@ void report_group(const analysis::TraceGroup& group, const analysis::AnalysisOpt
   print_clusters(whole, struck, false);
 }
 
-/// Reports the strikes of the run in `folder` (see the file comment); returns the exit status (1
-/// when the folder cannot be read or written).
-int report_strikes(const std::filesystem::path& folder, const analysis::AnalysisOptions& options) {
-  try {
-    const std::vector<Trace> traces = io::load_traces(folder);
-    const std::filesystem::path path = folder / "curb_strikes.csv";
-    const std::filesystem::path rates_path = folder / "curb_strike_rates.csv";
-    std::ofstream table(path);
-    std::ofstream rates(rates_path);
-    table << "index,group,strike,first_strike_time,first_strike_pair\n";
-    rates << "group,strikes,traces,strike_rate,ci95_low,ci95_high\n";
-    for (const analysis::TraceGroup& group : analysis::split_by_group(traces)) report_group(group, options, table, rates);
-    if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
-    if (!rates.flush()) throw std::runtime_error("cannot write " + rates_path.string());
-    return 0;
-  } catch (const std::exception& error) {
-    std::cerr << "quadruped_curb: " << error.what() << "\n";
-    return 1;
-  }
+/// Reports the strikes of the finished run (see the file comment) into its folder; throws
+/// std::runtime_error when a file cannot be written.
+void report_strikes(const io::FinishedRun& run) {
+  const std::filesystem::path path = run.folder / "curb_strikes.csv";
+  const std::filesystem::path rates_path = run.folder / "curb_strike_rates.csv";
+  std::ofstream table(path);
+  std::ofstream rates(rates_path);
+  table << "index,group,strike,first_strike_time,first_strike_pair\n";
+  rates << "group,strikes,traces,strike_rate,ci95_low,ci95_high\n";
+  for (const analysis::TraceGroup& group : analysis::split_by_group(run.traces)) report_group(group, run.analysis, table, rates);
+  if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+  if (!rates.flush()) throw std::runtime_error("cannot write " + rates_path.string());
 }
 
 }  // namespace
@@ -160,9 +153,8 @@ int main(int argc, char** argv) {
   experiment.analysis.sequence_begin = crossing_step_begin;
   experiment.analysis.sequence_end = crossing_step_end;
   experiment.configuration["contact_sequences"] = "of the crossing step, 0.25 to 0.7 s";
-  std::filesystem::path folder;
-  const int status = io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [&folder](const io::CommonOptions& options) {
-    folder = options.out;
+  experiment.after_analysis = report_strikes;
+  return io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [](const io::CommonOptions& options) {
     ParticleOptions particle;
     particle.duration = options.duration;
     particle.time_step = 5e-4;  // s: the paper's step
@@ -184,6 +176,4 @@ int main(int argc, char** argv) {
     }
     return ensemble;
   });
-  if (status != 0 || folder.empty() || !std::filesystem::exists(folder / io::summary_file_name)) return status;
-  return report_strikes(folder, experiment.analysis);
 }

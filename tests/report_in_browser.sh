@@ -57,6 +57,14 @@ done
 # The arm (two plans), the quadruped at the curb (three step heights) and an MJCF model, tiny runs.
 "$arm_pick" --particles 2 --duration 0.1 --out "$work/arm" --quiet > /dev/null
 "$quadruped_curb" --particles 1 --duration 0.5 --out "$work/quadruped" --quiet > /dev/null
+# Their own tables, written by their after_analysis steps: a header and one row per particle.
+for table in arm/failure_classes.csv:4 quadruped/curb_strikes.csv:3; do
+  rows=$(($(wc -l < "$work/${table%:*}") - 1))
+  if [ "$rows" -ne "${table#*:}" ]; then
+    echo "FAIL: $work/${table%:*} has $rows rows, expected ${table#*:}"
+    exit 1
+  fi
+done
 folders="arm quadruped"
 if [ "$mjcf_particles" != none ]; then
   "$mjcf_particles" --particles 2 --duration 0.3 --out "$work/mjcf" --quiet 2> "$work/mjcf.log"

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace test_contact {
 
@@ -230,6 +231,43 @@ TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with na
   const double landing_speed = std::sqrt(2 * standard_gravity * 0.02);
   const double stop_time = log.events.back().time - log.events[1].time;
   CHECK(stop_time == doctest::Approx((1.0 - 0.4 * landing_speed) / (0.4 * standard_gravity)).epsilon(0.02));
+}
+
+TEST_CASE("the contact-force reading: m g for a box at rest, in a step cut by another body's impact too; a landing ball's whole impulse") {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.2, 0.2);
+  scene.free_body("box", solid_box(250.0, size), geometry::Box::from_size(size), material(0.6));  // 2 kg
+  scene.free_body("ball", solid_sphere(500.0, 0.05), geometry::Sphere::make(0.05), material(0.6));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.6));
+  const World world = scene.build();
+  const double box_mass = 250.0 * size.prod();
+  const double ball_mass = 500.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.05, 3);
+  TimeStepper<> stepper(world);
+  State x = State::neutral(world.model());
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.1), Quaternion::Identity(), Vector6::Zero());  // resting on the ground
+  // The ball falls 0.25 m, from rest, 1 m away: it lands at sqrt(2 h / g) = 0.226 s, inside a step.
+  place_free_body(world.model(), x, 1, Vector3(1.0, 0, 0.3), Quaternion::Identity(), Vector6::Zero());
+  EventLog log;
+  const double dt = 1e-3;
+  const int steps = 600;
+  std::vector<double> impulse(3);
+  double worst_box = 0.0;
+  double ball_total = 0.0;
+  int cut_steps = 0;
+  for (int k = 0; k < steps; ++k) {
+    const long cuts_before = stepper.statistics().time_of_impact_cuts;
+    REQUIRE(stepper.step(log, x, k * dt, dt) == StepStatus::ok);
+    stepper.normal_impulse_per_geom(impulse);
+    worst_box = std::max(worst_box, std::abs(impulse[0] / dt - box_mass * standard_gravity) / (box_mass * standard_gravity));
+    ball_total += impulse[1];
+    cut_steps += stepper.statistics().time_of_impact_cuts > cuts_before ? 1 : 0;
+  }
+  CHECK(cut_steps >= 1);
+  // Measured 3.4e-14: the resting box's reading is its weight in every step, the cut ones too.
+  CHECK(worst_box < 1e-12);
+  // The ball starts and ends at rest: the ground's impulses sum to its weight times the time.
+  CHECK(x.v.segment<3>(6).norm() < 1e-9);
+  CHECK(ball_total == doctest::Approx(ball_mass * standard_gravity * steps * dt).epsilon(1e-9));
 }
 
 TEST_CASE("a joint limit stops a falling pendulum at the bound") {

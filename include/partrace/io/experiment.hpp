@@ -30,6 +30,8 @@
 #include <atomic>
 #include <csignal>
 #include <exception>
+#include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -42,6 +44,14 @@
 namespace partrace::io {
 
 /// What a binary says about its experiment.
+/// What an experiment's own post-run step is given: the finished run.
+struct FinishedRun {
+  const std::filesystem::path& folder;             ///< the output folder
+  const std::vector<Trace>& traces;                ///< every trace of the run (resumed ones too), in index order
+  const std::vector<analysis::GroupReport>& reports;  ///< the analysis of each group, as in summary.json
+  const analysis::AnalysisOptions& analysis;       ///< the options it was made with
+};
+
 struct Experiment {
   std::string name;                         ///< e.g. "passive_walker": names the run in summary.json
   std::string summary;                      ///< one sentence for the usage text
@@ -49,6 +59,10 @@ struct Experiment {
   nlohmann::ordered_json configuration = nlohmann::ordered_json::object();  ///< extra settings to record
   analysis::AnalysisOptions analysis = {};  ///< analysis settings
   PlotOptions plots = {};                   ///< which channel the fan plot shows, heat map, rendering
+  /// Optional: the experiment's own tables and plots, made once the run is analysed and its
+  /// summary written (not after an interrupted run). An exception it throws ends the run with
+  /// exit status 1 and its message.
+  std::function<void(const FinishedRun&)> after_analysis;
 };
 
 namespace detail {
@@ -256,6 +270,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     const std::vector<analysis::GroupReport> reports = analysis::analyse(traces, experiment.analysis);
     const FinishReport finished = folder.finish(traces, reports, experiment.plots);
     poses.keep(pose_selection(traces, reports, options.poses));
+    if (experiment.after_analysis) experiment.after_analysis({options.out, traces, reports, experiment.analysis});
     if (!options.quiet) {
       for (const analysis::GroupReport& report : reports) {
         std::cerr << program << ": " << report.name << ": " << report.outcomes.success << " success, " << report.outcomes.failure

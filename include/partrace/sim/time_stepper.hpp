@@ -115,6 +115,7 @@ class TimeStepper {
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
         row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
     touched_pairs_.reserve(world.collision().candidate_pairs().size());
+    step_normal_impulse_.assign(static_cast<std::size_t>(world.collision().geom_count()), 0.0);
   }
 
   /// Advances `x` from time `t` by `dt` seconds under `actuation`. On failure the state is left
@@ -128,6 +129,7 @@ class TimeStepper {
     const Model& model = world_.model();
     detail::check_size(x.q, model.nq, "x.q", "TimeStepper::step");
     detail::check_size(x.v, model.nv, "x.v", "TimeStepper::step");
+    std::fill(step_normal_impulse_.begin(), step_normal_impulse_.end(), 0.0);
     double time = t;
     double remaining = dt;
     int cuts = 0;
@@ -157,21 +159,15 @@ class TimeStepper {
   const contact::ContactProblem& contact_problem() const { return problem_; }   ///< the last mini-step's contacts and impulses
 
   /// Writes into `impulse` (one entry per geom of the world) each geom's total normal impulse
-  /// (N s) in the last mini-step, what the contact-force sensors read. Throws
+  /// (N s) over the last `step`, summed over all its mini-steps: divided by that step's length it
+  /// is the mean normal force over the step, what the contact-force sensors read. Throws
   /// std::invalid_argument if `impulse` has the wrong size.
   void normal_impulse_per_geom(std::span<double> impulse) const {
-    if (static_cast<int>(impulse.size()) != world_.collision().geom_count()) {
+    if (impulse.size() != step_normal_impulse_.size()) {
       throw std::invalid_argument("TimeStepper::normal_impulse_per_geom: " + std::to_string(impulse.size()) + " entries for " +
                                   std::to_string(world_.collision().geom_count()) + " geoms");
     }
-    std::fill(impulse.begin(), impulse.end(), 0.0);
-    const auto& pairs = world_.collision().candidate_pairs();
-    for (int c = 0; c < problem_.contact_count(); ++c) {
-      const double normal_impulse = problem_.impulse()(problem_.normal_row(c));
-      const geometry::GeomPair& pair = pairs[problem_.contacts()[c].pair];
-      impulse[pair.a] += normal_impulse;
-      impulse[pair.b] += normal_impulse;
-    }
+    std::copy(step_normal_impulse_.begin(), step_normal_impulse_.end(), impulse.begin());
   }
   const StepperStatistics& statistics() const { return statistics_; }           ///< counters
   const std::string& failure_detail() const { return failure_detail_; }         ///< what the last failure was about
@@ -401,6 +397,12 @@ class TimeStepper {
         });
     x.q = q_next_;
     x.v = velocity_next_;
+    const auto impulse = std::as_const(problem_).impulse();
+    for (int c = 0; c < problem_.contact_count(); ++c) {
+      const double normal_impulse = impulse(problem_.normal_row(c));
+      step_normal_impulse_[static_cast<std::size_t>(pairs[problem_.contacts()[c].pair].a)] += normal_impulse;
+      step_normal_impulse_[static_cast<std::size_t>(pairs[problem_.contacts()[c].pair].b)] += normal_impulse;
+    }
     ++statistics_.substeps;
     return StepStatus::ok;
   }
@@ -469,6 +471,7 @@ class TimeStepper {
   std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
   std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
   std::vector<contact::PairMode> pair_modes_;  // (candidate pairs) mode summary; record_modes
+  std::vector<double> step_normal_impulse_;  // (geoms) normal impulse over the current step's mini-steps, N s
   std::vector<double> pair_strongest_;    // (candidate pairs) strength of the point setting the normal; record_modes
   int touching_contacts_ = 0;             // contacts within the touch distance, ordered first; collide
   Eigen::VectorXd tau_;                   // (nv) actuation; actuate
