@@ -46,7 +46,9 @@ endif()
 # Makes every Eigen heap allocation countable, in Release too (see eigen_checks.hpp).
 target_compile_options(partrace_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/eigen_checks.hpp)
 target_include_directories(partrace_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-doctest_discover_tests(partrace_tests)
+# A CTest test that runs no test case fails: a name CTest cannot pass through whole (a ';' splits
+# it) would otherwise select nothing and pass.
+doctest_discover_tests(partrace_tests PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: +0 [|]")
 
 # A model or controller with a near-miss hook signature fails to compile with a sentence saying the
 # expected signature (the file must not compile; its `// expect:` lines are the sentences).

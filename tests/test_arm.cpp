@@ -112,7 +112,7 @@ TEST_CASE("every sampled arm's own plan ends within judgement_margin of the nomi
   }
 }
 
-TEST_CASE("path A comes down onto the ball with the fingers pointing down; path B slides in sideways at the ball's height") {
+TEST_CASE("path A comes down onto the ball with the fingers pointing down, path B slides in sideways at the ball's height") {
   const double ball_height = resting_ball_height(nominal());
   const Vector3 ball(nominal().ball_estimate[0], nominal().ball_estimate[1], ball_height);
   for (const Plan plan : {Plan::path_a, Plan::path_b}) {
@@ -136,7 +136,7 @@ TEST_CASE("path A comes down onto the ball with the fingers pointing down; path 
   CHECK(halfway.translation.y() == doctest::Approx(ball.y() + 0.5 * side.side_offset).epsilon(1e-3));
 }
 
-TEST_CASE("the pick is judged at the end of the hold; a ball on the ground fails at any time") {
+TEST_CASE("the pick is judged at the end of the hold, a ball on the ground fails at any time") {
   const Params params = nominal(Plan::path_a);
   const World world = build_world(params);
   State state = Arm::initial_state(params, world);

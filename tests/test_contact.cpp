@@ -233,7 +233,7 @@ TEST_CASE("contact events: begin, slip, stick and end of a thrown block, with na
   CHECK(stop_time == doctest::Approx((1.0 - 0.4 * landing_speed) / (0.4 * standard_gravity)).epsilon(0.02));
 }
 
-TEST_CASE("the contact-force reading: m g for a box at rest, in a step cut by another body's impact too; a landing ball's whole impulse") {
+TEST_CASE("the contact-force reading: m g for a box at rest, in a step cut by another body's impact too, and a landing ball's whole impulse") {
   SceneBuilder scene;
   const Vector3 size(0.2, 0.2, 0.2);
   scene.free_body("box", solid_box(250.0, size), geometry::Box::from_size(size), material(0.6));  // 2 kg
@@ -252,22 +252,32 @@ TEST_CASE("the contact-force reading: m g for a box at rest, in a step cut by an
   const int steps = 600;
   std::vector<double> impulse(3);
   double worst_box = 0.0;
+  double worst_cut_box = 0.0;
   double ball_total = 0.0;
   int cut_steps = 0;
   for (int k = 0; k < steps; ++k) {
     const long cuts_before = stepper.statistics().time_of_impact_cuts;
     REQUIRE(stepper.step(log, x, k * dt, dt) == StepStatus::ok);
     stepper.normal_impulse_per_geom(impulse);
-    worst_box = std::max(worst_box, std::abs(impulse[0] / dt - box_mass * standard_gravity) / (box_mass * standard_gravity));
+    const double box_error = std::abs(impulse[0] / dt - box_mass * standard_gravity) / (box_mass * standard_gravity);
+    worst_box = std::max(worst_box, box_error);
+    if (stepper.statistics().time_of_impact_cuts > cuts_before) {
+      ++cut_steps;
+      worst_cut_box = std::max(worst_cut_box, box_error);
+    }
     ball_total += impulse[1];
-    cut_steps += stepper.statistics().time_of_impact_cuts > cuts_before ? 1 : 0;
   }
+  // The ball's landing cuts one step (at 0.2258 s into 0.8 ms and 0.2 ms). Reading only the last
+  // mini-step, the box would read a fifth of its weight there.
   CHECK(cut_steps >= 1);
-  // Measured 3.4e-14: the resting box's reading is its weight in every step, the cut ones too.
-  CHECK(worst_box < 1e-12);
-  // The ball starts and ends at rest: the ground's impulses sum to its weight times the time.
+  // The resting box reads its weight in every step, the cut one too. Measured: 2.5e-7 in the first
+  // step (settling against the regularisation), 1.2e-7 in the cut step.
+  CHECK(worst_box < 1e-5);
+  CHECK(worst_cut_box < 1e-5);
+  // The ball starts and ends at rest, so the ground's impulses sum to its weight times the time
+  // (measured relative error 1.1e-14).
   CHECK(x.v.segment<3>(6).norm() < 1e-9);
-  CHECK(ball_total == doctest::Approx(ball_mass * standard_gravity * steps * dt).epsilon(1e-9));
+  CHECK(ball_total == doctest::Approx(ball_mass * standard_gravity * steps * dt).epsilon(1e-12));
 }
 
 TEST_CASE("a joint limit stops a falling pendulum at the bound") {

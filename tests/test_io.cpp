@@ -423,7 +423,7 @@ TEST_CASE("a new run never touches a folder holding an earlier run's results") {
   CHECK(fs::directory_iterator(scratch.path()) != fs::directory_iterator());
 }
 
-TEST_CASE("resumed traces keep their wall time; summary.json says whether the run is complete") {
+TEST_CASE("resumed traces keep their wall time, summary.json says whether the run is complete") {
   ScratchFolder scratch;
   {
     io::OutputFolder folder(scratch.path(), walker_run());

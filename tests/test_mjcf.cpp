@@ -135,7 +135,7 @@ TEST_CASE("mjcf: names resolve, keyframes fill MuJoCo's defaults, and a massless
   CHECK_THROWS_WITH(mjcf::build_world(mjcf::load_model(massless)), doctest::Contains("body 'ghost' is massless, has a moving joint"));
 }
 
-TEST_CASE("mjcf: named parameters reach the built World; unknown names list the nearest; inertias stay physical") {
+TEST_CASE("mjcf: named parameters reach the built World, unknown names list the nearest, inertias stay physical") {
   const mjcf::ModelDescription description = mjcf::load_model(fixtures + "/frames_and_defaults.xml");
   mjcf::Params params(description);
   CHECK(params.value("arm.mass") == doctest::Approx(description.bodies[description.body_index("arm")].inertia.mass()).epsilon(1e-15));
@@ -510,7 +510,7 @@ TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo 
   for (const char* fixture : {"frames_and_defaults.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
 }
 
-TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them; the others are refused clearly") {
+TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them, the others are refused clearly") {
   const std::vector<std::string> samples = sample_models();
   if (samples.empty()) {
     MESSAGE("skipped: MuJoCo's sample models (libmujoco-samples) are not installed");

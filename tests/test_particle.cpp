@@ -369,7 +369,7 @@ struct OutOfRangeController {
 };
 }  // namespace
 
-TEST_CASE("a programming error in a particle stops the ensemble naming the particle; it is no numerical failure") {
+TEST_CASE("a programming error in a particle stops the ensemble naming the particle, it is no numerical failure") {
   using P = Particle<Slider, decltype(no_uncertainty), OutOfRangeController>;
   ParticleOptions options;
   options.duration = 0.1;

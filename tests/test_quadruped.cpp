@@ -164,7 +164,7 @@ TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s for 20 s: th
   CHECK(arc < 1.02 * params.forward_speed * duration);
 }
 
-TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns; with 0.02 m it strikes it and stops turning") {
+TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns, with 0.02 m it strikes it and stops turning") {
   // The experiment's 2 s at its 0.5 ms step; the commanded turn is -1.5 rad.
   const Trace high = nominal_trace(curb_params(0.04), 2.0, 5e-4);
   const Trace low = nominal_trace(curb_params(0.02), 2.0, 5e-4);
@@ -177,7 +177,7 @@ TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns
   CHECK(final_yaw(low) > -0.75);  // under half the commanded turn
 }
 
-TEST_CASE("levelled swing feet follow their targets in the heading frame; otherwise in the base frame") {
+TEST_CASE("levelled swing feet follow their targets in the heading frame, otherwise in the base frame") {
   Params params;
   params.step_height = 0.04;
   const int swinging = static_cast<int>(Leg::left_front);  // the walk lifts LF over the first quarter period
