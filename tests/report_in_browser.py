@@ -4,6 +4,7 @@ report.html wrote into the DOM Chromium dumped, and Chromium's screenshot (PNG, 
   report_in_browser.py probe-of DIR                      prints PARTICLE,BODY,TIME to probe
   report_in_browser.py replay DIR DOM PROBE_DOM SCREENSHOT   (PROBE_DOM "-": no probe; contact events expected)
   report_in_browser.py summary-only DIR DOM
+  report_in_browser.py ready-time DOM                   prints the page's load_ms (navigation to ready) as JSON
 """
 import base64
 import html
@@ -193,6 +194,8 @@ if __name__ == "__main__":
         probe_of(sys.argv[2])
     elif command == "replay" and len(sys.argv) == 6:
         check_replay(*sys.argv[2:])
+    elif command == "ready-time" and len(sys.argv) == 3:
+        print(json.dumps({"dom": sys.argv[2], "ready_ms": status_of(sys.argv[2])["load_ms"]}))
     elif command == "summary-only" and len(sys.argv) == 4:
         check_summary_only(*sys.argv[2:])
     else:

@@ -23,6 +23,15 @@ using namespace partrace::test;
 
 namespace {
 
+// A 0.2 x 0.15 x 0.1 m box of 500 kg/m^3 over the ground (mu 0.5), placed by the test.
+World box_on_ground() {
+  SceneBuilder scene;
+  const Vector3 size(0.2, 0.15, 0.1);
+  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
+  return scene.build();
+}
+
 void check_scene(const SceneResult& result) {
   CAPTURE(result.scene);
   CAPTURE(result.measured);
@@ -119,11 +128,7 @@ TEST_CASE("the friction polygon projection keeps inner points and projects outer
 }
 
 TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impulses balance gravity") {
-  SceneBuilder scene;
-  const Vector3 size(0.2, 0.15, 0.1);
-  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
-  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
-  const World world = scene.build();
+  const World world = box_on_ground();
   const double dt = 1e-3;
   auto normal_impulse = [&](auto& stepper) {
     State x = State::neutral(world.model());
@@ -151,11 +156,7 @@ struct RejectingSolver {
 }  // namespace
 
 TEST_CASE("a rejected contact solve falls back and is counted, and with no fallback the step fails") {
-  SceneBuilder scene;
-  const Vector3 size(0.2, 0.15, 0.1);
-  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
-  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
-  const World world = scene.build();
+  const World world = box_on_ground();
   Unactuated passive;
   TimeStepper<contact::FallbackContactSolver<RejectingSolver, contact::LemkeContactSolver>> falling_back(world);
   State x = State::neutral(world.model());
@@ -184,11 +185,7 @@ struct OneSweepPgs : contact::PgsContactSolver {
 }  // namespace
 
 TEST_CASE("an answer outside tolerance is never accepted, and the failure names each solver's own outcome") {
-  SceneBuilder scene;
-  const Vector3 size(0.2, 0.15, 0.1);
-  scene.free_body("box", solid_box(500.0, size), geometry::Box::from_size(size), material(0.5));
-  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.5));
-  const World world = scene.build();
+  const World world = box_on_ground();
   Unactuated passive;
   TimeStepper<contact::FallbackContactSolver<UnreachableLemke, OneSweepPgs>> stepper(world);
   State x = State::neutral(world.model());

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -231,6 +232,13 @@ TEST_CASE("mjcf: a capsule's inertia is MuJoCo's cylinder plus shifted hemispher
 #ifdef PARTRACE_WITH_MUJOCO
 
 namespace {
+
+// MuJoCo's sample humanoid.xml, when libmujoco-samples is installed.
+std::optional<std::string> installed_humanoid() {
+  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
+  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) return std::nullopt;
+  return path;
+}
 
 // Every .xml under MuJoCo's sample folder (found through the libmujoco-samples package), or none.
 std::vector<std::string> sample_models() {
@@ -536,12 +544,12 @@ TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo co
 }
 
 TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the floor with each foot when MuJoCo's does") {
-  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
-  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+  const std::optional<std::string> path = installed_humanoid();
+  if (!path) {
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
     return;
   }
-  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ModelDescription description = mjcf::load_model(*path);
   const mjcf::ImportedWorld imported = mjcf::build_world(description);
   const double dt = 1e-3;      // both engines
   const double duration = 0.4;  // the feet land at about 0.2 s
@@ -566,7 +574,7 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
   State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
   for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
   // MuJoCo: the first step after which the body has a contact with the floor.
-  MujocoModel mujoco(path);
+  MujocoModel mujoco(*path);
   mujoco.model->opt.timestep = dt;
   std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
   for (int step = 0; step * dt < duration; ++step) {
@@ -593,12 +601,12 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
 }
 
 TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and lies still on the floor, at MuJoCo's torso height") {
-  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
-  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+  const std::optional<std::string> path = installed_humanoid();
+  if (!path) {
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
     return;
   }
-  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ModelDescription description = mjcf::load_model(*path);
   const mjcf::ImportedWorld imported = mjcf::build_world(description);
   const double dt = description.timestep;
   REQUIRE(dt == 0.005);
@@ -623,7 +631,7 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   // The root free joint's height is the torso's (qpos[2] in both engines). MuJoCo's soft contact
   // still creeps (0.28 m, lowering 0.2 mm per 0.1 s at 3.5 s, |qvel| 0.26); partrace lies 2.9 mm
   // higher: 1 cm allows for the creep and the soft contact's sink.
-  MujocoModel mujoco(path);
+  MujocoModel mujoco(*path);
   for (long step = 0; step < steps; ++step) mj_step(mujoco.model, mujoco.data);
   MESSAGE("humanoid torso height after " << duration << " s: partrace " << x.q(2) << " m, MuJoCo " << mujoco.data->qpos[2] << " m; deepest penetration "
                                           << deepest << " m; " << stepper.statistics().solver_fallbacks << " fallbacks");
@@ -632,16 +640,16 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
 }
 
 TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's RK4 does agrees with MuJoCo's") {
-  const std::string path = std::string(PARTRACE_MUJOCO_MODEL_DIR) + "/humanoid/humanoid.xml";
-  if (std::string(PARTRACE_MUJOCO_MODEL_DIR).empty() || !std::filesystem::exists(path)) {
+  const std::optional<std::string> path = installed_humanoid();
+  if (!path) {
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
     return;
   }
-  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ModelDescription description = mjcf::load_model(*path);
   const mjcf::ImportedWorld imported = mjcf::build_world(description);
   const Model& model = imported.world.model();
   Data data(model);
-  MujocoModel mujoco(path);
+  MujocoModel mujoco(*path);
   mjModel* m = mujoco.model;
   m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
   m->opt.integrator = mjINT_RK4;
