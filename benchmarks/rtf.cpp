@@ -2,10 +2,13 @@
 // each followed in the same process by the same scene in MuJoCo when built with it
 // (PARTRACE_WITH_MUJOCO; the MJCF files are in benchmarks/mujoco/). Prints one JSON object per line:
 //
-//   {"scene", "dt", "steps", "time_unit", "rtf", "us_per_step", "contacts_per_step", "check",
-//    "mujoco_rtf", "mujoco_us_per_step", "mujoco_contacts_per_step", "mujoco_check", "ratio"}
+//   {"scene", "dt", "steps", "time_unit", "repetitions", "rtf", "us_per_step", "us_per_step_spread",
+//    "contacts_per_step", "check", "mujoco_rtf", "mujoco_us_per_step", "mujoco_us_per_step_spread",
+//    "mujoco_contacts_per_step", "mujoco_check", "ratio"}
 //
-// with ratio = rtf / mujoco_rtf; without MuJoCo its fields are null. "check" says whether the
+// Each scene runs `--repetitions` times (default 3) in each engine, alternating; the figures are
+// those of the run with the median wall time, the spread is [fastest, slowest] in us per step,
+// and ratio = rtf / mujoco_rtf of the medians. Without MuJoCo its fields are null. "check" says whether the
 // scene behaved in that engine: the sphere rolled, the stack stood, the walker walked, the
 // quadruped stood or walked without falling, the arm lifted the ball.
 //
@@ -20,7 +23,7 @@
 // the MJCF model is partrace's), the controller sets the command, and at every step the robot's
 // actuator model turns it into joint torques. Only the stepping and control loop is timed.
 //
-//   build/release/benchmarks/rtf
+//   build/release/benchmarks/rtf [--scene NAME] [--repetitions N]
 
 #include "fixtures/contact_scenes.hpp"
 
@@ -60,6 +63,8 @@ struct Measurement {
   double wall_seconds = 0.0;       ///< wall-clock time of the stepping (and control) loop (s)
   double contacts_per_step = 0.0;  ///< contact points per step, averaged over the run
   std::string check;               ///< how the scene behaved, e.g. "top box drift 1.2e-04 m"
+  double fastest_wall_seconds = 0.0;  ///< of several runs: the fastest wall time (s)
+  double slowest_wall_seconds = 0.0;  ///< of several runs: the slowest wall time (s)
 };
 
 /// One scene's figures for partrace and, when built with it, MuJoCo.
@@ -68,8 +73,9 @@ struct SceneReport {
   double dt = 0.0;              ///< step (s, or sqrt(l / g) for the walker)
   long steps = 0;               ///< steps of dt taken by each engine
   std::string time_unit;        ///< "s" or "sqrt(l/g)"
-  Measurement partrace;
+  Measurement partrace;         ///< the run with the median wall time (after median_of)
   std::optional<Measurement> mujoco;
+  int repetitions = 1;          ///< runs of the scene in each engine
 };
 
 constexpr double ramp_tilt = 0.2;       ///< rolling_sphere: ramp slope (rad)
@@ -470,22 +476,29 @@ void print(const SceneReport& report) {
     ratio = rtf / *mujoco_rtf;
     mujoco_check = "\"" + report.mujoco->check + "\"";
   }
+  const auto per_step = [&](double seconds) { return 1e6 * seconds / static_cast<double>(report.steps); };
+  const auto spread = [&](const Measurement& measured) {
+    char text[64];
+    std::snprintf(text, sizeof text, "[%.2f, %.2f]", per_step(measured.fastest_wall_seconds), per_step(measured.slowest_wall_seconds));
+    return std::string(text);
+  };
+  const std::string mujoco_spread = report.mujoco ? spread(*report.mujoco) : "null";
   std::printf(
-      "{\"scene\": \"%s\", \"dt\": %g, \"steps\": %ld, \"time_unit\": \"%s\", \"rtf\": %.1f, \"us_per_step\": %.2f, "
-      "\"contacts_per_step\": %.2f, \"check\": \"%s\", \"mujoco_rtf\": %s, \"mujoco_us_per_step\": %s, \"mujoco_contacts_per_step\": %s, "
-      "\"mujoco_check\": %s, \"ratio\": %s}\n",
-      report.scene.c_str(), report.dt, report.steps, report.time_unit.c_str(), rtf, 1e6 * report.partrace.wall_seconds / static_cast<double>(report.steps),
-      report.partrace.contacts_per_step, report.partrace.check.c_str(), number_or_null(mujoco_rtf, "%.1f").c_str(),
-      number_or_null(mujoco_us_per_step, "%.2f").c_str(), number_or_null(mujoco_contacts, "%.2f").c_str(), mujoco_check.c_str(),
-      number_or_null(ratio, "%.3f").c_str());
+      "{\"scene\": \"%s\", \"dt\": %g, \"steps\": %ld, \"time_unit\": \"%s\", \"repetitions\": %d, \"rtf\": %.1f, \"us_per_step\": %.2f, "
+      "\"us_per_step_spread\": %s, \"contacts_per_step\": %.2f, \"check\": \"%s\", \"mujoco_rtf\": %s, \"mujoco_us_per_step\": %s, "
+      "\"mujoco_us_per_step_spread\": %s, \"mujoco_contacts_per_step\": %s, \"mujoco_check\": %s, \"ratio\": %s}\n",
+      report.scene.c_str(), report.dt, report.steps, report.time_unit.c_str(), report.repetitions, rtf, per_step(report.partrace.wall_seconds),
+      spread(report.partrace).c_str(), report.partrace.contacts_per_step, report.partrace.check.c_str(), number_or_null(mujoco_rtf, "%.1f").c_str(),
+      number_or_null(mujoco_us_per_step, "%.2f").c_str(), mujoco_spread.c_str(), number_or_null(mujoco_contacts, "%.2f").c_str(),
+      mujoco_check.c_str(), number_or_null(ratio, "%.3f").c_str());
   std::fflush(stdout);
 }
 
 /// The particle layer's default physics step (s), the robots' step in both engines.
 const double robot_step = ParticleOptions{}.time_step;
 
-/// quadruped_standing and quadruped_walking.
-void print_quadruped_scenes() {
+/// quadruped_standing.
+SceneReport quadruped_standing() {
   using robots::quadruped::GaitController;
   using robots::quadruped::Links;
   const double quadruped_duration = 5.0;  // s
@@ -496,9 +509,16 @@ void print_quadruped_scenes() {
                        partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
                        mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
                                                                  QuadrupedWatch{standing_params})};
-  print(standing);
+  return standing;
+}
 
-  // examples/quadruped_gait.cpp's shortest gait period: the one-foot circle at 0.05 m/s.
+/// quadruped_walking: examples/quadruped_gait.cpp's shortest gait period, the one-foot circle at
+/// 0.05 m/s.
+SceneReport quadruped_walking() {
+  using robots::quadruped::GaitController;
+  using robots::quadruped::Links;
+  const double quadruped_duration = 5.0;  // s
+  const long quadruped_steps = step_count(quadruped_duration, robot_step);
   robots::quadruped::Params walking_params;
   walking_params.gait_period = 0.6;                 // s
   walking_params.forward_speed = 0.05;              // m/s
@@ -507,11 +527,11 @@ void print_quadruped_scenes() {
                       partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
                       mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,
                                                                 QuadrupedWatch{walking_params})};
-  print(walking);
+  return walking;
 }
 
 /// arm_path_a.
-void print_arm_scene() {
+SceneReport arm_path_a() {
   using robots::arm::Arm;
   using robots::arm::PickController;
   const robots::arm::Params arm_params = robots::arm::nominal(robots::arm::Plan::path_a);
@@ -519,37 +539,87 @@ void print_arm_scene() {
   const long arm_steps = step_count(robots::arm::plan_duration(robots::arm::robot_model(arm_params), arm_params) + hold, robot_step);
   SceneReport arm{"arm_path_a", robot_step, arm_steps, "s", partrace_closed_loop<Arm, PickController>(arm_params, robot_step, arm_steps, ArmWatch{arm_params}),
                   mujoco_closed_loop<Arm, PickController>("arm", arm_params, robot_step, arm_steps, ArmWatch{arm_params})};
-  print(arm);
+  return arm;
+}
+
+/// The walker from its fixed point, nondimensional.
+SceneReport walker() {
+  const double walker_duration = 10.0;  // sqrt(l / g): about ten walking steps
+  const robots::walker::Params params = robots::walker::nominal();
+  const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
+  if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
+  const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
+  return {"walker", params.time_step, step_count(walker_duration, params.time_step), "sqrt(l/g)",
+          partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
+}
+
+constexpr double contact_step = 1e-3;  ///< rolling_sphere and box_stack: step (s)
+
+SceneReport rolling_sphere() {
+  const double duration = 2.0;  // s
+  return {"rolling_sphere", contact_step, step_count(duration, contact_step), "s", partrace_rolling_sphere(contact_step, duration),
+          mujoco_rolling_sphere(contact_step, duration)};
+}
+
+SceneReport box_stack() {
+  const double duration = 5.0;  // s
+  return {"box_stack", contact_step, step_count(duration, contact_step), "s", partrace_box_stack(contact_step, duration),
+          mujoco_box_stack(contact_step, duration)};
+}
+
+/// A scene by name.
+struct Scene {
+  std::string_view name;
+  SceneReport (*run)();
+};
+
+constexpr Scene scenes[] = {{"rolling_sphere", rolling_sphere}, {"box_stack", box_stack},     {"walker", walker},
+                            {"quadruped_standing", quadruped_standing}, {"quadruped_walking", quadruped_walking}, {"arm_path_a", arm_path_a}};
+
+/// Runs `scene` `repetitions` times and keeps, for each engine, the run with the median wall time
+/// along with the fastest and slowest wall times.
+SceneReport median_of(const Scene& scene, int repetitions) {
+  std::vector<SceneReport> runs;
+  for (int r = 0; r < repetitions; ++r) runs.push_back(scene.run());
+  const auto median_with_spread = [&](auto member) {
+    std::vector<Measurement> measured;
+    for (const SceneReport& run : runs) {
+      if (const std::optional<Measurement> one = member(run)) measured.push_back(*one);
+    }
+    if (measured.empty()) return std::optional<Measurement>{};
+    std::sort(measured.begin(), measured.end(), [](const Measurement& a, const Measurement& b) { return a.wall_seconds < b.wall_seconds; });
+    Measurement median = measured[measured.size() / 2];
+    median.fastest_wall_seconds = measured.front().wall_seconds;
+    median.slowest_wall_seconds = measured.back().wall_seconds;
+    return std::optional<Measurement>{median};
+  };
+  SceneReport report = runs.front();
+  report.partrace = *median_with_spread([](const SceneReport& run) { return std::optional<Measurement>{run.partrace}; });
+  report.mujoco = median_with_spread([](const SceneReport& run) { return run.mujoco; });
+  report.repetitions = repetitions;
+  return report;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   io::OptionParser parser("rtf", "Real-time factors of partrace and MuJoCo on the same scenes, one JSON line per scene.");
-  if (const std::optional<int> exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
+  std::string scene_name = "all";
+  int repetitions = 3;
+  parser.add_option("--scene", "NAME", "one scene (rolling_sphere, box_stack, walker, quadruped_standing, quadruped_walking, arm_path_a) or all",
+                    &scene_name);
+  parser.add_option("--repetitions", "N", "runs of each scene in each engine; the median is reported with the spread", &repetitions,
+                    {.min = 1, .max = 1000});
+  const io::ParseResult parsed = parser.parse(argc, argv);
+  if (const std::optional<int> exit_status = parser.handle(parsed)) return *exit_status;
+  const bool known = scene_name == "all" || std::any_of(std::begin(scenes), std::end(scenes), [&](const Scene& s) { return s.name == scene_name; });
+  if (!known) {
+    if (const std::optional<int> exit_status = parser.handle(parser.usage_error("--scene", "--scene " + scene_name + " is not a scene"))) return *exit_status;
+  }
   try {
-    const double contact_step = 1e-3;         // s
-    const double sphere_duration = 2.0;       // s
-    const double stack_duration = 5.0;        // s
-    const double walker_duration = 10.0;      // sqrt(l / g): about ten walking steps
-    SceneReport sphere{"rolling_sphere", contact_step, step_count(sphere_duration, contact_step), "s",
-                       partrace_rolling_sphere(contact_step, sphere_duration), mujoco_rolling_sphere(contact_step, sphere_duration)};
-    print(sphere);
-
-    SceneReport stack{"box_stack", contact_step, step_count(stack_duration, contact_step), "s", partrace_box_stack(contact_step, stack_duration),
-                      mujoco_box_stack(contact_step, stack_duration)};
-    print(stack);
-
-    const robots::walker::Params params = robots::walker::nominal();
-    const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
-    if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
-    const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
-    SceneReport walker{"walker", params.time_step, step_count(walker_duration, params.time_step), "sqrt(l/g)",
-                       partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
-    print(walker);
-
-    print_quadruped_scenes();
-    print_arm_scene();
+    for (const Scene& scene : scenes) {
+      if (scene_name == "all" || scene.name == scene_name) print(median_of(scene, repetitions));
+    }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rtf: %s\n", error.what());
     return 1;

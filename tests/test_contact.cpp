@@ -147,6 +147,37 @@ TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impul
   CHECK(normal_impulse(pgs) == doctest::Approx(weight_impulse).epsilon(1e-5));
 }
 
+TEST_CASE("the fast solver answers a resting stack as Lemke does, from its warm start without a sweep") {
+  SceneBuilder scene;
+  const Vector3 size(0.1, 0.1, 0.1);
+  for (int i = 0; i < 3; ++i) scene.free_body("box" + std::to_string(i), solid_box(500.0, size), geometry::Box::from_size(size), material(0.6));
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.6));
+  const World world = scene.build();
+  const double dt = 1e-3;
+  const auto settle = [&](auto& stepper, int steps) {
+    State x = State::neutral(world.model());
+    for (int i = 0; i < 3; ++i) place_free_body(world.model(), x, i, Vector3(0.002 * i, -0.001 * i, 0.05 + 0.1 * i + 1e-4 * i));
+    Unactuated passive;
+    for (int k = 0; k < steps; ++k) REQUIRE(stepper.step(passive, x, k * dt, dt) == StepStatus::ok);
+    return x;
+  };
+  TimeStepper<contact::ReferenceContactSolver> reference(world);
+  TimeStepper<> fast(world);
+  const State by_lemke = settle(reference, 500);
+  const State by_default = settle(fast, 500);
+  // Both reach the same rest, to well within the stack's own settling (boxes dropped by 0.1 mm).
+  CHECK((by_lemke.q - by_default.q).cwiseAbs().maxCoeff() < 1e-9);
+  CHECK(by_default.v.cwiseAbs().maxCoeff() < 1e-6);
+  // Once at rest every solve is the stick solve from the warm start: no sweep, no fallback.
+  const StepperStatistics settled = fast.statistics();
+  State x = by_default;
+  Unactuated passive;
+  for (int k = 0; k < 200; ++k) REQUIRE(fast.step(passive, x, 0.5 + k * dt, dt) == StepStatus::ok);
+  CHECK(fast.statistics().solver_iterations == settled.solver_iterations);
+  CHECK(fast.statistics().solver_fallbacks == settled.solver_fallbacks);
+  CHECK(fast.statistics().contact_solves - settled.contact_solves >= 200);
+}
+
 namespace {
 // A contact solver whose answers never pass their check, to exercise the fallback and failure paths.
 struct RejectingSolver {

@@ -9,6 +9,10 @@
 /// N m s for limits). After a solve, v+ = v* + M^-1 J^T impulse, where v* is the velocity the
 /// step reaches without constraints.
 ///
+/// With the tree-sparse factors M = L^T D L, the problem keeps S = J L^-1 D^-1/2 (column
+/// operations along the tree, no dense solve) and forms G = S S^T as a symmetric rank update;
+/// M^-1 J^T impulse is L^-1 D^-1/2 S^T impulse, so M^-1 J^T itself is never formed.
+///
 /// Friction model: Coulomb's cone |f_t| <= mu f_n, which the solvers approximate by a polyhedron
 /// of ContactSettings::friction_edges edges in the (t1, t2) basis. To keep that approximation
 /// isotropic, `set_free_velocity` turns each contact's tangents about its normal so that t1 points
@@ -23,6 +27,13 @@
 /// about one axis does not soften its contacts along the directions where it is heavy. At rest
 /// the regularisation costs a penetration of about regularization * lambda_min * impulse * h /
 /// stabilization.
+///
+/// Warm starts: `remember_impulses` keeps each contact's impulse after an accepted solve (its
+/// normal impulse and its friction impulse as a world vector) and `warm_start` writes, into
+/// `impulse()`, for each contact of the next problem the remembered impulse of the nearest point
+/// of the same candidate pair (within warm_start_radius), its friction projected onto the new
+/// tangents; limits are matched by dof and side. An iterative solver starts there, so a resting
+/// or slowly changing contact set converges in a few sweeps.
 ///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
@@ -44,6 +55,10 @@ namespace partrace::contact {
 
 /// Rows each contact owns in a ContactProblem: the normal, then the tangents t1 and t2.
 inline constexpr int rows_per_contact = 3;
+
+/// Farthest (m) a contact point may have moved since the last accepted solve and still inherit
+/// that point's impulse as a warm start (see ContactProblem::warm_start).
+inline constexpr double warm_start_radius = 1e-2;
 
 /// One contact point between two bodies (either may be the world) as a constraint.
 struct ContactConstraint {
@@ -82,13 +97,17 @@ class ContactProblem {
         limit_capacity_(2 * limited_dof_count(model)) {
     contacts_.reserve(contact_capacity_);
     limits_.reserve(limit_capacity_);
+    remembered_contacts_.reserve(contact_capacity_);
+    remembered_limits_.reserve(limit_capacity_);
     const int rows = row_capacity();
     jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
-    inverse_mass_jacobian_t_ = Eigen::MatrixXd::Zero(nv_, rows);
+    scaled_jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
+    velocity_change_ = Eigen::VectorXd::Zero(nv_);
     delassus_ = Eigen::MatrixXd::Zero(rows, rows);
     free_row_velocity_ = Eigen::VectorXd::Zero(rows);
     target_ = Eigen::VectorXd::Zero(rows);
     impulse_ = Eigen::VectorXd::Zero(rows);
+    regularization_ = Eigen::VectorXd::Zero(rows);
     velocity_before_ = Eigen::VectorXd::Zero(rows);
   }
 
@@ -137,10 +156,13 @@ class ContactProblem {
 
   /// (rows x nv) constraint Jacobian; filled by assemble.
   auto jacobian() const { return jacobian_.topRows(row_count()); }
-  /// (nv x rows) M^-1 J^T; filled by assemble.
-  auto inverse_mass_jacobian_t() const { return inverse_mass_jacobian_t_.leftCols(row_count()); }
+  /// (rows x nv) S = J L^-1 D^-1/2, with G = S S^T (see the file comment); filled by assemble.
+  auto scaled_jacobian() const { return scaled_jacobian_.topRows(row_count()); }
   /// (rows x rows) Delassus operator J M^-1 J^T, regularised; filled by assemble.
   auto delassus() const { return delassus_.topLeftCorner(row_count(), row_count()); }
+  /// (rows) the regularisation added to each row's diagonal entry of the Delassus operator (see
+  /// the file comment); G minus this diagonal is the rigid model's J M^-1 J^T.
+  auto regularization() const { return regularization_.head(row_count()); }
   /// The active rows' block of the Delassus operator, what solvers work on.
   auto active_delassus() const { return delassus_.topLeftCorner(active_row_count(), active_row_count()); }
   /// (rows) J v*: the row velocities without constraint impulses; filled by set_free_velocity.
@@ -164,25 +186,28 @@ class ContactProblem {
     for (int l = 0; l < limit_count(); ++l) J(l, limits_[l].dof) = limits_[l].sign;
     for (int c = 0; c < contact_count(); ++c) {
       const ContactConstraint& contact = contacts_[c];
-      const Vector3* directions[rows_per_contact] = {&contact.normal, &contact.t1, &contact.t2};
-      for (int r = 0; r < rows_per_contact; ++r) {
-        auto row = J.row(normal_row(c) + r);
-        if (contact.body_b != world_index) add_directional_jacobian(model, data, contact.body_b, contact.position, *directions[r], 1.0, row);
-        if (contact.body_a != world_index) add_directional_jacobian(model, data, contact.body_a, contact.position, *directions[r], -1.0, row);
-      }
+      Eigen::Matrix3d directions;
+      directions << contact.normal, contact.t1, contact.t2;
+      auto contact_rows = J.middleRows<rows_per_contact>(normal_row(c));
+      if (contact.body_b != world_index) add_directional_jacobians(model, data, contact.body_b, contact.position, directions, 1.0, contact_rows);
+      if (contact.body_a != world_index) add_directional_jacobians(model, data, contact.body_a, contact.position, directions, -1.0, contact_rows);
     }
-    auto WJt = inverse_mass_jacobian_t_.leftCols(rows);
-    WJt = J.transpose();
-    solve_mass_matrix(model, data, WJt);
+    auto S = scaled_jacobian_.topRows(rows);
+    S = J;
+    scale_by_inverse_mass_factor(model, data, S);
     auto G = delassus_.topLeftCorner(rows, rows);
-    G.noalias() = J * WJt;
-    for (int l = 0; l < limit_count(); ++l) G(l, l) += settings_.regularization * G(l, l);
+    G.setZero();
+    G.selfadjointView<Eigen::Lower>().rankUpdate(S);
+    G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+    auto R = regularization_.head(rows);
+    for (int l = 0; l < limit_count(); ++l) R(l) = settings_.regularization * G(l, l);
     for (int c = 0; c < contact_count(); ++c) {
       const int first = normal_row(c);
       const Eigen::Matrix3d own_block = G.block<rows_per_contact, rows_per_contact>(first, first);
       const double own_scale = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>().computeDirect(own_block, Eigen::EigenvaluesOnly).eigenvalues()(0);
-      G.diagonal().segment<rows_per_contact>(first).array() += settings_.regularization * std::max(own_scale, 0.0);
+      R.segment<rows_per_contact>(first).setConstant(settings_.regularization * std::max(own_scale, 0.0));
     }
+    G.diagonal() += R;
     velocity_before_.head(rows).noalias() = J * data.v;
   }
 
@@ -222,10 +247,55 @@ class ContactProblem {
     return work;
   }
 
-  /// v+ = v* + M^-1 J^T impulse, written into `velocity` (which holds v* on entry).
+  /// Keeps the impulses of the active rows (call after an accepted solve) for `warm_start`.
+  void remember_impulses() {
+    remembered_contacts_.clear();
+    remembered_limits_.clear();
+    for (int l = 0; l < limit_count(); ++l) remembered_limits_.push_back({limits_[l].dof, limits_[l].sign, impulse_(l)});
+    for (int c = 0; c < active_contacts_; ++c) {
+      const ContactConstraint& contact = contacts_[c];
+      const int tangent = tangent_row(c);
+      remembered_contacts_.push_back({contact.pair, contact.position, impulse_(normal_row(c)),
+                                      impulse_(tangent) * contact.t1 + impulse_(tangent + 1) * contact.t2});
+    }
+  }
+
+  /// Writes into the active rows of `impulse()` the remembered impulses of the same contacts and
+  /// limits (zero where none matches): a starting guess for an iterative solver.
+  void warm_start() {
+    impulse_.head(active_row_count()).setZero();
+    for (int l = 0; l < limit_count(); ++l) {
+      for (const RememberedLimit& old : remembered_limits_) {
+        if (old.dof == limits_[l].dof && old.sign == limits_[l].sign) impulse_(l) = old.impulse;
+      }
+    }
+    for (int c = 0; c < active_contacts_; ++c) {
+      const ContactConstraint& contact = contacts_[c];
+      const RememberedContact* nearest = nullptr;
+      double nearest_distance = warm_start_radius * warm_start_radius;
+      for (const RememberedContact& old : remembered_contacts_) {
+        if (old.pair != contact.pair) continue;
+        const double distance = (old.position - contact.position).squaredNorm();
+        if (distance <= nearest_distance) {
+          nearest_distance = distance;
+          nearest = &old;
+        }
+      }
+      if (nearest == nullptr) continue;
+      const int tangent = tangent_row(c);
+      impulse_(normal_row(c)) = nearest->normal;
+      impulse_(tangent) = nearest->friction.dot(contact.t1);
+      impulse_(tangent + 1) = nearest->friction.dot(contact.t2);
+    }
+  }
+
+  /// v+ = v* + M^-1 J^T impulse, written into `velocity` (which holds v* on entry); `data` is
+  /// what assemble was given.
   template <typename Vector>
-  void apply(Eigen::MatrixBase<Vector>& velocity) const {
-    velocity.noalias() += inverse_mass_jacobian_t_.leftCols(row_count()) * impulse_.head(row_count());
+  void apply(const Model& model, const Data& data, Eigen::MatrixBase<Vector>& velocity) {
+    velocity_change_.noalias() = scaled_jacobian_.topRows(row_count()).transpose() * impulse_.head(row_count());
+    unscale_by_inverse_mass_factor(model, data, velocity_change_);
+    velocity += velocity_change_;
   }
 
   /// Row velocities after the impulses: J v* + G impulse (m/s), for residual checks and events.
@@ -252,7 +322,7 @@ class ContactProblem {
 
   // Turns the tangent pair of every contact about its normal so that t1 points along the
   // contact's free tangential velocity (J v*). The basis change is a rotation R of the two
-  // tangent rows: J and the row velocities get R from the left, M^-1 J^T from the right, the
+  // tangent rows: J, S and the row velocities get R from the left, the
   // Delassus operator R G R^T; the regularisation is the same on both tangent rows, so R keeps it.
   void align_tangents_with_free_velocity() {
     const int rows = row_count();
@@ -272,7 +342,7 @@ class ContactProblem {
         }
       };
       rotate(jacobian_.row(first), jacobian_.row(second));
-      rotate(inverse_mass_jacobian_t_.col(first), inverse_mass_jacobian_t_.col(second));
+      rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
       rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
       rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
       rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
@@ -297,6 +367,21 @@ class ContactProblem {
     return target;
   }
 
+  // What remember_impulses keeps of a contact: its pair, point (world, m), normal impulse (N s)
+  // and friction impulse (world, N s).
+  struct RememberedContact {
+    int pair;
+    Vector3 position;
+    double normal;
+    Vector3 friction;
+  };
+  // What remember_impulses keeps of a limit: its dof, side and impulse (N s or N m s).
+  struct RememberedLimit {
+    int dof;
+    double sign;
+    double impulse;
+  };
+
   ContactSettings settings_;
   int nv_;
   int active_contacts_ = 0;
@@ -305,12 +390,16 @@ class ContactProblem {
   int limit_capacity_;
   std::vector<ContactConstraint> contacts_;
   std::vector<LimitConstraint> limits_;
+  std::vector<RememberedContact> remembered_contacts_;
+  std::vector<RememberedLimit> remembered_limits_;
   Eigen::MatrixXd jacobian_;
-  Eigen::MatrixXd inverse_mass_jacobian_t_;
+  Eigen::MatrixXd scaled_jacobian_;
+  Eigen::VectorXd velocity_change_;
   Eigen::MatrixXd delassus_;
   Eigen::VectorXd free_row_velocity_;
   Eigen::VectorXd target_;
   Eigen::VectorXd impulse_;
+  Eigen::VectorXd regularization_;
   Eigen::VectorXd velocity_before_;
 };
 

@@ -5,9 +5,9 @@
 /// - `LemkeContactSolver` (the reference): writes the Stewart-Trinkle / Anitescu-Potra linear
 ///   complementarity problem with a polyhedral friction cone of k edges and solves it exactly
 ///   with Lemke's method.
-/// - `PgsContactSolver` (for speed): blocked projected Gauss-Seidel on the same cone, one
-///   contact at a time (normal impulse, then the tangential impulse projected onto the friction
-///   polygon).
+/// - `PgsContactSolver` (for speed): warm-started blocked projected Gauss-Seidel on the same
+///   cone, one contact at a time (normal impulse, then the tangential impulse that solves the
+///   contact's friction subproblem on the friction polygon exactly).
 /// - `FallbackContactSolver<Primary, Secondary>`: tries Primary, checks it, and on failure runs
 ///   Secondary; fallbacks are counted.
 ///
@@ -20,8 +20,10 @@
 
 #include <array>
 #include <concepts>
+#include <limits>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace partrace::contact {
 
@@ -40,10 +42,10 @@ struct ContactSolveReport {
   double residual = 0.0;   ///< the accepted (or last) solver's residual (see each solver)
   int iterations = 0;      ///< pivots (Lemke) or sweeps (PGS)
   bool fell_back = false;  ///< a fallback solver produced the accepted answer
-  std::array<SolverAttempt, 2> attempts{};  ///< each solver tried, in order
+  std::array<SolverAttempt, 3> attempts{};  ///< each solver tried, in order
   int attempt_count = 0;                    ///< entries of `attempts` in use
 
-  /// Appends `attempt` (beyond two, the last entry is replaced).
+  /// Appends `attempt` (beyond three, the last entry is replaced).
   void add(const SolverAttempt& attempt) {
     if (attempt_count < static_cast<int>(attempts.size())) {
       attempts[attempt_count++] = attempt;
@@ -97,10 +99,10 @@ class LemkeContactSolver {
         solution_(Eigen::VectorXd::Zero(capacity_)),
         cosines_(edges_),
         sines_(edges_) {
+    const FrictionPolygon polygon(edges_);
     for (int j = 0; j < edges_; ++j) {
-      const Eigen::Vector2d edge = cone_edge(j, edges_);
-      cosines_(j) = edge.x();
-      sines_(j) = edge.y();
+      cosines_(j) = polygon.vertex(j).x();
+      sines_(j) = polygon.vertex(j).y();
     }
   }
 
@@ -197,26 +199,59 @@ class LemkeContactSolver {
 };
 
 /// Blocked projected Gauss-Seidel on the contact problem. Each sweep updates, contact by contact,
-/// the normal impulse (projected onto >= 0) and then the tangential impulse (a 2 x 2 block solve
-/// projected onto the friction polygon of radius mu lambda_n); limit rows are scalar. The
-/// residual is the natural-map residual max |x - proj(x - r / G_ii)| in impulse units (N s),
-/// accepted when below `tolerance` (1 + |x|_inf).
+/// the normal impulse (projected onto >= 0) and then the tangential impulse, which solves its
+/// contact's 2 x 2 friction subproblem exactly: the impulse in the friction polygon (radius
+/// mu lambda_n) that minimises the tangent block's quadratic, so a fixed point is an exact
+/// solution of the polyhedral model (maximal dissipation, as in the LCP) whatever the block's
+/// anisotropy. Limit rows are scalar. It starts from the problem's warm start (the impulses of the
+/// same contacts in the last accepted solve, ContactProblem::warm_start) unless told to start
+/// from zero.
+///
+/// The residual is the natural-map residual in impulse units (N s) of the rigid model, whose row
+/// velocities r = (G - R) x + b leave out the regularisation R the sweeps iterate with (it keeps
+/// them stable, but its coupling of a box's redundant corners would take the sweeps thousands of
+/// iterations to resolve, and it is no part of the physics): per normal or limit row
+/// |x - max(0, x - r / G_ii)|, per contact's friction |f - proj(f - r_t / s)| with one scale s
+/// for both tangent rows (their mean diagonal), which is zero exactly where the tangential
+/// velocity r_t lies in the polygon's normal cone at f. It is accepted when at most `tolerance`
+/// times the problem's impulse scale: the larger of |x|_inf and the largest impulse that would
+/// stop a row's free approach, max(0, -r_i(0)) / G_ii, so the test means the same for a gram and
+/// a tonne.
+///
+/// Resting and redundant contact (a box's four corners, a stack) converges slowly under
+/// Gauss-Seidel, so the solver also tries an exact *active-set solve*: it reads each contact's mode
+/// off the current guess (apart: zero impulse; sticking: zero velocity on its three rows; sliding
+/// at a polygon vertex: friction mu lambda_n times that vertex; sliding along an edge: friction on
+/// the edge's line and zero velocity along it; a loaded limit: zero velocity), solves that square
+/// linear system by Gaussian elimination with partial pivoting, and keeps the answer only if every
+/// normal impulse is >= 0, every friction lies in its polygon and the natural-map residual passes.
+/// It is tried on the warm start (so an unchanged contact set costs one factorisation) and after
+/// sweeps 8, 16, 32, ...; when the modes read off the guess fail, the same solve with every loaded
+/// contact sticking is tried too (the friction of redundant contacts, a box's corners, is spread
+/// arbitrarily by the sweeps, some of it onto the polygon's edge, when the box as a whole sticks).
 class PgsContactSolver {
  public:
   /// Settings: sweeps and the acceptance tolerance (relative).
   struct Options {
     int max_sweeps = 500;       ///< sweep budget per solve
-    double tolerance = 1e-6;    ///< relative residual accepted
+    double tolerance = 1e-5;    ///< residual accepted, relative to the impulse scale (a velocity error of 1e-5 of what the impulses stop)
+    bool warm_start = true;     ///< start from the remembered impulses (else from zero)
   };
 
   explicit PgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, Options{}) {}
   PgsContactSolver(const ContactProblem& problem, Options options)
-      : edges_(problem.settings().friction_edges), options_(options), offset_(Eigen::VectorXd::Zero(problem.row_capacity())) {
-    if (options_.max_sweeps < 1) throw std::invalid_argument("PgsContactSolver: max_sweeps must be >= 1");
-    if (!(options_.tolerance > 0.0)) throw std::invalid_argument("PgsContactSolver: tolerance must be > 0");
+      : polygon_(problem.settings().friction_edges),
+        options_(options),
+        offset_(Eigen::VectorXd::Zero(problem.row_capacity())),
+        inverse_blocks_(static_cast<std::size_t>(problem.contact_capacity())),
+        mode_matrix_(Eigen::MatrixXd::Zero(problem.row_capacity(), problem.row_capacity())),
+        mode_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
+        guess_(Eigen::VectorXd::Zero(problem.row_capacity())) {
+    if (options_.max_sweeps < 1) throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
+    if (!(options_.tolerance > 0.0)) throw std::invalid_argument("PgsContactSolver: tolerance = " + detail::format_number(options_.tolerance) + "; need > 0");
   }
 
-  /// Solves `problem`, starting from zero impulses.
+  /// Solves `problem` from its warm start (or from zero impulses).
   ContactSolveReport solve(ContactProblem& problem) {
     const int rows = problem.active_row_count();
     if (rows == 0) return {true, 0.0, 0, false};
@@ -224,31 +259,56 @@ class PgsContactSolver {
     const int nc = problem.active_contact_count();
     const auto G = problem.active_delassus();
     auto x = problem.impulse().head(rows);
-    x.setZero();
+    if (options_.warm_start) {
+      problem.warm_start();
+    } else {
+      x.setZero();
+    }
     // b: the row velocities at zero impulse relative to the targets (normal and limit rows).
     auto b = offset_.head(rows);
     b = problem.free_row_velocity().head(rows);
     for (int l = 0; l < nl; ++l) b(l) -= problem.target()(l);
     for (int c = 0; c < nc; ++c) b(problem.normal_row(c)) -= problem.target()(problem.normal_row(c));
+    double stopping_impulse = 0.0;
+    for (int l = 0; l < nl; ++l) stopping_impulse = std::max(stopping_impulse, -b(l) / G(l, l));
+    for (int c = 0; c < nc; ++c) {
+      const int row = problem.normal_row(c);
+      stopping_impulse = std::max(stopping_impulse, -b(row) / G(row, row));
+      const int tangent = problem.tangent_row(c);
+      inverse_blocks_[c] = G.block<2, 2>(tangent, tangent).inverse();
+    }
+    // G is symmetric, so a row's product with x is read down its (contiguous) column.
+    const auto row_velocity = [&](int row) { return G.col(row).dot(x) + b(row); };
+    const auto accepted = [&] { return options_.tolerance * std::max(stopping_impulse, x.cwiseAbs().maxCoeff()); };
     int sweep = 0;
-    double residual = 0.0;
+    double residual = std::numeric_limits<double>::infinity();
+    if (options_.warm_start && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, 0);
     for (; sweep < options_.max_sweeps; ++sweep) {
+      double largest_change = 0.0;
       for (int row = 0; row < nl; ++row) {
-        x(row) = std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row));
+        const double updated = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
+        largest_change = std::max(largest_change, std::abs(updated - x(row)));
+        x(row) = updated;
       }
       for (int c = 0; c < nc; ++c) {
         const int row = problem.normal_row(c);
         const int tangent = problem.tangent_row(c);
-        const double normal_residual = G.row(row).dot(x) + b(row);
-        x(row) = std::max(0.0, x(row) - normal_residual / G(row, row));
-        const Eigen::Vector2d tangent_residual(G.row(tangent).dot(x) + b(tangent), G.row(tangent + 1).dot(x) + b(tangent + 1));
-        const Eigen::Matrix2d block = G.block<2, 2>(tangent, tangent);
-        const Eigen::Vector2d unprojected = x.segment<2>(tangent) - block.inverse() * tangent_residual;
-        x.segment<2>(tangent) = project_onto_friction_polygon(unprojected, problem.contacts()[c].friction * x(row), edges_);
+        const double normal = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
+        largest_change = std::max(largest_change, std::abs(normal - x(row)));
+        x(row) = normal;
+        const Eigen::Vector2d tangent_velocity(row_velocity(tangent), row_velocity(tangent + 1));
+        const Eigen::Vector2d unconstrained = x.segment<2>(tangent) - inverse_blocks_[c] * tangent_velocity;
+        const Eigen::Vector2d friction = friction_subproblem(G.block<2, 2>(tangent, tangent), unconstrained, problem.contacts()[c].friction * normal);
+        largest_change = std::max(largest_change, (friction - x.segment<2>(tangent)).cwiseAbs().maxCoeff());
+        x.segment<2>(tangent) = friction;
       }
+      const int sweeps = sweep + 1;
+      if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, sweeps);
+      if (largest_change > accepted()) continue;
       residual = natural_map_residual(problem, x, b);
-      if (residual <= options_.tolerance * (1.0 + x.cwiseAbs().maxCoeff())) return report(true, residual, sweep + 1);
+      if (residual <= accepted()) return report(true, residual, sweeps);
     }
+    if (!std::isfinite(residual)) residual = natural_map_residual(problem, x, b);
     return report(false, residual, sweep);
   }
 
@@ -259,31 +319,179 @@ class PgsContactSolver {
     return result;
   }
 
-  template <typename Impulse, typename Offset>
-  double natural_map_residual(const ContactProblem& problem, const Impulse& x, const Offset& b) const {
-    const auto G = problem.active_delassus();
+  // The active-set solve with the modes read off the current impulses, then with every loaded
+  // contact sticking (see the class comment).
+  template <typename Offset>
+  bool active_set_solves(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
+    return active_set_solve(problem, b, stopping_impulse, residual, false) || active_set_solve(problem, b, stopping_impulse, residual, true);
+  }
+
+  // One active-set solve from the current impulses (every loaded contact taken as sticking when
+  // `all_stick`); on success they hold its answer and `residual` its residual, else they are left
+  // as they were.
+  template <typename Offset>
+  bool active_set_solve(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual, bool all_stick) {
+    const int rows = problem.active_row_count();
     const int nl = problem.limit_count();
     const int nc = problem.active_contact_count();
-    double worst = 0.0;
-    for (int row = 0; row < nl; ++row) {
-      worst = std::max(worst, std::abs(x(row) - std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row))));
+    const auto G = problem.active_delassus();
+    auto x = problem.impulse().head(rows);
+    auto A = mode_matrix_.topLeftCorner(rows, rows);
+    auto y = mode_rhs_.head(rows);
+    A.setZero();
+    y.setZero();
+    const auto hold_still = [&](int row) {  // zero velocity on `row`: G x = -b there
+      A.row(row) = G.row(row);
+      y(row) = -b(row);
+    };
+    for (int l = 0; l < nl; ++l) {
+      if (x(l) > 0.0) {
+        hold_still(l);
+      } else {
+        A(l, l) = 1.0;
+      }
     }
     for (int c = 0; c < nc; ++c) {
       const int row = problem.normal_row(c);
       const int tangent = problem.tangent_row(c);
-      const double normal = x(row) - std::max(0.0, x(row) - (G.row(row).dot(x) + b(row)) / G(row, row));
-      const Eigen::Vector2d r(G.row(tangent).dot(x) + b(tangent), G.row(tangent + 1).dot(x) + b(tangent + 1));
-      const Eigen::Vector2d scaled(r.x() / G(tangent, tangent), r.y() / G(tangent + 1, tangent + 1));
+      const double friction = problem.contacts()[c].friction;
+      if (!(x(row) > 0.0) || friction == 0.0) {
+        if (x(row) > 0.0) {
+          hold_still(row);
+        } else {
+          A(row, row) = 1.0;
+        }
+        A(tangent, tangent) = 1.0;
+        A(tangent + 1, tangent + 1) = 1.0;
+        continue;
+      }
+      hold_still(row);
+      const FrictionPolygon::Place place =
+          all_stick ? FrictionPolygon::Place{} : polygon_.place(x.segment<2>(tangent), friction * x(row), mode_slack);
+      if (place.kind == FrictionPolygon::Place::inside) {
+        hold_still(tangent);
+        hold_still(tangent + 1);
+      } else if (place.kind == FrictionPolygon::Place::vertex) {
+        const Eigen::Vector2d& vertex = polygon_.vertex(place.index);
+        A(tangent, tangent) = 1.0;
+        A(tangent, row) = -friction * vertex.x();
+        A(tangent + 1, tangent + 1) = 1.0;
+        A(tangent + 1, row) = -friction * vertex.y();
+      } else {
+        const Eigen::Vector2d& outward = polygon_.outward_normal(place.index);
+        const Eigen::Vector2d along(-outward.y(), outward.x());
+        A(tangent, tangent) = outward.x();
+        A(tangent, tangent + 1) = outward.y();
+        A(tangent, row) = -friction * polygon_.apothem();
+        A.row(tangent + 1) = along.x() * G.row(tangent) + along.y() * G.row(tangent + 1);
+        y(tangent + 1) = -(along.x() * b(tangent) + along.y() * b(tangent + 1));
+      }
+    }
+    if (!solve_in_place(A, y)) return false;
+    auto guess = guess_.head(rows);
+    guess = x;
+    x = y;
+    bool admissible = x.allFinite();
+    for (int l = 0; l < nl && admissible; ++l) admissible = x(l) >= 0.0;
+    for (int c = 0; c < nc && admissible; ++c) {
+      const int row = problem.normal_row(c);
+      admissible = x(row) >= 0.0 && polygon_.contains(x.segment<2>(problem.tangent_row(c)), (1.0 + mode_slack) * problem.contacts()[c].friction * x(row));
+    }
+    const double mode_residual = admissible ? natural_map_residual(problem, x, b) : std::numeric_limits<double>::infinity();
+    if (mode_residual <= options_.tolerance * std::max(stopping_impulse, x.cwiseAbs().maxCoeff())) {
+      residual = mode_residual;
+      return true;
+    }
+    x = guess;
+    return false;
+  }
+
+  // Solves A z = y in place (y becomes z) by Gaussian elimination with partial pivoting; false
+  // when a pivot is below 1e-13 of A's largest entry (a singular mode system).
+  template <typename Matrix, typename Vector>
+  static bool solve_in_place(Matrix& A, Vector& y) {
+    const Eigen::Index n = A.rows();
+    const double smallest_pivot = 1e-13 * A.cwiseAbs().maxCoeff();
+    for (Eigen::Index k = 0; k < n; ++k) {
+      Eigen::Index pivot_row = 0;
+      const double pivot = A.col(k).tail(n - k).cwiseAbs().maxCoeff(&pivot_row);
+      pivot_row += k;
+      if (!(pivot > smallest_pivot)) return false;
+      if (pivot_row != k) {
+        A.row(k).swap(A.row(pivot_row));
+        std::swap(y(k), y(pivot_row));
+      }
+      const Eigen::Index rest = n - k - 1;
+      if (rest == 0) break;
+      A.col(k).tail(rest) /= A(k, k);
+      A.bottomRightCorner(rest, rest).noalias() -= A.col(k).tail(rest) * A.row(k).tail(rest);
+      y.tail(rest) -= A.col(k).tail(rest) * y(k);
+    }
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+      y(k) = (y(k) - A.row(k).tail(n - k - 1).dot(y.tail(n - k - 1))) / A(k, k);
+    }
+    return true;
+  }
+
+  // The friction impulse in the polygon of radius `limit` nearest, in the metric of the tangent
+  // block B, to the unconstrained minimiser u: min (f - u)^T B (f - u). Inside, u itself; else
+  // the best point over the edges (a 1-D quadratic on each, clamped to the edge).
+  Eigen::Vector2d friction_subproblem(const Eigen::Matrix2d& B, const Eigen::Vector2d& u, double limit) const {
+    if (limit <= 0.0) return Eigen::Vector2d::Zero();
+    if (polygon_.contains(u, limit)) return u;
+    Eigen::Vector2d best = Eigen::Vector2d::Zero();
+    double best_value = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < polygon_.edges(); ++j) {
+      const Eigen::Vector2d a = limit * polygon_.vertex(j);
+      const Eigen::Vector2d edge = limit * polygon_.vertex((j + 1) % polygon_.edges()) - a;
+      const Eigen::Vector2d B_edge = B * edge;
+      const double s = std::clamp(-B_edge.dot(a - u) / B_edge.dot(edge), 0.0, 1.0);
+      const Eigen::Vector2d candidate = a + s * edge;
+      const Eigen::Vector2d offset = candidate - u;
+      const double value = offset.dot(B * offset);
+      if (value < best_value) {
+        best_value = value;
+        best = candidate;
+      }
+    }
+    return best;
+  }
+
+  template <typename Impulse, typename Offset>
+  double natural_map_residual(const ContactProblem& problem, const Impulse& x, const Offset& b) const {
+    const auto G = problem.active_delassus();
+    const auto R = problem.regularization();
+    const int nl = problem.limit_count();
+    const int nc = problem.active_contact_count();
+    const auto rigid_velocity = [&](int row) { return G.col(row).dot(x) - R(row) * x(row) + b(row); };
+    double worst = 0.0;
+    for (int row = 0; row < nl; ++row) {
+      worst = std::max(worst, std::abs(x(row) - std::max(0.0, x(row) - rigid_velocity(row) / G(row, row))));
+    }
+    for (int c = 0; c < nc; ++c) {
+      const int row = problem.normal_row(c);
+      const int tangent = problem.tangent_row(c);
+      const double normal = x(row) - std::max(0.0, x(row) - rigid_velocity(row) / G(row, row));
+      const Eigen::Vector2d r(rigid_velocity(tangent), rigid_velocity(tangent + 1));
+      const double scale = 0.5 * (G(tangent, tangent) + G(tangent + 1, tangent + 1));
       const Eigen::Vector2d f = x.template segment<2>(tangent);
-      const Eigen::Vector2d friction = f - project_onto_friction_polygon(f - scaled, problem.contacts()[c].friction * x(row), edges_);
+      const Eigen::Vector2d friction = f - polygon_.project(f - r / scale, problem.contacts()[c].friction * x(row));
       worst = std::max({worst, std::abs(normal), friction.cwiseAbs().maxCoeff()});
     }
     return worst;
   }
 
-  int edges_;
+  FrictionPolygon polygon_;
   Options options_;
   Eigen::VectorXd offset_;
+  std::vector<Eigen::Matrix2d> inverse_blocks_;  // (contacts) inverse of each tangent block, per solve
+  // Relative tolerance of reading a contact's mode off a guess, and of the polygon test of an
+  // active-set answer (whose sliding friction lies on the polygon up to rounding).
+  static constexpr double mode_slack = 1e-9;
+
+  Eigen::MatrixXd mode_matrix_;                  // (rows x rows) the active-set system, factorised in place
+  Eigen::VectorXd mode_rhs_;                     // (rows) its right-hand side, then its solution
+  Eigen::VectorXd guess_;                        // (rows) the impulses before an active-set solve
 };
 
 /// Tries `Primary`; if its answer fails the check, runs `Secondary` and reports `fell_back`.
@@ -311,9 +519,21 @@ class FallbackContactSolver {
   Secondary secondary_;
 };
 
-/// The default: Lemke's method, with projected Gauss-Seidel when Lemke fails its check.
-using DefaultContactSolver = FallbackContactSolver<LemkeContactSolver, PgsContactSolver>;
-/// The fast choice: projected Gauss-Seidel, with Lemke's method when PGS does not converge.
-using FastContactSolver = FallbackContactSolver<PgsContactSolver, LemkeContactSolver>;
+/// Projected Gauss-Seidel that accepts a residual up to 1e-4 of the impulse scale (a velocity
+/// error of 0.01 % of what the impulses stop): the last resort of FastContactSolver, for the few
+/// problems (a box's redundant corners under a changing push) on which the sweeps stall just above
+/// their own tolerance and Lemke's best answer just above its own.
+class TolerantPgsContactSolver : public PgsContactSolver {
+ public:
+  explicit TolerantPgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, {.max_sweeps = 500, .tolerance = 1e-4}) {}
+};
+
+/// The reference: Lemke's method, with projected Gauss-Seidel when Lemke fails its check.
+using ReferenceContactSolver = FallbackContactSolver<LemkeContactSolver, PgsContactSolver>;
+/// The fast choice: warm-started projected Gauss-Seidel with its active-set solve; Lemke's method
+/// when that does not converge; and, when neither meets its tolerance, TolerantPgsContactSolver.
+using FastContactSolver = FallbackContactSolver<PgsContactSolver, FallbackContactSolver<LemkeContactSolver, TolerantPgsContactSolver>>;
+/// What a TimeStepper and a Particle use unless told otherwise.
+using DefaultContactSolver = FastContactSolver;
 
 }  // namespace partrace::contact

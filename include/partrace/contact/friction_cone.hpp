@@ -1,13 +1,15 @@
 #pragma once
 /// \file
-/// The polyhedral Coulomb cone: tangent bases, edge directions and the projection onto the
-/// friction polygon.
+/// The polyhedral Coulomb cone: tangent bases, edge directions and the friction polygon with its
+/// projection, the one place the solvers take the friction model from.
 
 #include <partrace/math/frames.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace partrace::contact {
 
@@ -25,34 +27,94 @@ inline Eigen::Vector2d cone_edge(int j, int edges) {
   return {std::cos(angle), std::sin(angle)};
 }
 
-/// Euclidean projection of the tangential impulse `f` (N s, in the (t1, t2) basis) onto the
-/// friction polygon whose vertices are `limit` * cone_edge(j): the regular polygon inscribed in
-/// the circle of radius limit = mu * normal impulse.
-inline Eigen::Vector2d project_onto_friction_polygon(const Eigen::Vector2d& f, double limit, int edges) {
-  if (limit <= 0.0) return Eigen::Vector2d::Zero();
-  // Inside when on the inner side of every edge; the apothem is limit * cos(pi / edges).
-  const double apothem = limit * std::cos(M_PI / edges);
-  bool inside = true;
-  for (int j = 0; j < edges && inside; ++j) {
-    const Eigen::Vector2d mid = cone_edge(2 * j + 1, 2 * edges);  // outward normal of edge j
-    if (mid.dot(f) > apothem) inside = false;
-  }
-  if (inside) return f;
-  Eigen::Vector2d best = Eigen::Vector2d::Zero();
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (int j = 0; j < edges; ++j) {
-    const Eigen::Vector2d a = limit * cone_edge(j, edges);
-    const Eigen::Vector2d b = limit * cone_edge(j + 1, edges);
-    const Eigen::Vector2d edge = b - a;
-    const double s = std::clamp((f - a).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
-    const Eigen::Vector2d candidate = a + s * edge;
-    const double distance = (f - candidate).squaredNorm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
+/// The friction polygon of a cone with `edges` edges: the regular polygon inscribed in the circle
+/// of radius mu * normal impulse whose vertices point along cone_edge(j). Its directions are
+/// computed once, so projecting costs `edges` dot products and no trigonometry.
+class FrictionPolygon {
+ public:
+  /// Most edges a polygon may have (ContactSettings::friction_edges allows as many).
+  static constexpr int max_edges = 64;
+
+  /// Throws std::invalid_argument unless 3 <= edges <= max_edges.
+  explicit FrictionPolygon(int edges) : edges_(edges), apothem_(std::cos(M_PI / edges)) {
+    if (edges < 3 || edges > max_edges) throw std::invalid_argument("FrictionPolygon: edges = " + std::to_string(edges) + "; need 3 to 64");
+    for (int j = 0; j < edges; ++j) {
+      vertices_[j] = cone_edge(j, edges);
+      outward_normals_[j] = cone_edge(2 * j + 1, 2 * edges);
     }
   }
-  return best;
+
+  int edges() const { return edges_; }                                         ///< number of edges
+  const Eigen::Vector2d& vertex(int j) const { return vertices_[j]; }          ///< unit vertex j (cos, sin)
+  /// Unit outward normal of edge j, the edge from vertex j to vertex j + 1.
+  const Eigen::Vector2d& outward_normal(int j) const { return outward_normals_[j]; }
+  /// Distance of every edge from the centre for radius 1: cos(pi / edges).
+  double apothem() const { return apothem_; }
+
+  /// Where `f` lies on the polygon of radius `limit` (> 0).
+  struct Place {
+    enum Kind { inside, edge, vertex } kind = inside;  ///< strictly inside, on an edge's interior, or at a vertex
+    int index = 0;                                     ///< the edge or vertex
+  };
+  /// Classifies `f` (in the polygon or on its boundary) with the relative tolerance `slack`: on the
+  /// boundary when within slack * limit of it, at a vertex when within slack of an end of its edge.
+  Place place(const Eigen::Vector2d& f, double limit, double slack) const {
+    const int facing = facing_edge(f);
+    if (outward_normals_[facing].dot(f) < (1.0 - slack) * limit * apothem_) return {Place::inside, 0};
+    const Eigen::Vector2d a = limit * vertices_[facing];
+    const Eigen::Vector2d edge = limit * vertices_[(facing + 1) % edges_] - a;
+    const double s = (f - a).dot(edge) / edge.squaredNorm();
+    if (s <= slack) return {Place::vertex, facing};
+    if (s >= 1.0 - slack) return {Place::vertex, (facing + 1) % edges_};
+    return {Place::edge, facing};
+  }
+
+  /// Euclidean projection of the tangential impulse `f` (N s, in the (t1, t2) basis) onto the
+  /// polygon of radius `limit` (mu times the normal impulse; none when limit <= 0). Outside the
+  /// polygon, the nearest point lies on the edge whose outward normal is most aligned with f (the
+  /// edge of f's angular sector), clamped to that edge's ends.
+  Eigen::Vector2d project(const Eigen::Vector2d& f, double limit) const {
+    if (limit <= 0.0) return Eigen::Vector2d::Zero();
+    const int facing = facing_edge(f);
+    if (outward_normals_[facing].dot(f) <= limit * apothem_) return f;
+    const Eigen::Vector2d a = limit * vertices_[facing];
+    const Eigen::Vector2d edge = limit * vertices_[(facing + 1) % edges_] - a;
+    const double s = std::clamp((f - a).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
+    return a + s * edge;
+  }
+
+  /// True when `f` lies in the polygon of radius `limit` (boundary included).
+  bool contains(const Eigen::Vector2d& f, double limit) const {
+    if (limit <= 0.0) return f.isZero(0.0);
+    return outward_normals_[facing_edge(f)].dot(f) <= limit * apothem_;
+  }
+
+ private:
+  // The edge whose outward normal is most aligned with f.
+  int facing_edge(const Eigen::Vector2d& f) const {
+    int facing = 0;
+    double reach = outward_normals_[0].dot(f);
+    for (int j = 1; j < edges_; ++j) {
+      const double along = outward_normals_[j].dot(f);
+      if (along > reach) {
+        reach = along;
+        facing = j;
+      }
+    }
+    return facing;
+  }
+
+  int edges_;
+  double apothem_;  // distance of each edge from the centre, for radius 1
+  std::array<Eigen::Vector2d, max_edges> vertices_{};
+  std::array<Eigen::Vector2d, max_edges> outward_normals_{};
+};
+
+/// Euclidean projection of the tangential impulse `f` (N s, in the (t1, t2) basis) onto the
+/// friction polygon of `edges` edges and radius `limit` (see FrictionPolygon, which a solver
+/// should keep instead of calling this in a loop).
+inline Eigen::Vector2d project_onto_friction_polygon(const Eigen::Vector2d& f, double limit, int edges) {
+  return FrictionPolygon(edges).project(f, limit);
 }
 
 }  // namespace partrace::contact

@@ -67,4 +67,27 @@ void add_directional_jacobian(const Model& model, const Data& data, int body, co
   }
 }
 
+/// Adds `scale * directions^T J_point` to the rows x nv block `rows` (one row per column of
+/// `directions`, world frame): add_directional_jacobian for several directions at one point,
+/// walking the body's chain once. A contact's normal and two tangents take one call.
+template <int Directions, typename Derived>
+void add_directional_jacobians(const Model& model, const Data& data, int body, const Vector3& point_world,
+                               const Eigen::Matrix<double, 3, Directions>& directions, double scale, Eigen::MatrixBase<Derived>& rows) {
+  for (int j = body; j != world_index; j = model.bodies[j].parent) {
+    const Body& b = model.bodies[j];
+    for (int k = 0; k < b.nv; ++k) {
+      const Vector6 column = data.X_world[j].act_motion(detail::motion_subspace_column(b.joint_type, b.joint_axis, data.joint_rotation[j], k));
+      const Vector3 point_velocity = column.tail<3>() + column.head<3>().cross(point_world);
+      rows.col(b.v_index + k) += scale * (directions.transpose() * point_velocity);
+    }
+  }
+}
+
+/// Overload for temporaries such as blocks.
+template <int Directions, typename Derived>
+void add_directional_jacobians(const Model& model, const Data& data, int body, const Vector3& point_world,
+                               const Eigen::Matrix<double, 3, Directions>& directions, double scale, Eigen::MatrixBase<Derived>&& rows) {
+  add_directional_jacobians(model, data, body, point_world, directions, scale, rows);
+}
+
 }  // namespace partrace

@@ -84,6 +84,37 @@ void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<D
   }
 }
 
+/// With M = L^T D L from factor_mass_matrix, replaces the rows x nv matrix `A` by A L^-1 D^-1/2
+/// in place (column operations along the tree), so that A M^-1 A^T = (A L^-1 D^-1/2)(...)^T: the
+/// first half of a solve, applied to a constraint Jacobian from the right.
+template <typename Derived>
+void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& A) {
+  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  if (A.cols() != model.nv) {
+    throw std::invalid_argument("scale_by_inverse_mass_factor: the matrix has " + std::to_string(A.cols()) + " columns, the model expects " +
+                                std::to_string(model.nv));
+  }
+  for (int i = model.nv - 1; i >= 0; --i) {
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j) -= H(i, j) * A.col(i);
+  }
+  for (int i = 0; i < model.nv; ++i) A.col(i) /= std::sqrt(H(i, i));
+}
+
+/// The second half of that solve: replaces the nv-vector `x` by L^-1 D^-1/2 x in place, so that
+/// M^-1 A^T y = L^-1 D^-1/2 (A L^-1 D^-1/2)^T y.
+template <typename Derived>
+void unscale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& x) {
+  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  if (x.rows() != model.nv) {
+    throw std::invalid_argument("unscale_by_inverse_mass_factor: the vector has " + std::to_string(x.rows()) + " rows, the model expects " +
+                                std::to_string(model.nv));
+  }
+  for (int i = 0; i < model.nv; ++i) x.row(i) /= std::sqrt(H(i, i));
+  for (int i = 0; i < model.nv; ++i) {
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+  }
+}
+
 /// Overload for temporaries such as `Eigen::Ref` or blocks.
 template <typename Derived>
 void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<Derived>&& x) {

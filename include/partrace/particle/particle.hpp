@@ -42,7 +42,7 @@ struct ParticleOptions {
   ControlLag control_lag;          ///< delay and per-iteration jitter of commands
   bool nominal_first = false;      ///< particle 0 is the unperturbed nominal robot, as the paper compares with it
   int command_capacity = 64;       ///< commands that may be in flight at once
-  int event_capacity = 4096;       ///< contact events reserved up front; a trace with more grows its buffer (allocating)
+  int event_capacity = 512;        ///< contact events reserved up front (about 45 kB); a trace with more grows its buffer (allocating)
   bool record_poses = true;        ///< record every body's pose for the replay (Trace::poses)
   /// Period of the recorded poses (s): every n-th telemetry sample, n = max(1, floor(pose_period /
   /// telemetry_period)), and the end state; the default gives a replay of about 30 frames a second.

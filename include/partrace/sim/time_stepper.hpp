@@ -59,6 +59,7 @@ struct StepperStatistics {
   long contact_solves = 0;       ///< contact problems solved (with at least one row)
   long solver_fallbacks = 0;     ///< solves answered by the fallback solver
   long solver_failures = 0;      ///< solves that no solver answered
+  long solver_iterations = 0;    ///< pivots and sweeps of every solver tried, summed
   long inelastic_resolves = 0;   ///< impacts solved again without restitution, whose bounce would have added energy
   long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
   long midpoint_split = 0;       ///< free velocities whose mid-velocity iteration needed sub-intervals (fast spin)
@@ -299,6 +300,7 @@ class TimeStepper {
     problem_.set_free_velocity(velocity_next_, h);
     contact::ContactSolveReport report = solver_.solve(problem_);
     ++statistics_.contact_solves;
+    count_iterations(report);
     // Restitution must not add energy: where Newton's rule at several simultaneous contacts (a
     // light body squeezed between a heavy one and the ground, a spinning edge) would, the impact
     // is taken as inelastic instead.
@@ -307,6 +309,7 @@ class TimeStepper {
       report = solver_.solve(problem_);
       ++statistics_.contact_solves;
       ++statistics_.inelastic_resolves;
+      count_iterations(report);
     }
     if (report.fell_back) ++statistics_.solver_fallbacks;
     if (!report.solved) {
@@ -315,8 +318,13 @@ class TimeStepper {
                                                           " contacts and " + std::to_string(problem_.limit_count()) +
                                                           " limits: " + report.describe());
     }
-    problem_.apply(velocity_next_);
+    problem_.remember_impulses();
+    problem_.apply(world_.model(), data_, velocity_next_);
     return StepStatus::ok;
+  }
+
+  void count_iterations(const contact::ContactSolveReport& report) {
+    for (int k = 0; k < report.attempt_count; ++k) statistics_.solver_iterations += report.attempts[k].iterations;
   }
 
   // v* after h without contact: from the explicit step, the velocity-product forces are iterated
