@@ -447,7 +447,7 @@ void compare_with_mujoco(const std::string& path) {
   for (int g = 0; g < m->ngeom; ++g) {
     const mjcf::GeomDescription& geom = description.geoms[g];
     INFO("geom " << geom.name);
-    static constexpr int mujoco_type[] = {mjGEOM_PLANE, mjGEOM_SPHERE, mjGEOM_CAPSULE, mjGEOM_CYLINDER, mjGEOM_BOX, mjGEOM_ELLIPSOID};
+    static constexpr int mujoco_type[] = {mjGEOM_PLANE, mjGEOM_SPHERE, mjGEOM_CAPSULE, mjGEOM_CYLINDER, mjGEOM_BOX, mjGEOM_ELLIPSOID, mjGEOM_MESH};
     CHECK(m->geom_type[g] == mujoco_type[static_cast<int>(geom.kind)]);
     CHECK(m->geom_bodyid[g] == geom.body);
     CHECK(m->geom_condim[g] == geom.condim);
@@ -515,7 +515,7 @@ void compare_with_mujoco(const std::string& path) {
 
 TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo compiles them") {
   for (const std::string& path : project_models()) compare_with_mujoco(path);
-  for (const char* fixture : {"frames_and_defaults.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
+  for (const char* fixture : {"frames_and_defaults.xml", "meshes.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
 }
 
 TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them, the others are refused clearly") {

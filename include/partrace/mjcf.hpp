@@ -6,9 +6,12 @@
 #include <partrace/mjcf/actuation.hpp>
 #include <partrace/mjcf/geom_inertia.hpp>
 #include <partrace/mjcf/load_error.hpp>
+#include <partrace/mjcf/mesh_file.hpp>
+#include <partrace/mjcf/mesh_properties.hpp>
 #include <partrace/mjcf/model_description.hpp>
 #include <partrace/mjcf/orientation.hpp>
 #include <partrace/mjcf/params.hpp>
 #include <partrace/mjcf/parser.hpp>
+#include <partrace/mjcf/principal_inertia.hpp>
 #include <partrace/mjcf/particle_model.hpp>
 #include <partrace/mjcf/world_builder.hpp>

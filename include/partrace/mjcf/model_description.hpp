@@ -4,12 +4,15 @@
 /// in the file's depth-first order with the world as body 0, joints and geoms by body). It is also
 /// what a particle perturbs: `build_world` turns any description into a partrace World.
 
+#include <partrace/geometry/convex_hull.hpp>
 #include <partrace/math/inertia.hpp>
 #include <partrace/mjcf/load_error.hpp>
+#include <partrace/mjcf/mesh_properties.hpp>
 
 #include <Eigen/Core>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,8 +40,17 @@ struct JointDescription {
   SourceLocation where;               ///< where it was defined
 };
 
-/// MJCF geom kinds partrace collides.
-enum class GeomKind { plane, sphere, capsule, cylinder, box, ellipsoid };
+/// MJCF geom kinds partrace collides (a mesh as its convex hull).
+enum class GeomKind { plane, sphere, capsule, cylinder, box, ellipsoid, mesh };
+
+/// A mesh asset as compiled: MuJoCo's mesh frame (centroid, principal axes) and the hull that collides.
+struct MeshDescription {
+  std::string name;                                        ///< the file's name, or the file name without extension
+  std::string file;                                        ///< the mesh file read (empty for inline vertex/face data)
+  std::shared_ptr<const MeshProperties> properties;        ///< vertices in the mesh frame, volume, inertia box
+  std::shared_ptr<const geometry::ConvexHull> hull;        ///< convex hull of the vertices, in the mesh frame
+  SourceLocation where;                                    ///< where the asset was defined
+};
 
 /// A geom as compiled (MuJoCo's geom_* fields).
 struct GeomDescription {
@@ -53,6 +65,8 @@ struct GeomDescription {
   int contype = 1;                   ///< collision type bits
   int conaffinity = 1;               ///< collision affinity bits
   int group = 0;                     ///< MuJoCo's visual/inertia group
+  int mesh = -1;                     ///< for a mesh geom, its index in ModelDescription::meshes
+  Vector3 inertia_box = Vector3::Zero();  ///< for a mesh geom, half sizes (m) of the box whose inertia MuJoCo gives it
   SourceLocation where;              ///< where it was defined
 };
 
@@ -118,6 +132,7 @@ struct ModelDescription {
   std::vector<BodyDescription> bodies;            ///< body 0 is the world
   std::vector<JointDescription> joints;           ///< in MuJoCo's order
   std::vector<GeomDescription> geoms;             ///< in MuJoCo's order
+  std::vector<MeshDescription> meshes;            ///< mesh assets, in MuJoCo's order
   std::vector<SiteDescription> sites;             ///< in MuJoCo's order
   std::vector<ActuatorDescription> actuators;     ///< in MuJoCo's order
   std::vector<KeyframeDescription> keyframes;     ///< in the file's order
@@ -163,6 +178,7 @@ struct ModelDescription {
   int joint_index(const std::string& name) const { return find(joints, name, "joint"); }
   int geom_index(const std::string& name) const { return find(geoms, name, "geom"); }
   int actuator_index(const std::string& name) const { return find(actuators, name, "actuator"); }
+  int mesh_index(const std::string& name) const { return find(meshes, name, "mesh"); }
 
  private:
   template <typename Items>

@@ -78,7 +78,7 @@ class Params {
     for (int g = 0; g < static_cast<int>(description_.geoms.size()); ++g) {
       const GeomDescription& geom = description_.geoms[g];
       add(geom.name + ".friction", Kind::geom_friction, g, 0, geom.friction[0]);
-      const int sizes = geom.kind == GeomKind::plane ? 0 : geom.kind == GeomKind::sphere ? 1
+      const int sizes = geom.kind == GeomKind::plane || geom.kind == GeomKind::mesh ? 0 : geom.kind == GeomKind::sphere ? 1
                       : geom.kind == GeomKind::capsule || geom.kind == GeomKind::cylinder ? 2 : 3;
       for (int k = 0; k < sizes; ++k) add(geom.name + ".size[" + std::to_string(k) + "]", Kind::geom_size, g, k, geom.size(k));
     }

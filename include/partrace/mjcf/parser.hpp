@@ -8,11 +8,16 @@
 
 #include <partrace/mjcf/detail/attributes.hpp>
 #include <partrace/mjcf/geom_inertia.hpp>
+#include <partrace/mjcf/mesh_file.hpp>
+#include <partrace/mjcf/mesh_properties.hpp>
 #include <partrace/mjcf/model_description.hpp>
 #include <partrace/mjcf/orientation.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 #include <set>
 
 namespace partrace::mjcf {
@@ -30,6 +35,8 @@ struct CompilerSettings {
   double bound_mass = 0.0;             ///< boundmass (kg)
   double bound_inertia = 0.0;          ///< boundinertia (kg m^2)
   bool balance_inertia = false;        ///< balanceinertia
+  std::string mesh_directory;          ///< meshdir (or assetdir), relative to the model file's folder unless absolute
+  bool exact_mesh_inertia = false;     ///< exactmeshinertia: signed pyramid volumes for a mesh's mass properties
 };
 
 /// Reads one file into a ModelDescription; used once per load.
@@ -125,8 +132,11 @@ class Loader {
       a.fail("coordinate=\"global\" is not supported (MuJoCo 2.3 removed it too); write local coordinates");
     }
     if (a.number("settotalmass", -1.0) > 0.0) a.fail("settotalmass is not supported; give the masses themselves");
-    a.finish({"meshdir", "texturedir", "assetdir", "discardvisual", "convexhull", "strippath", "fitaabb", "usethread",
-              "exactmeshinertia", "lengthrange"});
+    compiler_.mesh_directory = a.text("meshdir").value_or(a.text("assetdir").value_or(compiler_.mesh_directory));
+    compiler_.exact_mesh_inertia = a.keyword("exactmeshinertia", {"true", "false"}, compiler_.exact_mesh_inertia ? "true" : "false") == "true";
+    if (a.keyword("strippath", {"true", "false"}, "false") == "true") a.fail("strippath=\"true\" is not supported; give the mesh files' paths");
+    if (a.keyword("fitaabb", {"true", "false"}, "false") == "true") a.fail("fitaabb=\"true\" is not supported: geoms fitted to meshes are not supported");
+    a.finish({"texturedir", "discardvisual", "convexhull", "usethread", "lengthrange"});
   }
 
   void read_option(const Element& element) {
@@ -183,13 +193,102 @@ class Loader {
       const std::string_view tag = child->Name();
       if (tag == "texture" || tag == "material") {
         model_.report.ignored_elements[std::string(tag)] += 1;
-      } else if (tag == "mesh" || tag == "hfield" || tag == "skin") {
-        fail(*child, "is not supported yet: partrace's MJCF loader collides primitive geoms (plane, sphere, capsule, cylinder, "
-                     "box, ellipsoid)");
+      } else if (tag == "mesh") {
+        read_mesh(*child);
+      } else if (tag == "hfield" || tag == "skin") {
+        fail(*child, "is not supported: partrace's MJCF loader collides primitive geoms (plane, sphere, capsule, cylinder, "
+                     "box, ellipsoid) and meshes as their convex hulls");
       } else {
         fail(*child, "is not an asset partrace knows");
       }
     }
+  }
+
+  // An asset/mesh from an OBJ or STL file or inline vertex and face data, compiled as MuJoCo does.
+  void read_mesh(const Element& element) {
+    Attributes a = attributes(element, class_of(element, "main"));
+    MeshDescription mesh;
+    mesh.where = a.where();
+    MeshTransform transform;
+    transform.scale = a.vector3("scale", Vector3::Ones());
+    transform.reference_position = a.vector3("refpos", Vector3::Zero());
+    if (const auto q = a.numbers("refquat", 4, 4)) {
+      transform.reference_quaternion = Eigen::Vector4d((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+      if (!(transform.reference_quaternion.norm() > 1e-14)) a.fail("refquat is zero");
+    }
+    const auto file = a.text("file");
+    const auto vertex = a.numbers("vertex", 0, 100000000);
+    const auto face = a.numbers("face", 0, 100000000);
+    TriangleMesh triangles;
+    bool check_orientation = true;  // MuJoCo checks OBJ files and inline faces, not STL files
+    if (file) {
+      if (vertex || face) a.fail("has both a file and vertex or face data");
+      const std::filesystem::path given(*file);
+      const std::filesystem::path directory(compiler_.mesh_directory);
+      const std::filesystem::path path = given.is_absolute() ? given : directory.is_absolute() ? directory / given : source_.directory() / directory / given;
+      mesh.file = path.lexically_normal().string();
+      std::string extension = path.extension().string();
+      std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (extension != ".obj" && extension != ".stl") a.fail("file '" + *file + "': partrace reads OBJ and STL meshes only");
+      check_orientation = extension == ".obj";
+      try {
+        triangles = extension == ".obj" ? read_obj(mesh.file) : read_stl(mesh.file);
+      } catch (const MeshFileError& error) {
+        a.fail(error.what());
+      }
+      mesh.name = a.text("name").value_or(given.stem().string());
+    } else {
+      if (!vertex || !face) a.fail("needs a file, or vertex and face data (partrace needs the faces for the mass properties)");
+      if (vertex->size() < 12 || vertex->size() % 3 != 0) a.fail("vertex must be at least 4 points of 3 numbers");
+      if (face->size() % 3 != 0) a.fail("face must be triangles of 3 vertex indices");
+      for (std::size_t i = 0; i < vertex->size(); i += 3) {
+        triangles.vertices.push_back({static_cast<float>((*vertex)[i]), static_cast<float>((*vertex)[i + 1]), static_cast<float>((*vertex)[i + 2])});
+      }
+      for (std::size_t i = 0; i < face->size(); i += 3) {
+        std::array<int, 3> corners{};
+        for (int k = 0; k < 3; ++k) {
+          const double index = (*face)[i + static_cast<std::size_t>(k)];
+          if (index != std::floor(index) || index < 0 || index >= static_cast<double>(triangles.vertices.size())) {
+            a.fail("face index " + std::to_string(index) + " is not a vertex index");
+          }
+          corners[k] = static_cast<int>(index);
+        }
+        triangles.faces.push_back(corners);
+      }
+      mesh.name = a.text("name").value_or("");
+      if (mesh.name.empty()) a.fail("an inline mesh needs a name");
+    }
+    // MuJoCo refuses faces of inconsistent orientation: a directed edge used twice.
+    std::set<std::pair<int, int>> edges;
+    for (const std::array<int, 3>& corners : triangles.faces) {
+      for (int k = 0; k < 3 && check_orientation; ++k) {
+        if (!edges.insert({corners[k], corners[(k + 1) % 3]}).second) {
+          a.fail("faces have inconsistent orientation (an edge is used twice in the same direction); recompute the normals");
+        }
+      }
+    }
+    a.finish({"contenttype", "smoothnormal", "normal", "texcoord"});
+    try {
+      const double density = mesh_density(class_of(element, "main"));
+      auto properties = std::make_shared<const MeshProperties>(compile_mesh(std::move(triangles), transform, density, compiler_.exact_mesh_inertia));
+      mesh.hull = std::make_shared<const geometry::ConvexHull>(geometry::ConvexHull::of_points(properties->vertices));
+      mesh.properties = std::move(properties);
+    } catch (const std::invalid_argument& error) {
+      a.fail(error.what());
+    }
+    if (std::any_of(model_.meshes.begin(), model_.meshes.end(), [&](const MeshDescription& m) { return m.name == mesh.name; })) {
+      a.fail("a mesh named '" + mesh.name + "' is already defined");
+    }
+    model_.meshes.push_back(std::move(mesh));
+  }
+
+  // The geom density of default class `class_name` (kg/m^3), with which MuJoCo compiles a mesh of that class.
+  double mesh_density(const std::string& class_name) const {
+    const auto& values = classes_.at(class_name).values;
+    const auto geom = values.find("geom");
+    if (geom == values.end()) return 1000.0;
+    const auto density = geom->second.find("density");
+    return density == geom->second.end() ? 1000.0 : std::stod(density->second);
   }
 
   // Reads the orientation of an element written in any one of MJCF's forms (identity if none).
@@ -407,11 +506,19 @@ class Loader {
     geom.body = body;
     geom.where = a.where();
     const std::string type = a.keyword("type", {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh", "sdf"}, "sphere");
-    if (type == "mesh" || type == "hfield" || type == "sdf") {
-      a.fail("type=\"" + type + "\" is not supported yet: use plane, sphere, capsule, cylinder, box or ellipsoid");
+    if (type == "hfield" || type == "sdf") {
+      a.fail("type=\"" + type + "\" is not supported: use plane, sphere, capsule, cylinder, box, ellipsoid or mesh");
     }
     geom.kind = type == "plane" ? GeomKind::plane : type == "capsule" ? GeomKind::capsule : type == "cylinder" ? GeomKind::cylinder
-              : type == "box" ? GeomKind::box : type == "ellipsoid" ? GeomKind::ellipsoid : GeomKind::sphere;
+              : type == "box" ? GeomKind::box : type == "ellipsoid" ? GeomKind::ellipsoid : type == "mesh" ? GeomKind::mesh : GeomKind::sphere;
+    const auto mesh_name = a.text("mesh");
+    if (mesh_name && geom.kind != GeomKind::mesh) a.fail("a " + type + " fitted to mesh '" + *mesh_name + "' is not supported; use type=\"mesh\"");
+    if (geom.kind == GeomKind::mesh) {
+      if (!mesh_name) a.fail("a mesh geom needs a mesh attribute");
+      geom.mesh = index_or_fail(a, [&] { return model_.mesh_index(*mesh_name); });
+      if (a.has("fromto")) a.fail("fromto cannot be used with a mesh geom");
+      if (a.keyword("shellinertia", {"true", "false"}, "false") == "true") a.fail("shellinertia=\"true\" is not supported");
+    }
     const int geom_number = static_cast<int>(std::count_if(model_.geoms.begin(), model_.geoms.end(), [&](const GeomDescription& g) { return g.body == body; }));
     geom.name = unique_name(a.text("name").value_or(""), model_.bodies[body].name + "_geom" + std::to_string(geom_number), geom_names_);
     if (geom.kind == GeomKind::plane && body != 0) a.fail("a plane must be in the world body");
@@ -441,9 +548,16 @@ class Loader {
     } else {
       geom.pose = frame(a);
     }
+    if (geom.kind == GeomKind::mesh) {
+      // MuJoCo places the mesh frame (centroid, principal axes) in the geom's frame; the geom is that frame.
+      const MeshProperties& mesh = *model_.meshes[geom.mesh].properties;
+      geom.pose = geom.pose * Transform{mesh.orientation.toRotationMatrix(), mesh.position};
+      sizes = mesh.half_extents;
+      geom.inertia_box = mesh.inertia_box;
+    }
     geom.size = sizes;
     const int needed = geom.kind == GeomKind::sphere ? 1 : geom.kind == GeomKind::capsule || geom.kind == GeomKind::cylinder ? 2
-                     : geom.kind == GeomKind::plane ? 0 : 3;
+                     : geom.kind == GeomKind::plane || geom.kind == GeomKind::mesh ? 0 : 3;
     for (int i = 0; i < needed; ++i) {
       if (!(sizes(i) > 0.0)) a.fail("size[" + std::to_string(i) + "] must be positive for a " + type + ", got " + std::to_string(sizes(i)));
     }
@@ -461,12 +575,19 @@ class Loader {
     const double density = a.number("density", 1000.0);
     const auto mass = a.numbers("mass", 1, 1);
     if (density < 0.0 || (mass && (*mass)[0] < 0.0)) a.fail("mass and density must not be negative");
-    if (body != 0) geom.mass = mass ? (*mass)[0] : density * geom_volume(geom.kind, geom.size);
+    if (body != 0) geom.mass = mass ? (*mass)[0] : density * volume_of(geom);
     a.require_value("priority", 0.0, "pair properties follow MuJoCo's rule for equal priorities");
     a.require_value("fluidshape", 0.0, "fluid forces are not modelled");
     a.finish({"fitscale", "shellinertia"});
     model_.geoms.push_back(std::move(geom));
     return static_cast<int>(model_.geoms.size()) - 1;
+  }
+
+  // A geom's volume as MuJoCo's compiler takes it (for a mesh: its inertia box's, unless exactmeshinertia).
+  double volume_of(const GeomDescription& geom) const {
+    if (geom.kind != GeomKind::mesh) return geom_volume(geom.kind, geom.size);
+    if (compiler_.exact_mesh_inertia) return model_.meshes[geom.mesh].properties->volume;
+    return geom.inertia_box(0) * geom.inertia_box(1) * geom.inertia_box(2) * 8;
   }
 
   void read_site(const Element& element, int body, const std::string& child_class) {

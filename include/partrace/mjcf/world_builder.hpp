@@ -42,9 +42,10 @@ struct ImportedWorld {
 
 namespace detail {
 
-inline geometry::Shape geom_shape(const GeomDescription& geom) {
+inline geometry::Shape geom_shape(const ModelDescription& description, const GeomDescription& geom) {
   const Vector3& s = geom.size;
   switch (geom.kind) {
+    case GeomKind::mesh: return geometry::convex_shape(description.meshes[geom.mesh].hull);
     case GeomKind::plane: return geometry::HalfSpace{};
     case GeomKind::sphere: return geometry::Sphere::make(s(0));
     case GeomKind::capsule: return geometry::Capsule::make(s(0), s(1));
@@ -158,7 +159,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
     g.name = geom.name;
     g.body = links[geom.body].body;
     g.X_BG = links[geom.body].X_link_body * geom.pose;
-    g.shape = detail::geom_shape(geom);
+    g.shape = detail::geom_shape(description, geom);
     g.material.friction = geom.friction[0];
     // With contype == conaffinity everywhere MuJoCo's "either way" test equals partrace's "both
     // ways" test on the same bits; otherwise every pair is decided below by exclusion.
