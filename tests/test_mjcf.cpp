@@ -23,6 +23,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <random>
 #include <set>
@@ -77,8 +78,18 @@ TEST_CASE("mjcf: every refused feature and malformed file gets an error naming f
       {"ball joint", "<mujoco><worldbody><body>\n<joint name='hip' type='ball'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': type=\"ball\" is not supported", 2},
       {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "frictionloss=\"0.1\" is not supported", 1},
       {"joint ref", "<mujoco><worldbody><body><joint name='k' ref='5'/><geom size='1'/></body></worldbody></mujoco>", "ref=\"5\" is not supported", 1},
-      {"mesh asset", "<mujoco>\n<asset>\n<mesh name='m' file='m.stl'/>\n</asset></mujoco>", "mesh 'm': is not supported yet", 3},
-      {"mesh geom", "<mujoco><worldbody><body><geom name='g' type='mesh' mesh='m'/></body></worldbody></mujoco>", "type=\"mesh\" is not supported yet", 1},
+      {"missing mesh file", "<mujoco>\n<asset>\n<mesh name='m' file='absent.stl'/>\n</asset></mujoco>", "mesh 'm': ", 3},
+      {"mesh file type", "<mujoco><asset><mesh name='m' file='m.ply'/></asset></mujoco>", "partrace reads OBJ and STL meshes only", 1},
+      {"OBJ index out of range", "<mujoco><asset><mesh name='m' file='bad_index.obj'/></asset></mujoco>", "bad_index.obj:3: vertex index 9 is out of range", 1},
+      {"OBJ bad vertex", "<mujoco><asset><mesh name='m' file='bad_vertex.obj'/></asset></mujoco>", "bad_vertex.obj:2: a vertex needs three finite numbers", 1},
+      {"OBJ pentagon", "<mujoco><asset><mesh name='m' file='pentagon.obj'/></asset></mujoco>", "pentagon.obj:6: a face has more than four corners", 1},
+      {"OBJ orientation", "<mujoco><asset><mesh name='m' file='flipped.obj'/></asset></mujoco>", "faces have inconsistent orientation", 1},
+      {"binary STL size", "<mujoco><asset><mesh name='m' file='short.stl'/></asset></mujoco>", "short.stl at byte 80: a binary STL of 90 bytes", 1},
+      {"ASCII STL keyword", "<mujoco><asset><mesh name='m' file='bad_ascii.stl'/></asset></mujoco>", "bad_ascii.stl:3: 'vertec' is not an ASCII STL keyword", 1},
+      {"flat mesh", "<mujoco><asset><mesh name='m' vertex='0 0 0 1 0 0 0 1 0 1 1 0' face='0 1 2 1 3 2'/></asset></mujoco>", "mesh volume is too small", 1},
+      {"mesh geom without mesh", "<mujoco><worldbody><body><geom name='g' type='mesh'/></body></worldbody></mujoco>", "a mesh geom needs a mesh attribute", 1},
+      {"unknown mesh", "<mujoco><worldbody><body><geom name='g' type='mesh' mesh='m'/></body></worldbody></mujoco>", "has no mesh named 'm'", 1},
+      {"primitive fitted to a mesh", "<mujoco><asset><mesh name='m' vertex='0 0 0 1 0 0 0 1 0 0 0 1' face='0 2 1 0 1 3 0 3 2 1 2 3'/></asset>\n<worldbody><body><geom name='g' type='box' mesh='m'/></body></worldbody></mujoco>", "a box fitted to mesh 'm' is not supported", 2},
       {"unknown attribute", "<mujoco><worldbody><body><geom name='g' size='1' wobble='2'/></body></worldbody></mujoco>", "geom 'g': attribute wobble is not supported", 1},
       {"bad number", "<mujoco><worldbody><body><geom name='g' size='one'/></body></worldbody></mujoco>", "size=\"one\" must be 1 to 3 finite numbers", 1},
       {"range without limited", "<mujoco><worldbody><body><joint name='k' range='0 1'/><geom size='1'/></body></worldbody></mujoco>", "has range but not limited", 1},
@@ -102,6 +113,13 @@ TEST_CASE("mjcf: every refused feature and malformed file gets an error naming f
       {"bad eulerseq", "<mujoco><compiler eulerseq='xyw'/></mujoco>", "eulerseq may contain only x, y, z", 1},
       {"negative mass", "<mujoco><worldbody><body><geom size='1' mass='-1'/></body></worldbody></mujoco>", "mass and density must not be negative", 1},
   };
+  // The malformed mesh files the table's models name, next to them.
+  scratch_file("bad_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 9\n");
+  scratch_file("bad_vertex.obj", "v 0 0 0\nv 1 zero 0\n");
+  scratch_file("pentagon.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 2 0\nf 1 2 3 4 5\n");
+  scratch_file("flipped.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 4 3\n");
+  scratch_file("short.stl", std::string(90, 'x'));
+  scratch_file("bad_ascii.stl", "solid s\nfacet normal 0 0 1\nvertec 0 0 0\n");
   int refused = 0;
   for (const BadInput& bad : table) {
     INFO("case: " << std::string(bad.what));
@@ -227,6 +245,100 @@ TEST_CASE("mjcf: a capsule's inertia is MuJoCo's cylinder plus shifted hemispher
   const Vector3 ball = mjcf::geom_principal_inertia(mjcf::GeomKind::capsule, {0.2, 1e-12, 0.0}, 3.0);
   CHECK(ball.x() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
   CHECK(ball.z() == doctest::Approx(0.4 * 3.0 * 0.04).epsilon(1e-9));
+}
+
+TEST_CASE("mjcf: a convex hull keeps the extreme points, supports as the point set does, and collides as the box it encloses") {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  // A box's eight corners and 300 points strictly inside: the hull is the box, 8 vertices and 12 triangles.
+  const Vector3 half(0.3, 0.2, 0.1);
+  std::vector<Vector3> points;
+  for (int i = 0; i < 300; ++i) points.push_back(0.99 * half.cwiseProduct(Vector3(unit(random), unit(random), unit(random))));
+  for (int corner = 0; corner < 8; ++corner) {
+    points.insert(points.begin() + 37 * corner, Vector3(corner & 1 ? half.x() : -half.x(), corner & 2 ? half.y() : -half.y(), corner & 4 ? half.z() : -half.z()));
+  }
+  const geometry::ConvexHull box_hull = geometry::ConvexHull::of_points(points);
+  CHECK(box_hull.vertices().size() == 8);
+  CHECK(box_hull.faces().size() == 12);
+  // Seen from outside each face turns counter-clockwise: its normal points away from the centre.
+  for (const auto& face : box_hull.faces()) {
+    const auto& v = box_hull.vertices();
+    CHECK((v[face[1]] - v[face[0]]).cross(v[face[2]] - v[face[0]]).dot(v[face[0]]) > 0.0);
+  }
+  // A cloud on and in a sphere: the hull's support is the cloud's farthest point along every direction.
+  std::vector<Vector3> cloud;
+  for (int i = 0; i < 2000; ++i) {
+    const Vector3 p(unit(random), unit(random), unit(random));
+    cloud.push_back(i % 2 == 0 ? Vector3(p.normalized()) : Vector3(0.9 * p / std::sqrt(3.0)));
+  }
+  const geometry::ConvexHull cloud_hull = geometry::ConvexHull::of_points(cloud);
+  double worst_support = 0.0;
+  for (int trial = 0; trial < 500; ++trial) {
+    const Vector3 direction(unit(random), unit(random), unit(random));
+    double farthest = -1e300;
+    for (const Vector3& p : cloud) farthest = std::max(farthest, p.dot(direction));
+    worst_support = std::max(worst_support, farthest - cloud_hull.support(direction).dot(direction));
+  }
+  CHECK(worst_support <= 1e-9);
+  CHECK(cloud_hull.vertices().size() > 900);   // the 1000 points on the sphere, less any within 1e-9 of the hull's extent
+  CHECK(cloud_hull.vertices().size() <= 1000);  // none of the points inside
+  // The box's hull as a shape: distances to a floor and a ball as the closed-form box tests give them.
+  const std::shared_ptr<const geometry::ConvexHull> shared = std::make_shared<const geometry::ConvexHull>(box_hull);
+  const geometry::Shape hull_shape = geometry::convex_shape(shared);
+  const geometry::Shape box_shape = geometry::Box::make(half);
+  const geometry::Shape ball = geometry::Sphere::make(0.15);
+  double worst_distance = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Vector4d q(unit(random), unit(random), unit(random), unit(random));
+    const Transform pose{Quaternion(q(0), q(1), q(2), q(3)).normalized().toRotationMatrix(), Vector3(unit(random), unit(random), 0.3 * unit(random))};
+    const Transform ball_pose = Transform::from_translation(0.6 * Vector3(unit(random), unit(random), unit(random)));
+    for (const auto& [other, other_pose] : {std::pair{geometry::Shape(geometry::HalfSpace{}), Transform{}}, std::pair{ball, ball_pose}}) {
+      const double hull_distance = geometry::signed_distance(hull_shape, pose, other, other_pose).distance;
+      const double box_distance = geometry::signed_distance(box_shape, pose, other, other_pose).distance;
+      if (box_distance > 0.0 || std::holds_alternative<geometry::HalfSpace>(other)) worst_distance = std::max(worst_distance, std::abs(hull_distance - box_distance));
+    }
+  }
+  CHECK(worst_distance < 1e-9);
+  // Points that span no volume have no hull.
+  CHECK_THROWS_WITH_AS(geometry::ConvexHull::of_points({Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0), Vector3(1, 1, 0), Vector3(0.5, 0.5, 0)}),
+                       doctest::Contains("span no volume"), std::invalid_argument);
+}
+
+TEST_CASE("mjcf: a mesh's volume, centroid and inertia are the closed forms, from OBJ quads, binary or ASCII STL alike") {
+  // The fixture's frustum (cm, scaled to m): a prismatoid of base 0.2 x 0.3, top 0.1 x 0.12, height
+  // 0.25, so V = h (A_base + A_top + 4 A_middle) / 6 with the middle section 0.15 x 0.21.
+  const std::string folder = fixtures + "/meshes/";
+  mjcf::MeshTransform centimetres;
+  centimetres.scale = Vector3::Constant(0.01);
+  const mjcf::MeshProperties frustum = mjcf::compile_mesh(mjcf::read_obj(folder + "frustum.obj"), centimetres, 1000.0, true);
+  CHECK(frustum.volume == doctest::Approx(0.25 * (0.06 + 0.012 + 4.0 * 0.0315) / 6.0).epsilon(1e-6));
+  // Its centroid height: the integral of z A(z) over the volume, with A(z) the rectangle at height z.
+  const double height = 0.25;
+  double moment = 0.0, volume = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    const double z = (k + 0.5) * height / 100000;
+    const double area = (0.2 - 0.1 * z / height) * (0.3 - 0.18 * z / height) * height / 100000;
+    moment += z * area;
+    volume += area;
+  }
+  CHECK(std::abs(frustum.position.z() - moment / volume) < 1e-6);
+  // A unit cube turned by refquat and moved by refpos: centred at the origin, its inertia box the cube.
+  const std::string cube = scratch_file("cube.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                                     "f 4 3 2 1\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  mjcf::MeshTransform moved;
+  moved.reference_position = Vector3(0.5, 0.5, 0.5);
+  moved.reference_quaternion = Eigen::Vector4d(std::cos(0.3), 0.0, 0.0, std::sin(0.3));
+  const mjcf::MeshProperties unit_cube = mjcf::compile_mesh(mjcf::read_obj(cube), moved, 1000.0, false);
+  CHECK((unit_cube.inertia_box - Vector3::Constant(0.5)).cwiseAbs().maxCoeff() < 1e-6);
+  CHECK((Quaternion(Matrix3(unit_cube.orientation.toRotationMatrix())).toRotationMatrix().transpose() * unit_cube.position).norm() < 1e-6);
+  CHECK(unit_cube.volume == doctest::Approx(1.0).epsilon(1e-6));
+  // The same octahedron as binary and as ASCII STL compiles to the same bits.
+  const mjcf::MeshProperties binary = mjcf::compile_mesh(mjcf::read_stl(folder + "gem.stl"), {}, 1000.0, false);
+  const mjcf::MeshProperties ascii = mjcf::compile_mesh(mjcf::read_stl(folder + "gem_ascii.stl"), {}, 1000.0, false);
+  CHECK(binary.volume == ascii.volume);
+  CHECK(binary.position == ascii.position);
+  CHECK(binary.inertia_box == ascii.inertia_box);
+  CHECK(binary.vertices == ascii.vertices);
 }
 
 #ifdef PARTRACE_WITH_MUJOCO
@@ -511,11 +623,90 @@ void compare_with_mujoco(const std::string& path) {
   MESSAGE(path << ": qacc agrees with MuJoCo's to " << worst_qacc << " relative");
 }
 
+// The time each body first touches the floor geom `floor_name` when the model at `path` is
+// dropped from its file pose with zero control: partrace's first "begin" event, and the start of
+// MuJoCo's first step after which the body has a floor contact (-1: never within `duration` s).
+struct FirstFloorContacts {
+  mjcf::ModelDescription description;
+  std::vector<double> partrace;  // per MuJoCo body, s
+  std::vector<double> mujoco;    // per MuJoCo body, s
+};
+
+FirstFloorContacts first_floor_contacts(const std::string& path, const std::string& floor_name, double dt, double duration) {
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const int floor = description.geom_index(floor_name);
+  // partrace: the first "begin" event of each body with the floor.
+  struct Recorder {
+    const mjcf::ImportedWorld& imported;
+    std::vector<double> first_touch;  // per MuJoCo body, s (or -1)
+    int floor;
+    void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
+    void on_contact_event(const contact::ContactEvent& event) {
+      if (event.kind != contact::ContactEventKind::begin) return;
+      const int floor_geom = imported.geoms[floor];
+      if (event.geom_a != floor_geom && event.geom_b != floor_geom) return;
+      const int other = event.geom_a == floor_geom ? event.geom_b : event.geom_a;
+      for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
+        if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
+      }
+    }
+  } recorder{imported, std::vector<double>(description.bodies.size(), -1.0), floor};
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
+  // MuJoCo: the first step after which the body has a contact with the floor.
+  MujocoModel mujoco(path);
+  mujoco.model->opt.timestep = dt;
+  std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
+  for (int step = 0; step * dt < duration; ++step) {
+    const double time = mujoco.data->time;
+    mj_step(mujoco.model, mujoco.data);
+    for (int c = 0; c < mujoco.data->ncon; ++c) {
+      const mjContact& contact = mujoco.data->contact[c];
+      if (contact.geom1 != floor && contact.geom2 != floor) continue;
+      const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
+      if (mujoco_touch[body] < 0.0) mujoco_touch[body] = time;
+    }
+  }
+  return {description, recorder.first_touch, mujoco_touch};
+}
+
+// Checks that every body that touches the floor in either engine touches it in both, within two
+// steps of `dt` (s); returns how many bodies were compared.
+int compare_first_contacts(const FirstFloorContacts& touch, double dt) {
+  int compared = 0;
+  for (std::size_t b = 1; b < touch.description.bodies.size(); ++b) {
+    if (touch.mujoco[b] < 0.0 && touch.partrace[b] < 0.0) continue;
+    const std::string& name = touch.description.bodies[b].name;
+    INFO("body " << name << ": partrace " << touch.partrace[b] << " s, MuJoCo " << touch.mujoco[b] << " s");
+    CHECK(touch.partrace[b] >= 0.0);
+    CHECK(touch.mujoco[b] >= 0.0);
+    CHECK(std::abs(touch.partrace[b] - touch.mujoco[b]) <= 2.0 * dt);
+    MESSAGE("first floor contact of " << name << ": partrace " << touch.partrace[b] << " s, MuJoCo " << touch.mujoco[b] << " s");
+    ++compared;
+  }
+  return compared;
+}
+
 }  // namespace
 
 TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo compiles them") {
   for (const std::string& path : project_models()) compare_with_mujoco(path);
   for (const char* fixture : {"frames_and_defaults.xml", "meshes.xml"}) compare_with_mujoco(fixtures + "/" + fixture);
+}
+
+TEST_CASE("mjcf: mesh geoms compile as MuJoCo compiles them with exactmeshinertia too, and land on the floor when MuJoCo's do") {
+  // The fixture with MuJoCo's signed-volume mesh inertia, its mesh folder made absolute.
+  std::ifstream fixture(fixtures + "/meshes.xml");
+  std::string text((std::istreambuf_iterator<char>(fixture)), std::istreambuf_iterator<char>());
+  const std::string compiler = "<compiler angle=\"radian\" meshdir=\"meshes/\"/>";
+  REQUIRE(text.find(compiler) != std::string::npos);
+  text.replace(text.find(compiler), compiler.size(), "<compiler angle=\"radian\" meshdir=\"" + fixtures + "/meshes/\" exactmeshinertia=\"true\"/>");
+  compare_with_mujoco(scratch_file("meshes_exact.xml", text));
+  // Dropped from 0.5 m, the crate's hulls and the swinging arm's first reach the floor as MuJoCo's meshes do.
+  const double dt = 1e-3;
+  CHECK(compare_first_contacts(first_floor_contacts(fixtures + "/meshes.xml", "floor", dt, 0.5), dt) >= 1);
 }
 
 TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo compiles them, the others are refused clearly") {
@@ -540,7 +731,7 @@ TEST_CASE("mjcf: MuJoCo's sample models that partrace supports load as MuJoCo co
     ++supported;
     compare_with_mujoco(path);
   }
-  CHECK(supported >= 3);  // humanoid.xml, 22_humanoids.xml, humanoid100.xml
+  CHECK(supported >= 4);  // humanoid.xml, 22_humanoids.xml, humanoid100.xml, mug.xml (a mesh)
 }
 
 TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the floor with each foot when MuJoCo's does") {
@@ -549,55 +740,8 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
     return;
   }
-  const mjcf::ModelDescription description = mjcf::load_model(*path);
-  const mjcf::ImportedWorld imported = mjcf::build_world(description);
-  const double dt = 1e-3;      // both engines
-  const double duration = 0.4;  // the feet land at about 0.2 s
-  const int floor = description.geom_index("floor");
-  // partrace: the first "begin" event of each body with the floor.
-  struct Recorder {
-    const mjcf::ImportedWorld& imported;
-    std::vector<double> first_touch;  // per MuJoCo body, s (or -1)
-    int floor;
-    void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
-    void on_contact_event(const contact::ContactEvent& event) {
-      if (event.kind != contact::ContactEventKind::begin) return;
-      const int floor_geom = imported.geoms[floor];
-      if (event.geom_a != floor_geom && event.geom_b != floor_geom) return;
-      const int other = event.geom_a == floor_geom ? event.geom_b : event.geom_a;
-      for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
-        if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
-      }
-    }
-  } recorder{imported, std::vector<double>(description.bodies.size(), -1.0), floor};
-  TimeStepper<> stepper(imported.world);
-  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
-  for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
-  // MuJoCo: the first step after which the body has a contact with the floor.
-  MujocoModel mujoco(*path);
-  mujoco.model->opt.timestep = dt;
-  std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
-  for (int step = 0; step * dt < duration; ++step) {
-    const double time = mujoco.data->time;
-    mj_step(mujoco.model, mujoco.data);
-    for (int c = 0; c < mujoco.data->ncon; ++c) {
-      const mjContact& contact = mujoco.data->contact[c];
-      if (contact.geom1 != floor && contact.geom2 != floor) continue;
-      const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
-      if (mujoco_touch[body] < 0.0) mujoco_touch[body] = time;
-    }
-  }
-  int compared = 0;
-  for (std::size_t b = 1; b < description.bodies.size(); ++b) {
-    if (mujoco_touch[b] < 0.0 && recorder.first_touch[b] < 0.0) continue;
-    INFO("body " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
-    CHECK(recorder.first_touch[b] >= 0.0);
-    CHECK(mujoco_touch[b] >= 0.0);
-    CHECK(std::abs(recorder.first_touch[b] - mujoco_touch[b]) <= 2.0 * dt);
-    MESSAGE("first floor contact of " << description.bodies[b].name << ": partrace " << recorder.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
-    ++compared;
-  }
-  CHECK(compared >= 2);  // both feet
+  const double dt = 1e-3;  // both engines
+  CHECK(compare_first_contacts(first_floor_contacts(*path, "floor", dt, 0.4), dt) >= 2);  // both feet, at about 0.2 s
 }
 
 TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and lies still on the floor, at MuJoCo's torso height") {

@@ -29,7 +29,7 @@ class ConvexHull {
   /// fan from the rim of that patch. Points within 1e-9 of the extent from the hull may or may
   /// not become vertices (see `build`), so a support value is exact to that. Throws
   /// std::invalid_argument if a point is not finite or the points span no volume (fewer than
-  /// four, or all within 1e-10 of the extent of one plane).
+  /// four, or all within 1e-7 of their extent of one plane).
   static ConvexHull of_points(const std::vector<Vector3>& points) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (!points[i].allFinite()) {
@@ -152,9 +152,10 @@ class ConvexHull {
       for (int k = 0; k < 3; ++k) points[i](k) += jitter(jitter_stream);
     }
     const double tolerance = 1e-13 * extent;
+    const double flatness = 1e-7 * extent;  // thinner than this (and than the jitter's reach) spans no volume
     auto degenerate = [&]() {
       std::ostringstream message;
-      message << "ConvexHull: the " << count << " points span no volume (they lie within " << 1e3 * tolerance
+      message << "ConvexHull: the " << count << " points span no volume (they lie within " << flatness
               << " m of a plane), so they have no convex hull to collide";
       return std::invalid_argument(message.str());
     };
@@ -171,11 +172,11 @@ class ConvexHull {
     const Vector3 line = (points[p1] - points[p0]).normalized();
     const int p2 = farthest([&](const Vector3& p) { return (p - points[p0]).cross(line).squaredNorm(); });
     const Vector3 plane_normal = (points[p1] - points[p0]).cross(points[p2] - points[p0]);
-    if (!(plane_normal.norm() > 1e3 * tolerance * (points[p1] - points[p0]).norm())) throw degenerate();
+    if (!(plane_normal.norm() > flatness * (points[p1] - points[p0]).norm())) throw degenerate();
     const Vector3 unit_plane_normal = plane_normal.normalized();
     const int p3 = farthest([&](const Vector3& p) { return std::abs(unit_plane_normal.dot(p - points[p0])); });
     const double lift = unit_plane_normal.dot(points[p3] - points[p0]);
-    if (!(std::abs(lift) > 1e3 * tolerance)) throw degenerate();
+    if (!(std::abs(lift) > flatness)) throw degenerate();
     Surface surface{points, {}, {}, 0};
     if (lift < 0.0) {
       surface.add(p0, p1, p2), surface.add(p0, p3, p1), surface.add(p1, p3, p2), surface.add(p2, p3, p0);
