@@ -23,6 +23,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <iterator>
 #include <optional>
 #include <random>
@@ -623,6 +624,37 @@ void compare_with_mujoco(const std::string& path) {
   MESSAGE(path << ": qacc agrees with MuJoCo's to " << worst_qacc << " relative");
 }
 
+// A zero controller that records, per MuJoCo body, the time of its first "begin" contact event
+// with the floor geom (s, -1 while none).
+struct FloorContactRecorder {
+  FloorContactRecorder(const mjcf::ImportedWorld& imported_world, int floor_geom)
+      : imported(imported_world), first_touch(imported_world.bodies.size(), -1.0), floor(imported_world.geoms[floor_geom]) {}
+  const mjcf::ImportedWorld& imported;
+  std::vector<double> first_touch;
+  int floor;  // partrace geom index
+  void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
+  void on_contact_event(const contact::ContactEvent& event) {
+    if (event.kind != contact::ContactEventKind::begin || (event.geom_a != floor && event.geom_b != floor)) return;
+    const int other = event.geom_a == floor ? event.geom_b : event.geom_a;
+    for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
+      if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
+    }
+  }
+};
+
+// One mj_step; each body with a floor contact after it, first seen, gets the step's start time
+// (MuJoCo finds contacts at the start of a step, so the touch began within the step before).
+void mujoco_step_recording_floor_contacts(MujocoModel& mujoco, int floor, std::vector<double>& first_touch) {
+  const double time = mujoco.data->time;
+  mj_step(mujoco.model, mujoco.data);
+  for (int c = 0; c < mujoco.data->ncon; ++c) {
+    const mjContact& contact = mujoco.data->contact[c];
+    if (contact.geom1 != floor && contact.geom2 != floor) continue;
+    const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
+    if (first_touch[body] < 0.0) first_touch[body] = time;
+  }
+}
+
 // The time each body first touches the floor geom `floor_name` when the model at `path` is
 // dropped from its file pose with zero control: partrace's first "begin" event, and the start of
 // MuJoCo's first step after which the body has a floor contact (-1: never within `duration` s).
@@ -636,39 +668,14 @@ FirstFloorContacts first_floor_contacts(const std::string& path, const std::stri
   const mjcf::ModelDescription description = mjcf::load_model(path);
   const mjcf::ImportedWorld imported = mjcf::build_world(description);
   const int floor = description.geom_index(floor_name);
-  // partrace: the first "begin" event of each body with the floor.
-  struct Recorder {
-    const mjcf::ImportedWorld& imported;
-    std::vector<double> first_touch;  // per MuJoCo body, s (or -1)
-    int floor;
-    void operator()(const State&, double, Eigen::Ref<Eigen::VectorXd> tau) const { tau.setZero(); }
-    void on_contact_event(const contact::ContactEvent& event) {
-      if (event.kind != contact::ContactEventKind::begin) return;
-      const int floor_geom = imported.geoms[floor];
-      if (event.geom_a != floor_geom && event.geom_b != floor_geom) return;
-      const int other = event.geom_a == floor_geom ? event.geom_b : event.geom_a;
-      for (std::size_t b = 1; b < imported.bodies.size(); ++b) {
-        if (imported.bodies[b].body == imported.world.collision().geoms()[other].body && first_touch[b] < 0.0) first_touch[b] = event.time;
-      }
-    }
-  } recorder{imported, std::vector<double>(description.bodies.size(), -1.0), floor};
+  FloorContactRecorder recorder(imported, floor);
   TimeStepper<> stepper(imported.world);
   State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
   for (int step = 0; step * dt < duration; ++step) REQUIRE(stepper.step(recorder, x, step * dt, dt) == StepStatus::ok);
-  // MuJoCo: the first step after which the body has a contact with the floor.
   MujocoModel mujoco(path);
   mujoco.model->opt.timestep = dt;
   std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
-  for (int step = 0; step * dt < duration; ++step) {
-    const double time = mujoco.data->time;
-    mj_step(mujoco.model, mujoco.data);
-    for (int c = 0; c < mujoco.data->ncon; ++c) {
-      const mjContact& contact = mujoco.data->contact[c];
-      if (contact.geom1 != floor && contact.geom2 != floor) continue;
-      const int body = mujoco.model->geom_bodyid[contact.geom1 == floor ? contact.geom2 : contact.geom1];
-      if (mujoco_touch[body] < 0.0) mujoco_touch[body] = time;
-    }
-  }
+  for (int step = 0; step * dt < duration; ++step) mujoco_step_recording_floor_contacts(mujoco, floor, mujoco_touch);
   return {description, recorder.first_touch, mujoco_touch};
 }
 
@@ -744,7 +751,7 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped from its file pose first touches the 
   CHECK(compare_first_contacts(first_floor_contacts(*path, "floor", dt, 0.4), dt) >= 2);  // both feet, at about 0.2 s
 }
 
-TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and lies still on the floor, at MuJoCo's torso height") {
+TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and lies still on the floor, at MuJoCo's torso height, each body touching when MuJoCo's does") {
   const std::optional<std::string> path = installed_humanoid();
   if (!path) {
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
@@ -759,7 +766,8 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   const double duration = 3.5;
   TimeStepper<> stepper(imported.world);
   State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
-  Unactuated passive;
+  const int floor = description.geom_index("floor");
+  FloorContactRecorder passive(imported, floor);
   double deepest = 0.0;  // m
   const long steps = std::lround(duration / dt);
   for (long step = 0; step < steps; ++step) {
@@ -776,7 +784,28 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   // still creeps (0.28 m, lowering 0.2 mm per 0.1 s at 3.5 s, |qvel| 0.26); partrace lies 2.9 mm
   // higher: 1 cm allows for the creep and the soft contact's sink.
   MujocoModel mujoco(*path);
-  for (long step = 0; step < steps; ++step) mj_step(mujoco.model, mujoco.data);
+  std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
+  for (long step = 0; step < steps; ++step) mujoco_step_recording_floor_contacts(mujoco, floor, mujoco_touch);
+  // The same bodies touch the floor: the feet (measured 0.2069 s in partrace, MuJoCo's 0.210 s
+  // step), the hands (1.2305 s, 1.240 s) and the head (1.4817 s, 1.500 s). partrace's time of
+  // impact lies inside a step, MuJoCo's contact is seen at the next step's start: one step apart
+  // at the first landing. From there the two fall along slightly different paths (rigid contact
+  // against MuJoCo's soft contact, which lets bodies sink about 0.7 mm), so the hands land 1.9
+  // steps apart and the head 3.7. The allowance grows the same way: 1, 2 and 4 steps.
+  const std::map<std::string, double> allowed_steps{{"right_foot", 1.0}, {"left_foot", 1.0}, {"right_hand", 2.0}, {"left_hand", 2.0}, {"head", 4.0}};
+  for (std::size_t b = 1; b < description.bodies.size(); ++b) {
+    const std::string& name = description.bodies[b].name;
+    INFO("body " << name << ": first floor contact partrace " << passive.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+    const auto allowed = allowed_steps.find(name);
+    if (allowed == allowed_steps.end()) {
+      CHECK(passive.first_touch[b] < 0.0);
+      CHECK(mujoco_touch[b] < 0.0);
+      continue;
+    }
+    CHECK(passive.first_touch[b] >= 0.0);
+    CHECK(std::abs(passive.first_touch[b] - mujoco_touch[b]) <= allowed->second * dt + 1e-12);
+    MESSAGE("humanoid at 5 ms, first floor contact of " << name << ": partrace " << passive.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+  }
   MESSAGE("humanoid torso height after " << duration << " s: partrace " << x.q(2) << " m, MuJoCo " << mujoco.data->qpos[2] << " m; deepest penetration "
                                           << deepest << " m; " << stepper.statistics().solver_fallbacks << " fallbacks");
   CHECK(x.q(2) < 0.4);  // lying, not standing (it starts at 1.5 m)

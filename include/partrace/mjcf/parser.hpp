@@ -524,6 +524,15 @@ class Loader {
     if (geom.kind == GeomKind::plane && body != 0) a.fail("a plane must be in the world body");
     const auto size = a.numbers("size", 1, 3);
     Vector3 sizes = Vector3::Zero();
+    // MuJoCo reads a geom's own size over its class's: components it does not give keep the class's.
+    const auto& class_values = classes_.at(class_of(element, child_class)).values;
+    if (const auto geom_defaults = class_values.find("geom"); geom_defaults != class_values.end() && element.Attribute("size") != nullptr) {
+      if (const auto class_size = geom_defaults->second.find("size"); class_size != geom_defaults->second.end()) {
+        if (const auto numbers = parse_numbers(class_size->second)) {
+          for (std::size_t i = 0; i < std::min<std::size_t>(numbers->size(), 3); ++i) sizes(static_cast<int>(i)) = (*numbers)[i];
+        }
+      }
+    }
     if (size) {
       for (std::size_t i = 0; i < size->size(); ++i) sizes(static_cast<int>(i)) = (*size)[i];
     }
