@@ -7,6 +7,7 @@
 #include <partrace/geometry/broad_phase.hpp>
 #include <partrace/geometry/collision_model.hpp>
 #include <partrace/geometry/contact_point.hpp>
+#include <partrace/geometry/convex_hull.hpp>
 #include <partrace/geometry/convex_pair.hpp>
 #include <partrace/geometry/gjk_distance.hpp>
 #include <partrace/geometry/narrow_phase.hpp>

@@ -7,17 +7,13 @@
 /// Physics partrace does not model is refused with a LoadError naming file, line and element.
 
 #include <partrace/mjcf/detail/attributes.hpp>
+#include <partrace/mjcf/detail/mesh_asset.hpp>
 #include <partrace/mjcf/geom_inertia.hpp>
-#include <partrace/mjcf/mesh_file.hpp>
-#include <partrace/mjcf/mesh_properties.hpp>
 #include <partrace/mjcf/model_description.hpp>
 #include <partrace/mjcf/orientation.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <filesystem>
-#include <memory>
 #include <set>
 
 namespace partrace::mjcf {
@@ -204,91 +200,25 @@ class Loader {
     }
   }
 
-  // An asset/mesh from an OBJ or STL file or inline vertex and face data, compiled as MuJoCo does.
+  // An asset/mesh, compiled as MuJoCo does (detail/mesh_asset.hpp); names are unique.
   void read_mesh(const Element& element) {
-    Attributes a = attributes(element, class_of(element, "main"));
-    MeshDescription mesh;
-    mesh.where = a.where();
-    MeshTransform transform;
-    transform.scale = a.vector3("scale", Vector3::Ones());
-    transform.reference_position = a.vector3("refpos", Vector3::Zero());
-    if (const auto q = a.numbers("refquat", 4, 4)) {
-      transform.reference_quaternion = Eigen::Vector4d((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
-      if (!(transform.reference_quaternion.norm() > 1e-14)) a.fail("refquat is zero");
-    }
-    const auto file = a.text("file");
-    const auto vertex = a.numbers("vertex", 0, 100000000);
-    const auto face = a.numbers("face", 0, 100000000);
-    TriangleMesh triangles;
-    bool check_orientation = true;  // MuJoCo checks OBJ files and inline faces, not STL files
-    if (file) {
-      if (vertex || face) a.fail("has both a file and vertex or face data");
-      const std::filesystem::path given(*file);
-      const std::filesystem::path directory(compiler_.mesh_directory);
-      const std::filesystem::path path = given.is_absolute() ? given : directory.is_absolute() ? directory / given : source_.directory() / directory / given;
-      mesh.file = path.lexically_normal().string();
-      std::string extension = path.extension().string();
-      std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-      if (extension != ".obj" && extension != ".stl") a.fail("file '" + *file + "': partrace reads OBJ and STL meshes only");
-      check_orientation = extension == ".obj";
-      try {
-        triangles = extension == ".obj" ? read_obj(mesh.file) : read_stl(mesh.file);
-      } catch (const MeshFileError& error) {
-        a.fail(error.what());
-      }
-      mesh.name = a.text("name").value_or(given.stem().string());
-    } else {
-      if (!vertex || !face) a.fail("needs a file, or vertex and face data (partrace needs the faces for the mass properties)");
-      if (vertex->size() < 12 || vertex->size() % 3 != 0) a.fail("vertex must be at least 4 points of 3 numbers");
-      if (face->size() % 3 != 0) a.fail("face must be triangles of 3 vertex indices");
-      for (std::size_t i = 0; i < vertex->size(); i += 3) {
-        triangles.vertices.push_back({static_cast<float>((*vertex)[i]), static_cast<float>((*vertex)[i + 1]), static_cast<float>((*vertex)[i + 2])});
-      }
-      for (std::size_t i = 0; i < face->size(); i += 3) {
-        std::array<int, 3> corners{};
-        for (int k = 0; k < 3; ++k) {
-          const double index = (*face)[i + static_cast<std::size_t>(k)];
-          if (index != std::floor(index) || index < 0 || index >= static_cast<double>(triangles.vertices.size())) {
-            a.fail("face index " + std::to_string(index) + " is not a vertex index");
-          }
-          corners[k] = static_cast<int>(index);
-        }
-        triangles.faces.push_back(corners);
-      }
-      mesh.name = a.text("name").value_or("");
-      if (mesh.name.empty()) a.fail("an inline mesh needs a name");
-    }
-    // MuJoCo refuses faces of inconsistent orientation: a directed edge used twice.
-    std::set<std::pair<int, int>> edges;
-    for (const std::array<int, 3>& corners : triangles.faces) {
-      for (int k = 0; k < 3 && check_orientation; ++k) {
-        if (!edges.insert({corners[k], corners[(k + 1) % 3]}).second) {
-          a.fail("faces have inconsistent orientation (an edge is used twice in the same direction); recompute the normals");
-        }
+    const std::string class_name = class_of(element, "main");
+    Attributes a = attributes(element, class_name);
+    MeshAssetSettings settings{source_.directory(), compiler_.mesh_directory, 1000.0, compiler_.exact_mesh_inertia};
+    // MuJoCo compiles a mesh with the geom density of the mesh's own default class.
+    const auto& values = classes_.at(class_name).values;
+    if (const auto geom = values.find("geom"); geom != values.end()) {
+      if (const auto density = geom->second.find("density"); density != geom->second.end()) {
+        const auto parsed = parse_numbers(density->second);
+        if (!parsed || parsed->size() != 1) a.fail("the class '" + class_name + "' has a geom density that is not one number: '" + density->second + "'");
+        settings.density = (*parsed)[0];
       }
     }
-    a.finish({"contenttype", "smoothnormal", "normal", "texcoord"});
-    try {
-      const double density = mesh_density(class_of(element, "main"));
-      auto properties = std::make_shared<const MeshProperties>(compile_mesh(std::move(triangles), transform, density, compiler_.exact_mesh_inertia));
-      mesh.hull = std::make_shared<const geometry::ConvexHull>(geometry::ConvexHull::of_points(properties->vertices));
-      mesh.properties = std::move(properties);
-    } catch (const std::invalid_argument& error) {
-      a.fail(error.what());
-    }
+    MeshDescription mesh = read_mesh_asset(a, settings);
     if (std::any_of(model_.meshes.begin(), model_.meshes.end(), [&](const MeshDescription& m) { return m.name == mesh.name; })) {
       a.fail("a mesh named '" + mesh.name + "' is already defined");
     }
     model_.meshes.push_back(std::move(mesh));
-  }
-
-  // The geom density of default class `class_name` (kg/m^3), with which MuJoCo compiles a mesh of that class.
-  double mesh_density(const std::string& class_name) const {
-    const auto& values = classes_.at(class_name).values;
-    const auto geom = values.find("geom");
-    if (geom == values.end()) return 1000.0;
-    const auto density = geom->second.find("density");
-    return density == geom->second.end() ? 1000.0 : std::stod(density->second);
   }
 
   // Reads the orientation of an element written in any one of MJCF's forms (identity if none).
