@@ -37,7 +37,7 @@ class HoldPose {
     std::vector<int> encoder_of_dof(description_.nv(), -1);
     int encoder = 0;
     for (const mjcf::JointDescription& joint : description_.joints) {
-      if (joint.kind != mjcf::JointKind::free) encoder_of_dof[joint.dof_index] = encoder++;
+      if (joint.kind == mjcf::JointKind::hinge || joint.kind == mjcf::JointKind::slide) encoder_of_dof[joint.dof_index] = encoder++;
     }
     for (const mjcf::ActuatorDescription& actuator : description_.actuators) encoder_.push_back(encoder_of_dof[description_.joints[actuator.joint].dof_index]);
   }

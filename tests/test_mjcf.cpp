@@ -76,7 +76,8 @@ TEST_CASE("mjcf: every refused feature and malformed file gets an error naming f
       {"equality", "<mujoco>\n<equality>\n<weld name='w' body1='a'/>\n</equality>\n</mujoco>", "(equality) is physics partrace does not simulate", 3},
       {"flex", "<mujoco>\n<deformable>\n<flex name='f'/>\n</deformable>\n</mujoco>", "(deformable) is physics", 3},
       {"composite", "<mujoco><worldbody>\n<body>\n<composite type='grid' count='2 2 1'/>\n</body></worldbody></mujoco>", "composite: is not supported", 3},
-      {"ball joint", "<mujoco><worldbody><body>\n<joint name='hip' type='ball'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': type=\"ball\" is not supported", 2},
+      {"ball joint range", "<mujoco><worldbody><body>\n<joint name='hip' type='ball' range='0 30' limited='true'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': a ball joint's range is a cone limit", 2},
+      {"ball joint spring", "<mujoco><worldbody><body><joint name='hip' type='ball' stiffness='3'/><geom size='1'/></body></worldbody></mujoco>", "a ball joint's spring is not supported", 1},
       {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "frictionloss=\"0.1\" is not supported", 1},
       {"joint ref", "<mujoco><worldbody><body><joint name='k' ref='5'/><geom size='1'/></body></worldbody></mujoco>", "ref=\"5\" is not supported", 1},
       {"missing mesh file", "<mujoco>\n<asset>\n<mesh name='m' file='absent.stl'/>\n</asset></mujoco>", "mesh 'm': ", 3},
@@ -428,6 +429,9 @@ Eigen::VectorXd random_qpos(const mjcf::ModelDescription& description, std::mt19
       qpos.segment<3>(joint.qpos_index) += Vector3(unit(random), unit(random), unit(random));
       const Eigen::Vector4d quaternion(unit(random), unit(random), unit(random), unit(random));
       qpos.segment<4>(joint.qpos_index + 3) = quaternion.normalized();
+    } else if (joint.kind == mjcf::JointKind::ball) {
+      const Eigen::Vector4d quaternion(unit(random), unit(random), unit(random), unit(random));
+      qpos.segment<4>(joint.qpos_index) = quaternion.normalized();
     } else if (joint.limited) {
       qpos(joint.qpos_index) = joint.lower + (joint.upper - joint.lower) * 0.5 * (1.0 + unit(random));
     } else {
@@ -460,7 +464,7 @@ void check_frames(const mjcf::ModelDescription& description, const mjcf::Importe
     Vector3 anchor = frame.translation;
     if (joint.kind == mjcf::JointKind::slide) anchor -= axis * qpos(joint.qpos_index);
     worst = std::max(worst, (anchor - vector_at(d->xanchor + 3 * j)).cwiseAbs().maxCoeff());
-    worst = std::max(worst, (axis - vector_at(d->xaxis + 3 * j)).cwiseAbs().maxCoeff());
+    if (joint.kind != mjcf::JointKind::ball) worst = std::max(worst, (axis - vector_at(d->xaxis + 3 * j)).cwiseAbs().maxCoeff());
   }
   CHECK_MESSAGE(worst < 1e-9, "largest frame difference " << worst << " m or rad");
 }
@@ -513,7 +517,8 @@ void compare_with_mujoco(const std::string& path) {
   for (int j = 0; j < m->njnt; ++j) {
     const mjcf::JointDescription& joint = description.joints[j];
     INFO("joint " << joint.name);
-    const int expected_type = joint.kind == mjcf::JointKind::free ? mjJNT_FREE : joint.kind == mjcf::JointKind::hinge ? mjJNT_HINGE : mjJNT_SLIDE;
+    const int expected_type = joint.kind == mjcf::JointKind::free ? mjJNT_FREE : joint.kind == mjcf::JointKind::hinge ? mjJNT_HINGE
+                            : joint.kind == mjcf::JointKind::ball ? mjJNT_BALL : mjJNT_SLIDE;
     CHECK(m->jnt_type[j] == expected_type);
     CHECK(m->jnt_bodyid[j] == joint.body);
     CHECK(m->jnt_qposadr[j] == joint.qpos_index);
@@ -530,7 +535,7 @@ void compare_with_mujoco(const std::string& path) {
     CHECK(m->dof_damping[dof] == doctest::Approx(joint.damping).epsilon(1e-12));
     CHECK(m->dof_armature[dof] == doctest::Approx(joint.armature).epsilon(1e-12));
     CHECK(m->jnt_stiffness[j] == doctest::Approx(joint.stiffness).epsilon(1e-12));
-    CHECK(m->qpos_spring[joint.qpos_index] == doctest::Approx(joint.spring_reference).epsilon(1e-12));
+    if (joint.kind != mjcf::JointKind::ball) CHECK(m->qpos_spring[joint.qpos_index] == doctest::Approx(joint.spring_reference).epsilon(1e-12));
     const Model& model = imported.world.model();
     CHECK(model.damping(dof) == joint.damping);
     CHECK(model.armature(dof) == joint.armature);
@@ -696,6 +701,57 @@ int compare_first_contacts(const FirstFloorContacts& touch, double dt) {
   return compared;
 }
 
+// From qpos0 (or a random configuration) and random joint velocities, 0.5 s of contact-free
+// motion (contact and limits disabled) integrated as MuJoCo's RK4 does, against MuJoCo's own.
+void compare_rk4_trajectory(const std::string& path, bool random_start) {
+  INFO("model: " << path);
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const mjcf::ImportedWorld imported = mjcf::build_world(description);
+  const Model& model = imported.world.model();
+  Data data(model);
+  MujocoModel mujoco(path);
+  mjModel* m = mujoco.model;
+  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
+  m->opt.integrator = mjINT_RK4;
+  const double dt = m->opt.timestep;  // the file's 5 ms
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd qvel(m->nv);
+  for (int i = 0; i < m->nv; ++i) qvel(i) = unit(random);
+  Eigen::VectorXd q = random_start ? random_qpos(description, random) : description.default_qpos();
+  Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
+  for (int i = 0; i < m->nq; ++i) mujoco.data->qpos[i] = q(i);
+  for (int i = 0; i < m->nv; ++i) mujoco.data->qvel[i] = qvel(i);
+  const Eigen::VectorXd zero_tau = Eigen::VectorXd::Zero(model.nv);
+  // MuJoCo's RK4 (mj_RungeKutta): stages moved from the start along the weighted velocities
+  // (configurations by integrate_configuration, as mj_integratePos), then one combined step.
+  auto acceleration = [&](const Eigen::VectorXd& stage_q, const Eigen::VectorXd& stage_v) {
+    return Eigen::VectorXd(forward_dynamics(model, data, stage_q, stage_v, zero_tau));
+  };
+  const int steps = static_cast<int>(std::lround(0.5 / dt));
+  for (int step = 0; step < steps; ++step) {
+    const Eigen::VectorXd k1v = v, k1a = acceleration(q, v);
+    Eigen::VectorXd stage_q(model.nq);
+    integrate_configuration(model, q, k1v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k2v = v + 0.5 * dt * k1a, k2a = acceleration(stage_q, k2v);
+    integrate_configuration(model, q, k2v, 0.5 * dt, stage_q);
+    const Eigen::VectorXd k3v = v + 0.5 * dt * k2a, k3a = acceleration(stage_q, k3v);
+    integrate_configuration(model, q, k3v, dt, stage_q);
+    const Eigen::VectorXd k4v = v + dt * k3a, k4a = acceleration(stage_q, k4v);
+    integrate_configuration(model, q, Eigen::VectorXd((k1v + 2.0 * k2v + 2.0 * k3v + k4v) / 6.0), dt, q);
+    v += dt * (k1a + 2.0 * k2a + 2.0 * k3a + k4a) / 6.0;
+    mj_step(m, mujoco.data);
+  }
+  const Eigen::VectorXd mujoco_q = Eigen::Map<const Eigen::VectorXd>(mujoco.data->qpos, m->nq);
+  const Eigen::VectorXd mujoco_v = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(mujoco.data->qvel, m->nv));
+  const double position_difference = (q - mujoco_q).cwiseAbs().maxCoeff();
+  const double velocity_difference = (v - mujoco_v).cwiseAbs().maxCoeff();
+  MESSAGE(path << ": after 0.5 s (" << steps << " RK4 steps of " << dt << " s): largest q difference " << position_difference
+                          << " (m or rad, quaternion parts), largest v difference " << velocity_difference);
+  CHECK(position_difference < 1e-12);
+  CHECK(velocity_difference < 1e-10);
+}
+
 }  // namespace
 
 TEST_CASE("mjcf: the project's MJCF scenes and the test fixtures load as MuJoCo compiles them") {
@@ -818,51 +874,12 @@ TEST_CASE("mjcf: a contact-free 0.5 s humanoid trajectory integrated as MuJoCo's
     MESSAGE("skipped: MuJoCo's humanoid.xml (libmujoco-samples) is not installed");
     return;
   }
-  const mjcf::ModelDescription description = mjcf::load_model(*path);
-  const mjcf::ImportedWorld imported = mjcf::build_world(description);
-  const Model& model = imported.world.model();
-  Data data(model);
-  MujocoModel mujoco(*path);
-  mjModel* m = mujoco.model;
-  m->opt.disableflags |= mjDSBL_CONTACT | mjDSBL_LIMIT;
-  m->opt.integrator = mjINT_RK4;
-  const double dt = m->opt.timestep;  // the file's 5 ms
-  std::mt19937_64 random(5);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Eigen::VectorXd qvel(m->nv);
-  for (int i = 0; i < m->nv; ++i) qvel(i) = unit(random);
-  Eigen::VectorXd q = description.default_qpos();
-  Eigen::VectorXd v = mjcf::partrace_velocity(description, qvel);
-  for (int i = 0; i < m->nq; ++i) mujoco.data->qpos[i] = q(i);
-  for (int i = 0; i < m->nv; ++i) mujoco.data->qvel[i] = qvel(i);
-  const Eigen::VectorXd zero_tau = Eigen::VectorXd::Zero(model.nv);
-  // MuJoCo's RK4 (mj_RungeKutta): stages moved from the start along the weighted velocities
-  // (configurations by integrate_configuration, as mj_integratePos), then one combined step.
-  auto acceleration = [&](const Eigen::VectorXd& stage_q, const Eigen::VectorXd& stage_v) {
-    return Eigen::VectorXd(forward_dynamics(model, data, stage_q, stage_v, zero_tau));
-  };
-  const int steps = static_cast<int>(std::lround(0.5 / dt));
-  for (int step = 0; step < steps; ++step) {
-    const Eigen::VectorXd k1v = v, k1a = acceleration(q, v);
-    Eigen::VectorXd stage_q(model.nq);
-    integrate_configuration(model, q, k1v, 0.5 * dt, stage_q);
-    const Eigen::VectorXd k2v = v + 0.5 * dt * k1a, k2a = acceleration(stage_q, k2v);
-    integrate_configuration(model, q, k2v, 0.5 * dt, stage_q);
-    const Eigen::VectorXd k3v = v + 0.5 * dt * k2a, k3a = acceleration(stage_q, k3v);
-    integrate_configuration(model, q, k3v, dt, stage_q);
-    const Eigen::VectorXd k4v = v + dt * k3a, k4a = acceleration(stage_q, k4v);
-    integrate_configuration(model, q, Eigen::VectorXd((k1v + 2.0 * k2v + 2.0 * k3v + k4v) / 6.0), dt, q);
-    v += dt * (k1a + 2.0 * k2a + 2.0 * k3a + k4a) / 6.0;
-    mj_step(m, mujoco.data);
-  }
-  const Eigen::VectorXd mujoco_q = Eigen::Map<const Eigen::VectorXd>(mujoco.data->qpos, m->nq);
-  const Eigen::VectorXd mujoco_v = mjcf::partrace_velocity(description, Eigen::Map<const Eigen::VectorXd>(mujoco.data->qvel, m->nv));
-  const double position_difference = (q - mujoco_q).cwiseAbs().maxCoeff();
-  const double velocity_difference = (v - mujoco_v).cwiseAbs().maxCoeff();
-  MESSAGE("after 0.5 s (" << steps << " RK4 steps of " << dt << " s): largest q difference " << position_difference
-                          << " (m or rad, quaternion parts), largest v difference " << velocity_difference);
-  CHECK(position_difference < 1e-12);
-  CHECK(velocity_difference < 1e-10);
+  compare_rk4_trajectory(*path, false);
+}
+
+TEST_CASE("mjcf: a chain of ball joints loads, accelerates and moves for 0.5 s as MuJoCo's does") {
+  compare_with_mujoco(fixtures + "/ball_chain.xml");
+  compare_rk4_trajectory(fixtures + "/ball_chain.xml", true);
 }
 
 #else

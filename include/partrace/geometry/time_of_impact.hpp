@@ -38,6 +38,9 @@ double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, 
       case JointType::free:
         for (int k = 0; k < 3; ++k) bound += std::abs(v(body.v_index + k)) * lever + std::abs(v(body.v_index + 3 + k));
         break;
+      case JointType::ball:
+        for (int k = 0; k < 3; ++k) bound += std::abs(v(body.v_index + k)) * lever;
+        break;
     }
   }
   return bound;

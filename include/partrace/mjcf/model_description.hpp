@@ -18,16 +18,16 @@
 
 namespace partrace::mjcf {
 
-/// MJCF joint kinds partrace simulates (MuJoCo's ball joint is refused by the loader).
-enum class JointKind { free, hinge, slide };
+/// MJCF joint kinds partrace simulates.
+enum class JointKind { free, hinge, slide, ball };
 
 /// A joint as compiled (MuJoCo's jnt_* and dof_* fields). Angles in radians.
 struct JointDescription {
   std::string name;                   ///< the file's name, or "<body>_joint<k>" when it has none
-  JointKind kind = JointKind::hinge;  ///< free, hinge or slide
+  JointKind kind = JointKind::hinge;  ///< free, hinge, slide or ball
   int body = 0;                       ///< index of the body it moves
   Vector3 position = Vector3::Zero(); ///< anchor in the body frame (m); zero for free joints
-  Vector3 axis = Vector3::UnitZ();    ///< unit axis in the body frame
+  Vector3 axis = Vector3::UnitZ();    ///< unit axis in the body frame (unused by free and ball joints)
   bool limited = false;               ///< whether [lower, upper] is enforced
   double lower = 0.0;                 ///< lower limit (rad or m)
   double upper = 0.0;                 ///< upper limit (rad or m)
@@ -143,17 +143,18 @@ struct ModelDescription {
   /// MuJoCo's nq, nv and nu.
   int nq() const {
     int n = 0;
-    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 7 : 1;
+    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 7 : joint.kind == JointKind::ball ? 4 : 1;
     return n;
   }
   int nv() const {
     int n = 0;
-    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 6 : 1;
+    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 6 : joint.kind == JointKind::ball ? 3 : 1;
     return n;
   }
   int nu() const { return static_cast<int>(actuators.size()); }
 
-  /// MuJoCo's qpos0: every body at its file pose (free joints at their body's pose, others at 0).
+  /// MuJoCo's qpos0: every body at its file pose (free joints at their body's pose, ball joints
+  /// at the identity quaternion, others at 0).
   Eigen::VectorXd default_qpos() const {
     Eigen::VectorXd qpos(nq());
     int index = 0;
@@ -164,6 +165,9 @@ struct ModelDescription {
         qpos.segment<3>(index) = pose.translation;
         qpos.segment<4>(index + 3) << orientation.w(), orientation.x(), orientation.y(), orientation.z();
         index += 7;
+      } else if (joint.kind == JointKind::ball) {
+        qpos.segment<4>(index) << 1.0, 0.0, 0.0, 0.0;
+        index += 4;
       } else {
         qpos(index++) = 0.0;
       }

@@ -66,10 +66,11 @@ class Params {
     for (int j = 0; j < static_cast<int>(description_.joints.size()); ++j) {
       const JointDescription& joint = description_.joints[j];
       if (joint.kind == JointKind::free) continue;
+      const bool spring = joint.kind != JointKind::ball;  // a ball joint has no spring (and no range)
       add(joint.name + ".damping", Kind::joint_damping, j, 0, joint.damping);
-      add(joint.name + ".stiffness", Kind::joint_stiffness, j, 0, joint.stiffness);
+      if (spring) add(joint.name + ".stiffness", Kind::joint_stiffness, j, 0, joint.stiffness);
       add(joint.name + ".armature", Kind::joint_armature, j, 0, joint.armature);
-      add(joint.name + ".springref", Kind::joint_springref, j, 0, joint.spring_reference);
+      if (spring) add(joint.name + ".springref", Kind::joint_springref, j, 0, joint.spring_reference);
       if (joint.limited) {
         add(joint.name + ".range[0]", Kind::joint_range, j, 0, joint.lower);
         add(joint.name + ".range[1]", Kind::joint_range, j, 1, joint.upper);

@@ -384,10 +384,7 @@ class Loader {
     joint.qpos_index = model_.nq();
     joint.dof_index = model_.nv();
     const std::string type = free_shortcut ? "free" : a.keyword("type", {"free", "ball", "slide", "hinge"}, "hinge");
-    if (type == "ball") {
-      a.fail("type=\"ball\" is not supported: partrace has no spherical joint; write three hinges about orthogonal axes");
-    }
-    joint.kind = type == "free" ? JointKind::free : type == "slide" ? JointKind::slide : JointKind::hinge;
+    joint.kind = type == "free" ? JointKind::free : type == "ball" ? JointKind::ball : type == "slide" ? JointKind::slide : JointKind::hinge;
     const int joint_number = static_cast<int>(std::count_if(model_.joints.begin(), model_.joints.end(), [&](const JointDescription& j) { return j.body == body; }));
     joint.name = unique_name(a.text("name").value_or(""), model_.bodies[body].name + "_joint" + std::to_string(joint_number), joint_names_);
     if (joint.kind == JointKind::free) {
@@ -410,6 +407,9 @@ class Loader {
       a.fail("has range but not limited; set compiler autolimits=\"true\", give limited, or remove range");
     }
     joint.limited = limited == 2 ? has_range : limited == 1;
+    if (joint.limited && joint.kind == JointKind::ball) {
+      a.fail("a ball joint's range is a cone limit on its rotation angle, which partrace does not model; remove range and limited");
+    }
     if (joint.limited) {
       const double lower = range ? (*range)[0] : 0.0;
       const double upper = range ? (*range)[1] : 0.0;
@@ -423,6 +423,7 @@ class Loader {
     const double reference = a.number("springref", 0.0);
     joint.spring_reference = hinge ? angle(reference) : reference;
     if (joint.damping < 0.0 || joint.stiffness < 0.0 || joint.armature < 0.0) a.fail("damping, stiffness and armature must not be negative");
+    if (joint.kind == JointKind::ball && joint.stiffness != 0.0) a.fail("a ball joint's spring is not supported; give damping and armature only");
     a.require_value("frictionloss", 0.0, "partrace's joints have viscous damping only");
     a.require_value("ref", 0.0, "partrace measures joints from the body's file pose");
     a.require_value("springdamper", 0.0, "give stiffness and damping instead");
@@ -597,7 +598,9 @@ class Loader {
       }
       if (!joint) a.fail("needs a joint");
       actuator.joint = index_or_fail(a, [&] { return model_.joint_index(*joint); });
-      if (model_.joints[actuator.joint].kind == JointKind::free) a.fail("actuators on free joints are not supported");
+      if (model_.joints[actuator.joint].kind == JointKind::free || model_.joints[actuator.joint].kind == JointKind::ball) {
+        a.fail("actuators on free and ball joints are not supported");
+      }
       actuator.name = unique_name(a.text("name").value_or(""), "actuator" + std::to_string(model_.actuators.size()), actuator_names_);
       const auto gear = a.numbers("gear", 1, 6);
       if (gear) {

@@ -133,6 +133,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
       } else {
         const Transform at_anchor = placement * Transform::from_translation(joint.position - anchor);
         spec = joint.kind == JointKind::hinge ? JointSpec::revolute(joint.name, joint.axis, at_anchor)
+             : joint.kind == JointKind::ball  ? JointSpec::ball(joint.name, at_anchor)
                                               : JointSpec::prismatic(joint.name, joint.axis, at_anchor);
         if (joint.limited) spec = spec.with_limits(joint.lower, joint.upper);
         spec = spec.with_damping(joint.damping, joint.armature).with_spring(joint.stiffness, joint.spring_reference);
@@ -209,7 +210,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
 }
 
 /// partrace's v from MuJoCo's qvel: a free joint's [linear, world; angular, body] becomes
-/// [angular, body; linear, world]; hinge and slide velocities are the same.
+/// [angular, body; linear, world]; hinge, slide and ball velocities (a ball's: angular, body) are the same.
 inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, const Eigen::VectorXd& qvel) {
   Eigen::VectorXd v = qvel;
   int index = 0;
@@ -219,7 +220,7 @@ inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, co
       v.segment<3>(index + 3) = qvel.segment<3>(index);
       index += 6;
     } else {
-      ++index;
+      index += joint.kind == JointKind::ball ? 3 : 1;
     }
   }
   return v;

@@ -13,13 +13,15 @@ inline Eigen::VectorXd neutral_configuration(const Model& model) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
   for (const Body& body : model.bodies) {
     if (body.joint_type == JointType::free) q(body.q_index + 3) = 1.0;
+    if (body.joint_type == JointType::ball) q(body.q_index) = 1.0;
   }
   return q;
 }
 
 /// Writes into `q_out` the configuration reached from `q` by moving with velocity `v` for `dt`
 /// seconds. A free joint's origin moves along the straight line of its velocity, `p + v dt`,
-/// while it turns by `exp(omega_body dt)`; its quaternion is renormalised. Moving the origin
+/// while it turns by `exp(omega_body dt)`; its quaternion is renormalised. A ball joint turns the
+/// same way. Moving the origin
 /// straight (rather than along the screw of the whole twist) keeps a rolling body's centre at its
 /// height, as MuJoCo's semi-implicit Euler does. `q_out` may alias `q`.
 template <typename ConfigIn, typename Velocity, typename ConfigOut>
@@ -47,6 +49,16 @@ void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigI
         q_out(iq + 4) = next.x();
         q_out(iq + 5) = next.y();
         q_out(iq + 6) = next.z();
+        break;
+      }
+      case JointType::ball: {
+        const int iq = body.q_index;
+        Quaternion next = Quaternion(q(iq), q(iq + 1), q(iq + 2), q(iq + 3)).normalized() * quaternion_exp(v.template segment<3>(body.v_index) * dt);
+        next.normalize();
+        q_out(iq) = next.w();
+        q_out(iq + 1) = next.x();
+        q_out(iq + 2) = next.y();
+        q_out(iq + 3) = next.z();
         break;
       }
     }
@@ -80,6 +92,16 @@ void configuration_rate(const Model& model, const Eigen::MatrixBase<Config>& q, 
         q_rate(iq + 4) = 0.5 * rate.x();
         q_rate(iq + 5) = 0.5 * rate.y();
         q_rate(iq + 6) = 0.5 * rate.z();
+        break;
+      }
+      case JointType::ball: {
+        const int iq = body.q_index;
+        const Vector3 omega = v.template segment<3>(body.v_index);
+        const Quaternion rate = Quaternion(q(iq), q(iq + 1), q(iq + 2), q(iq + 3)) * Quaternion(0.0, omega.x(), omega.y(), omega.z());
+        q_rate(iq) = 0.5 * rate.w();
+        q_rate(iq + 1) = 0.5 * rate.x();
+        q_rate(iq + 2) = 0.5 * rate.y();
+        q_rate(iq + 3) = 0.5 * rate.z();
         break;
       }
     }

@@ -23,6 +23,8 @@ enum class JointType {
               ///< v = [angular velocity in the body frame (rad/s); velocity of the origin (m/s)],
               ///< nv = 6. Position and linear velocity are in the joint frame (the world for a
               ///< root body), as in MuJoCo.
+  ball,       ///< spherical joint: q = the body's orientation in the joint frame, a quaternion w x y z
+              ///< (nq = 4); v = its angular velocity in the body frame (rad/s, nv = 3), as in MuJoCo.
 };
 
 /// The name of a joint type, for messages.
@@ -32,18 +34,19 @@ constexpr std::string_view to_string(JointType type) {
     case JointType::revolute: return "revolute";
     case JointType::prismatic: return "prismatic";
     case JointType::free: return "free";
+    case JointType::ball: return "ball";
   }
   return "unknown";
 }
 
 /// Number of configuration coordinates of a joint type.
 constexpr int configuration_size(JointType type) {
-  return type == JointType::free ? 7 : (type == JointType::fixed ? 0 : 1);
+  return type == JointType::free ? 7 : type == JointType::ball ? 4 : (type == JointType::fixed ? 0 : 1);
 }
 
 /// Number of velocity coordinates (degrees of freedom) of a joint type.
 constexpr int velocity_size(JointType type) {
-  return type == JointType::free ? 6 : (type == JointType::fixed ? 0 : 1);
+  return type == JointType::free ? 6 : type == JointType::ball ? 3 : (type == JointType::fixed ? 0 : 1);
 }
 
 /// What the model builder is told about a joint. Use the named constructors.
@@ -74,6 +77,10 @@ struct JointSpec {
   /// A six-DoF floating joint.
   static JointSpec free(std::string name, const Transform& placement = {}) {
     return {std::move(name), JointType::free, Vector3::UnitZ(), placement};
+  }
+  /// A three-DoF spherical joint turning about the joint frame's origin.
+  static JointSpec ball(std::string name, const Transform& placement = {}) {
+    return {std::move(name), JointType::ball, Vector3::UnitZ(), placement};
   }
 
   /// Returns a copy with position limits (rad or m).
@@ -111,6 +118,7 @@ inline Transform joint_motion(JointType type, const Vector3& axis, const double*
       const Quaternion orientation(q[3], q[4], q[5], q[6]);
       return {orientation.normalized().toRotationMatrix(), Vector3(q[0], q[1], q[2])};
     }
+    case JointType::ball: return Transform::from_rotation(Quaternion(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix());
   }
   return {};
 }
@@ -129,6 +137,7 @@ inline Vector6 motion_subspace_column(JointType type, const Vector3& axis, const
         s.tail<3>() = joint_rotation.row(k - 3).transpose();
       }
       break;
+    case JointType::ball: s(k) = 1.0; break;
     case JointType::fixed: break;
   }
   return s;
@@ -140,6 +149,7 @@ inline double project_force(JointType type, const Vector3& axis, const Matrix3& 
     case JointType::revolute: return axis.dot(f.head<3>());
     case JointType::prismatic: return axis.dot(f.tail<3>());
     case JointType::free: return k < 3 ? f(k) : joint_rotation.row(k - 3).dot(f.tail<3>());
+    case JointType::ball: return f(k);
     case JointType::fixed: return 0.0;
   }
   return 0.0;

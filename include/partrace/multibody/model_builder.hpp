@@ -179,8 +179,8 @@ class ModelBuilder {
       fail("joint '" + joint.name + "'", "is " + std::string(to_string(joint.type)) + " and cannot have a spring (stiffness " +
                                              describe(joint.stiffness) + ")");
     }
-    if (joint.type == JointType::free && (std::isfinite(joint.lower) || std::isfinite(joint.upper))) {
-      fail("joint '" + joint.name + "'", "is free and cannot have position limits");
+    if ((joint.type == JointType::free || joint.type == JointType::ball) && (std::isfinite(joint.lower) || std::isfinite(joint.upper))) {
+      fail("joint '" + joint.name + "'", "is " + std::string(to_string(joint.type)) + " and cannot have position limits");
     }
   }
 
