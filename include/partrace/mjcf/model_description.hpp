@@ -4,27 +4,30 @@
 /// in the file's depth-first order with the world as body 0, joints and geoms by body). It is also
 /// what a particle perturbs: `build_world` turns any description into a partrace World.
 
+#include <partrace/geometry/convex_hull.hpp>
 #include <partrace/math/inertia.hpp>
 #include <partrace/mjcf/load_error.hpp>
+#include <partrace/mjcf/mesh_properties.hpp>
 
 #include <Eigen/Core>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace partrace::mjcf {
 
-/// MJCF joint kinds partrace simulates (MuJoCo's ball joint is refused by the loader).
-enum class JointKind { free, hinge, slide };
+/// MJCF joint kinds partrace simulates.
+enum class JointKind { free, hinge, slide, ball };
 
 /// A joint as compiled (MuJoCo's jnt_* and dof_* fields). Angles in radians.
 struct JointDescription {
   std::string name;                   ///< the file's name, or "<body>_joint<k>" when it has none
-  JointKind kind = JointKind::hinge;  ///< free, hinge or slide
+  JointKind kind = JointKind::hinge;  ///< free, hinge, slide or ball
   int body = 0;                       ///< index of the body it moves
   Vector3 position = Vector3::Zero(); ///< anchor in the body frame (m); zero for free joints
-  Vector3 axis = Vector3::UnitZ();    ///< unit axis in the body frame
+  Vector3 axis = Vector3::UnitZ();    ///< unit axis in the body frame (unused by free and ball joints)
   bool limited = false;               ///< whether [lower, upper] is enforced
   double lower = 0.0;                 ///< lower limit (rad or m)
   double upper = 0.0;                 ///< upper limit (rad or m)
@@ -37,8 +40,17 @@ struct JointDescription {
   SourceLocation where;               ///< where it was defined
 };
 
-/// MJCF geom kinds partrace collides.
-enum class GeomKind { plane, sphere, capsule, cylinder, box, ellipsoid };
+/// MJCF geom kinds partrace collides (a mesh as its convex hull).
+enum class GeomKind { plane, sphere, capsule, cylinder, box, ellipsoid, mesh };
+
+/// A mesh asset as compiled: MuJoCo's mesh frame (centroid, principal axes) and the hull that collides.
+struct MeshDescription {
+  std::string name;                                        ///< the file's name, or the file name without extension
+  std::string file;                                        ///< the mesh file read (empty for inline vertex/face data)
+  std::shared_ptr<const MeshProperties> properties;        ///< vertices in the mesh frame, volume, inertia box
+  std::shared_ptr<const geometry::ConvexHull> hull;        ///< convex hull of the vertices, in the mesh frame
+  SourceLocation where;                                    ///< where the asset was defined
+};
 
 /// A geom as compiled (MuJoCo's geom_* fields).
 struct GeomDescription {
@@ -53,6 +65,8 @@ struct GeomDescription {
   int contype = 1;                   ///< collision type bits
   int conaffinity = 1;               ///< collision affinity bits
   int group = 0;                     ///< MuJoCo's visual/inertia group
+  int mesh = -1;                     ///< for a mesh geom, its index in ModelDescription::meshes
+  Vector3 inertia_box = Vector3::Zero();  ///< for a mesh geom, half sizes (m) of the box whose inertia MuJoCo gives it
   SourceLocation where;              ///< where it was defined
 };
 
@@ -118,6 +132,7 @@ struct ModelDescription {
   std::vector<BodyDescription> bodies;            ///< body 0 is the world
   std::vector<JointDescription> joints;           ///< in MuJoCo's order
   std::vector<GeomDescription> geoms;             ///< in MuJoCo's order
+  std::vector<MeshDescription> meshes;            ///< mesh assets, in MuJoCo's order
   std::vector<SiteDescription> sites;             ///< in MuJoCo's order
   std::vector<ActuatorDescription> actuators;     ///< in MuJoCo's order
   std::vector<KeyframeDescription> keyframes;     ///< in the file's order
@@ -128,17 +143,18 @@ struct ModelDescription {
   /// MuJoCo's nq, nv and nu.
   int nq() const {
     int n = 0;
-    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 7 : 1;
+    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 7 : joint.kind == JointKind::ball ? 4 : 1;
     return n;
   }
   int nv() const {
     int n = 0;
-    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 6 : 1;
+    for (const JointDescription& joint : joints) n += joint.kind == JointKind::free ? 6 : joint.kind == JointKind::ball ? 3 : 1;
     return n;
   }
   int nu() const { return static_cast<int>(actuators.size()); }
 
-  /// MuJoCo's qpos0: every body at its file pose (free joints at their body's pose, others at 0).
+  /// MuJoCo's qpos0: every body at its file pose (free joints at their body's pose, ball joints
+  /// at the identity quaternion, others at 0).
   Eigen::VectorXd default_qpos() const {
     Eigen::VectorXd qpos(nq());
     int index = 0;
@@ -149,6 +165,9 @@ struct ModelDescription {
         qpos.segment<3>(index) = pose.translation;
         qpos.segment<4>(index + 3) << orientation.w(), orientation.x(), orientation.y(), orientation.z();
         index += 7;
+      } else if (joint.kind == JointKind::ball) {
+        qpos.segment<4>(index) << 1.0, 0.0, 0.0, 0.0;
+        index += 4;
       } else {
         qpos(index++) = 0.0;
       }
@@ -163,6 +182,7 @@ struct ModelDescription {
   int joint_index(const std::string& name) const { return find(joints, name, "joint"); }
   int geom_index(const std::string& name) const { return find(geoms, name, "geom"); }
   int actuator_index(const std::string& name) const { return find(actuators, name, "actuator"); }
+  int mesh_index(const std::string& name) const { return find(meshes, name, "mesh"); }
 
  private:
   template <typename Items>

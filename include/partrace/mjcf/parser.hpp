@@ -7,6 +7,7 @@
 /// Physics partrace does not model is refused with a LoadError naming file, line and element.
 
 #include <partrace/mjcf/detail/attributes.hpp>
+#include <partrace/mjcf/detail/mesh_asset.hpp>
 #include <partrace/mjcf/geom_inertia.hpp>
 #include <partrace/mjcf/model_description.hpp>
 #include <partrace/mjcf/orientation.hpp>
@@ -30,6 +31,8 @@ struct CompilerSettings {
   double bound_mass = 0.0;             ///< boundmass (kg)
   double bound_inertia = 0.0;          ///< boundinertia (kg m^2)
   bool balance_inertia = false;        ///< balanceinertia
+  std::string mesh_directory;          ///< meshdir (or assetdir), relative to the model file's folder unless absolute
+  bool exact_mesh_inertia = false;     ///< exactmeshinertia: signed pyramid volumes for a mesh's mass properties
 };
 
 /// Reads one file into a ModelDescription; used once per load.
@@ -125,8 +128,11 @@ class Loader {
       a.fail("coordinate=\"global\" is not supported (MuJoCo 2.3 removed it too); write local coordinates");
     }
     if (a.number("settotalmass", -1.0) > 0.0) a.fail("settotalmass is not supported; give the masses themselves");
-    a.finish({"meshdir", "texturedir", "assetdir", "discardvisual", "convexhull", "strippath", "fitaabb", "usethread",
-              "exactmeshinertia", "lengthrange"});
+    compiler_.mesh_directory = a.text("meshdir").value_or(a.text("assetdir").value_or(compiler_.mesh_directory));
+    compiler_.exact_mesh_inertia = a.keyword("exactmeshinertia", {"true", "false"}, compiler_.exact_mesh_inertia ? "true" : "false") == "true";
+    if (a.keyword("strippath", {"true", "false"}, "false") == "true") a.fail("strippath=\"true\" is not supported; give the mesh files' paths");
+    if (a.keyword("fitaabb", {"true", "false"}, "false") == "true") a.fail("fitaabb=\"true\" is not supported: geoms fitted to meshes are not supported");
+    a.finish({"texturedir", "discardvisual", "convexhull", "usethread", "lengthrange"});
   }
 
   void read_option(const Element& element) {
@@ -183,13 +189,36 @@ class Loader {
       const std::string_view tag = child->Name();
       if (tag == "texture" || tag == "material") {
         model_.report.ignored_elements[std::string(tag)] += 1;
-      } else if (tag == "mesh" || tag == "hfield" || tag == "skin") {
-        fail(*child, "is not supported yet: partrace's MJCF loader collides primitive geoms (plane, sphere, capsule, cylinder, "
-                     "box, ellipsoid)");
+      } else if (tag == "mesh") {
+        read_mesh(*child);
+      } else if (tag == "hfield" || tag == "skin") {
+        fail(*child, "is not supported: partrace's MJCF loader collides primitive geoms (plane, sphere, capsule, cylinder, "
+                     "box, ellipsoid) and meshes as their convex hulls");
       } else {
         fail(*child, "is not an asset partrace knows");
       }
     }
+  }
+
+  // An asset/mesh, compiled as MuJoCo does (detail/mesh_asset.hpp); names are unique.
+  void read_mesh(const Element& element) {
+    const std::string class_name = class_of(element, "main");
+    Attributes a = attributes(element, class_name);
+    MeshAssetSettings settings{source_.directory(), compiler_.mesh_directory, 1000.0, compiler_.exact_mesh_inertia};
+    // MuJoCo compiles a mesh with the geom density of the mesh's own default class.
+    const auto& values = classes_.at(class_name).values;
+    if (const auto geom = values.find("geom"); geom != values.end()) {
+      if (const auto density = geom->second.find("density"); density != geom->second.end()) {
+        const auto parsed = parse_numbers(density->second);
+        if (!parsed || parsed->size() != 1) a.fail("the class '" + class_name + "' has a geom density that is not one number: '" + density->second + "'");
+        settings.density = (*parsed)[0];
+      }
+    }
+    MeshDescription mesh = read_mesh_asset(a, settings);
+    if (std::any_of(model_.meshes.begin(), model_.meshes.end(), [&](const MeshDescription& m) { return m.name == mesh.name; })) {
+      a.fail("a mesh named '" + mesh.name + "' is already defined");
+    }
+    model_.meshes.push_back(std::move(mesh));
   }
 
   // Reads the orientation of an element written in any one of MJCF's forms (identity if none).
@@ -355,10 +384,7 @@ class Loader {
     joint.qpos_index = model_.nq();
     joint.dof_index = model_.nv();
     const std::string type = free_shortcut ? "free" : a.keyword("type", {"free", "ball", "slide", "hinge"}, "hinge");
-    if (type == "ball") {
-      a.fail("type=\"ball\" is not supported: partrace has no spherical joint; write three hinges about orthogonal axes");
-    }
-    joint.kind = type == "free" ? JointKind::free : type == "slide" ? JointKind::slide : JointKind::hinge;
+    joint.kind = type == "free" ? JointKind::free : type == "ball" ? JointKind::ball : type == "slide" ? JointKind::slide : JointKind::hinge;
     const int joint_number = static_cast<int>(std::count_if(model_.joints.begin(), model_.joints.end(), [&](const JointDescription& j) { return j.body == body; }));
     joint.name = unique_name(a.text("name").value_or(""), model_.bodies[body].name + "_joint" + std::to_string(joint_number), joint_names_);
     if (joint.kind == JointKind::free) {
@@ -381,6 +407,9 @@ class Loader {
       a.fail("has range but not limited; set compiler autolimits=\"true\", give limited, or remove range");
     }
     joint.limited = limited == 2 ? has_range : limited == 1;
+    if (joint.limited && joint.kind == JointKind::ball) {
+      a.fail("a ball joint's range is a cone limit on its rotation angle, which partrace does not model; remove range and limited");
+    }
     if (joint.limited) {
       const double lower = range ? (*range)[0] : 0.0;
       const double upper = range ? (*range)[1] : 0.0;
@@ -394,6 +423,7 @@ class Loader {
     const double reference = a.number("springref", 0.0);
     joint.spring_reference = hinge ? angle(reference) : reference;
     if (joint.damping < 0.0 || joint.stiffness < 0.0 || joint.armature < 0.0) a.fail("damping, stiffness and armature must not be negative");
+    if (joint.kind == JointKind::ball && joint.stiffness != 0.0) a.fail("a ball joint's spring is not supported; give damping and armature only");
     a.require_value("frictionloss", 0.0, "partrace's joints have viscous damping only");
     a.require_value("ref", 0.0, "partrace measures joints from the body's file pose");
     a.require_value("springdamper", 0.0, "give stiffness and damping instead");
@@ -407,16 +437,33 @@ class Loader {
     geom.body = body;
     geom.where = a.where();
     const std::string type = a.keyword("type", {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh", "sdf"}, "sphere");
-    if (type == "mesh" || type == "hfield" || type == "sdf") {
-      a.fail("type=\"" + type + "\" is not supported yet: use plane, sphere, capsule, cylinder, box or ellipsoid");
+    if (type == "hfield" || type == "sdf") {
+      a.fail("type=\"" + type + "\" is not supported: use plane, sphere, capsule, cylinder, box, ellipsoid or mesh");
     }
     geom.kind = type == "plane" ? GeomKind::plane : type == "capsule" ? GeomKind::capsule : type == "cylinder" ? GeomKind::cylinder
-              : type == "box" ? GeomKind::box : type == "ellipsoid" ? GeomKind::ellipsoid : GeomKind::sphere;
+              : type == "box" ? GeomKind::box : type == "ellipsoid" ? GeomKind::ellipsoid : type == "mesh" ? GeomKind::mesh : GeomKind::sphere;
+    const auto mesh_name = a.text("mesh");
+    if (mesh_name && geom.kind != GeomKind::mesh) a.fail("a " + type + " fitted to mesh '" + *mesh_name + "' is not supported; use type=\"mesh\"");
+    if (geom.kind == GeomKind::mesh) {
+      if (!mesh_name) a.fail("a mesh geom needs a mesh attribute");
+      geom.mesh = index_or_fail(a, [&] { return model_.mesh_index(*mesh_name); });
+      if (a.has("fromto")) a.fail("fromto cannot be used with a mesh geom");
+      if (a.keyword("shellinertia", {"true", "false"}, "false") == "true") a.fail("shellinertia=\"true\" is not supported");
+    }
     const int geom_number = static_cast<int>(std::count_if(model_.geoms.begin(), model_.geoms.end(), [&](const GeomDescription& g) { return g.body == body; }));
     geom.name = unique_name(a.text("name").value_or(""), model_.bodies[body].name + "_geom" + std::to_string(geom_number), geom_names_);
     if (geom.kind == GeomKind::plane && body != 0) a.fail("a plane must be in the world body");
     const auto size = a.numbers("size", 1, 3);
     Vector3 sizes = Vector3::Zero();
+    // MuJoCo reads a geom's own size over its class's: components it does not give keep the class's.
+    const auto& class_values = classes_.at(class_of(element, child_class)).values;
+    if (const auto geom_defaults = class_values.find("geom"); geom_defaults != class_values.end() && element.Attribute("size") != nullptr) {
+      if (const auto class_size = geom_defaults->second.find("size"); class_size != geom_defaults->second.end()) {
+        if (const auto numbers = parse_numbers(class_size->second)) {
+          for (std::size_t i = 0; i < std::min<std::size_t>(numbers->size(), 3); ++i) sizes(static_cast<int>(i)) = (*numbers)[i];
+        }
+      }
+    }
     if (size) {
       for (std::size_t i = 0; i < size->size(); ++i) sizes(static_cast<int>(i)) = (*size)[i];
     }
@@ -441,9 +488,16 @@ class Loader {
     } else {
       geom.pose = frame(a);
     }
+    if (geom.kind == GeomKind::mesh) {
+      // MuJoCo places the mesh frame (centroid, principal axes) in the geom's frame; the geom is that frame.
+      const MeshProperties& mesh = *model_.meshes[geom.mesh].properties;
+      geom.pose = geom.pose * Transform{mesh.orientation.toRotationMatrix(), mesh.position};
+      sizes = mesh.half_extents;
+      geom.inertia_box = mesh.inertia_box;
+    }
     geom.size = sizes;
     const int needed = geom.kind == GeomKind::sphere ? 1 : geom.kind == GeomKind::capsule || geom.kind == GeomKind::cylinder ? 2
-                     : geom.kind == GeomKind::plane ? 0 : 3;
+                     : geom.kind == GeomKind::plane || geom.kind == GeomKind::mesh ? 0 : 3;
     for (int i = 0; i < needed; ++i) {
       if (!(sizes(i) > 0.0)) a.fail("size[" + std::to_string(i) + "] must be positive for a " + type + ", got " + std::to_string(sizes(i)));
     }
@@ -461,12 +515,19 @@ class Loader {
     const double density = a.number("density", 1000.0);
     const auto mass = a.numbers("mass", 1, 1);
     if (density < 0.0 || (mass && (*mass)[0] < 0.0)) a.fail("mass and density must not be negative");
-    if (body != 0) geom.mass = mass ? (*mass)[0] : density * geom_volume(geom.kind, geom.size);
+    if (body != 0) geom.mass = mass ? (*mass)[0] : density * volume_of(geom);
     a.require_value("priority", 0.0, "pair properties follow MuJoCo's rule for equal priorities");
     a.require_value("fluidshape", 0.0, "fluid forces are not modelled");
     a.finish({"fitscale", "shellinertia"});
     model_.geoms.push_back(std::move(geom));
     return static_cast<int>(model_.geoms.size()) - 1;
+  }
+
+  // A geom's volume as MuJoCo's compiler takes it (for a mesh: its inertia box's, unless exactmeshinertia).
+  double volume_of(const GeomDescription& geom) const {
+    if (geom.kind != GeomKind::mesh) return geom_volume(geom.kind, geom.size);
+    if (compiler_.exact_mesh_inertia) return model_.meshes[geom.mesh].properties->volume;
+    return geom.inertia_box(0) * geom.inertia_box(1) * geom.inertia_box(2) * 8;
   }
 
   void read_site(const Element& element, int body, const std::string& child_class) {
@@ -537,7 +598,9 @@ class Loader {
       }
       if (!joint) a.fail("needs a joint");
       actuator.joint = index_or_fail(a, [&] { return model_.joint_index(*joint); });
-      if (model_.joints[actuator.joint].kind == JointKind::free) a.fail("actuators on free joints are not supported");
+      if (model_.joints[actuator.joint].kind == JointKind::free || model_.joints[actuator.joint].kind == JointKind::ball) {
+        a.fail("actuators on free and ball joints are not supported");
+      }
       actuator.name = unique_name(a.text("name").value_or(""), "actuator" + std::to_string(model_.actuators.size()), actuator_names_);
       const auto gear = a.numbers("gear", 1, 6);
       if (gear) {

@@ -42,9 +42,10 @@ struct ImportedWorld {
 
 namespace detail {
 
-inline geometry::Shape geom_shape(const GeomDescription& geom) {
+inline geometry::Shape geom_shape(const ModelDescription& description, const GeomDescription& geom) {
   const Vector3& s = geom.size;
   switch (geom.kind) {
+    case GeomKind::mesh: return geometry::convex_shape(description.meshes[geom.mesh].hull);
     case GeomKind::plane: return geometry::HalfSpace{};
     case GeomKind::sphere: return geometry::Sphere::make(s(0));
     case GeomKind::capsule: return geometry::Capsule::make(s(0), s(1));
@@ -132,6 +133,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
       } else {
         const Transform at_anchor = placement * Transform::from_translation(joint.position - anchor);
         spec = joint.kind == JointKind::hinge ? JointSpec::revolute(joint.name, joint.axis, at_anchor)
+             : joint.kind == JointKind::ball  ? JointSpec::ball(joint.name, at_anchor)
                                               : JointSpec::prismatic(joint.name, joint.axis, at_anchor);
         if (joint.limited) spec = spec.with_limits(joint.lower, joint.upper);
         spec = spec.with_damping(joint.damping, joint.armature).with_spring(joint.stiffness, joint.spring_reference);
@@ -158,7 +160,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
     g.name = geom.name;
     g.body = links[geom.body].body;
     g.X_BG = links[geom.body].X_link_body * geom.pose;
-    g.shape = detail::geom_shape(geom);
+    g.shape = detail::geom_shape(description, geom);
     g.material.friction = geom.friction[0];
     // With contype == conaffinity everywhere MuJoCo's "either way" test equals partrace's "both
     // ways" test on the same bits; otherwise every pair is decided below by exclusion.
@@ -208,7 +210,7 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
 }
 
 /// partrace's v from MuJoCo's qvel: a free joint's [linear, world; angular, body] becomes
-/// [angular, body; linear, world]; hinge and slide velocities are the same.
+/// [angular, body; linear, world]; hinge, slide and ball velocities (a ball's: angular, body) are the same.
 inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, const Eigen::VectorXd& qvel) {
   Eigen::VectorXd v = qvel;
   int index = 0;
@@ -218,7 +220,7 @@ inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, co
       v.segment<3>(index + 3) = qvel.segment<3>(index);
       index += 6;
     } else {
-      ++index;
+      index += joint.kind == JointKind::ball ? 3 : 1;
     }
   }
   return v;
