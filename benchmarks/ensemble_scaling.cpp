@@ -43,6 +43,7 @@ using WalkerParticle = Particle<WalkerModel, decltype(uncertainty), PassiveContr
 Ensemble<WalkerParticle> make_ensemble(std::size_t particles, double duration) {
   ParticleOptions options;
   options.duration = duration;
+  options.time_step = robots::walker::time_step;
   options.telemetry_period = 0.05;
   return Ensemble<WalkerParticle>(WalkerParticle(uncertainty, WalkerParams{}, options), particles, 1);
 }

@@ -152,10 +152,11 @@ Measurement partrace_walker(const robots::walker::Params& params, const State& s
   Unactuated passive;
   test::SceneResult timing;
   double lowest_hip = std::numeric_limits<double>::infinity();
-  test::run_scene(stepper, passive, x, params.time_step, step_count(duration, params.time_step), timing, [&](const State& state, double) {
+  const double dt = robots::walker::time_step;
+  test::run_scene(stepper, passive, x, dt, step_count(duration, dt), timing, [&](const State& state, double) {
     lowest_hip = std::min(lowest_hip, robots::walker::posture(params, state).hip_height);
   });
-  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, params.time_step)), timing.contacts_per_step,
+  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, dt)), timing.contacts_per_step,
           walker_check(lowest_hip)};
 }
 
@@ -294,7 +295,8 @@ struct ArmWatch {
 
   /// "ball lifted L m at most (plan: P m), ends M mm from its planned position (picked|why not)".
   std::string verdict(const World& world, const State& x) const {
-    const std::optional<std::string> failure = robots::arm::pick_failure(params, world, x);
+    KinematicsWorkspace kinematics(world);
+    const std::optional<std::string> failure = robots::arm::pick_failure(params, kinematics.of(x));
     char text[192];
     std::snprintf(text, sizeof text, "ball lifted %.4f m at most (plan: %.3f m), ends %.1f mm from its planned position (%s)", highest_lift,
                   params.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
@@ -376,7 +378,7 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
   int left_leg = -1;
   int right_leg = -1;
   Measurement measured = run_mujoco(
-      "walker", params.time_step, step_count(duration, params.time_step),
+      "walker", robots::walker::time_step, step_count(duration, robots::walker::time_step),
       [&](const mjModel* model, mjData* data) {
         left_leg = mujoco_body(model, "left_leg");
         right_leg = mujoco_body(model, "right_leg");
@@ -544,7 +546,7 @@ int main(int argc, char** argv) {
     const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
     if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
     const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
-    SceneReport walker{"walker", params.time_step, step_count(walker_duration, params.time_step), "sqrt(l/g)",
+    SceneReport walker{"walker", robots::walker::time_step, step_count(walker_duration, robots::walker::time_step), "sqrt(l/g)",
                        partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
     print(walker);
 

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   return io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [](const io::CommonOptions& options) {
     ParticleOptions particle;
     particle.duration = options.duration;
-    particle.time_step = Params{}.time_step;
+    particle.time_step = robots::walker::time_step;
     particle.telemetry_period = 0.05;
     particle.nominal_first = true;
     return Ensemble<WalkerParticle>(WalkerParticle(uncertainty, Params{}, particle), options.particles, options.seed);

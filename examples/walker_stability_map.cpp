@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
         const auto grid = grid_design(GridAxis{-xcm_range, xcm_range, cells}, GridAxis{1.0 - m1_range, 1.0 + m1_range, cells});
         ParticleOptions particle;
         particle.duration = options.duration;
+        particle.time_step = robots::walker::time_step;
         particle.telemetry_period = 0.05;
         Ensemble<CellParticle> ensemble(options.seed);
         for (std::size_t i = 0; i < grid.size(); ++i) {

@@ -83,6 +83,26 @@ TEST_CASE("the arm has 11 robot dofs plus the ball's free joint") {
   CHECK_THROWS_AS(bad.validate(), std::invalid_argument);
 }
 
+TEST_CASE("the gripper opening read through the particle's kinematics is the fingertips' gap walked joint by joint") {
+  const Params params = nominal();
+  const World world = build_world(params);
+  const Model& model = world.model();
+  State state = Arm::initial_state(params, world);
+  for (int j = 0; j < robot_dof; ++j) state.q(j) += 0.1 * std::sin(1.0 + j);  // a pose with every joint turned
+  KinematicsWorkspace kinematics(world);
+  // The oracle: each tip's centre walked from its distal link up to the world, one joint at a time.
+  auto tip_centre = [&](std::string_view tip) {
+    const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(tip)];
+    return partrace::robots::arm::detail::pose_in_ancestor(model, state.q, geom.body, world_index).apply(geom.X_BG.translation);
+  };
+  const double gap = (tip_centre(left_tip_name) - tip_centre(right_tip_name)).norm() - 2.0 * params.tip_radius;
+  CHECK(gap > 0.01);
+  CHECK(std::abs(gripper_opening(kinematics.of(state)) - gap) < 1e-15);
+  const Transform X_WH = partrace::robots::arm::detail::pose_in_ancestor(model, state.q, model.body_index(hand_name), world_index);
+  CHECK((kinematics.of(state).pose(hand_name).translation - X_WH.translation).norm() < 1e-15);
+  CHECK_THROWS_WITH_AS(kinematics.of(state).pose("no_such_link"), doctest::Contains("no body named 'no_such_link'"), std::out_of_range);
+}
+
 TEST_CASE("a plan lasts as long as its trajectory, on the robot alone and in its World") {
   for (const Plan plan : {Plan::path_a, Plan::path_b}) {
     CAPTURE(to_string(plan));
@@ -140,13 +160,14 @@ TEST_CASE("the pick is judged at the end of the hold, a ball on the ground fails
   const Params params = nominal(Plan::path_a);
   const World world = build_world(params);
   State state = Arm::initial_state(params, world);
+  KinematicsWorkspace kinematics(world);
   const double judged = judgement_time(world.model(), params);
   CHECK(judged == doctest::Approx(plan_duration(world.model(), params) + params.hold_duration).epsilon(1e-12));
-  CHECK_FALSE(Arm::failure(params, world, state, 0.0).has_value());
-  CHECK_FALSE(Arm::failure(params, world, state, 0.99 * judged).has_value());
-  CHECK(Arm::failure(params, world, state, judged) == "ball left on the table");
+  CHECK_FALSE(Arm::failure(params, world, kinematics.of(state), 0.0).has_value());
+  CHECK_FALSE(Arm::failure(params, world, kinematics.of(state), 0.99 * judged).has_value());
+  CHECK(Arm::failure(params, world, kinematics.of(state), judged) == "ball left on the table");
   state.q(ball_q_index + 2) = params.ball_radius;  // resting on the ground
-  CHECK(Arm::failure(params, world, state, 0.0) == "ball on the ground");
+  CHECK(Arm::failure(params, world, kinematics.of(state), 0.0) == "ball on the ground");
 }
 
 TEST_CASE("both plans pick and lift the ball on the nominal robot") {

@@ -359,6 +359,32 @@ TEST_CASE("telemetry named where it is written gives the traces of a name list, 
 }
 
 namespace {
+// The Slider with its hooks reading the block through the particle's kinematics, in each form.
+struct KinematicSlider : Slider {
+  static void record(const Params&, const World&, const Kinematics& x, double, std::span<double> channels) {
+    channels[0] = x.pose("block").translation.x();
+    channels[1] = x.point_velocity(0, Vector3::Zero()).x();
+  }
+  static std::optional<std::string> failure(const World&, const Kinematics& x, double time) {
+    return Slider::failure(x.world(), x.state(), time);
+  }
+  static std::vector<NamedValue> metrics(const Params&, const World&, const Kinematics& x, double) {
+    return {{"final_position", x.point_position(0, Vector3::Zero()).x()}, {"final_velocity", x.data().velocity[0].tail<3>().x()}};
+  }
+};
+}  // namespace
+
+TEST_CASE("hooks reading body poses through the particle's kinematics give the bits of hooks reading the state") {
+  ParticleOptions options;
+  options.duration = 0.3;
+  const Trace from_state = Particle<Slider, decltype(slider_uncertainty), StepPusher>(slider_uncertainty, {}, options).run(3, 1);
+  const Trace from_kinematics = Particle<KinematicSlider, decltype(slider_uncertainty), StepPusher>(slider_uncertainty, {}, options).run(3, 1);
+  REQUIRE(from_state.telemetry.sample_count() > 20);
+  CHECK(from_state.telemetry.values.back() != 0.0);  // the block moves: the channels are not trivially equal
+  CHECK(test::first_trace_difference(from_state, from_kinematics) == "");
+}
+
+namespace {
 // A controller with a programming error: it writes past the command's end.
 struct OutOfRangeController {
   explicit OutOfRangeController(const Slider::Params&) {}
@@ -435,11 +461,15 @@ struct ShovedBoxes {
     return state;
   }
   static std::vector<std::string> channel_names() { return {"left_x", "ball_z"}; }
-  static void record(const World&, const State& x, double, std::span<double> channels) {
-    channels[0] = x.q(0);
-    channels[1] = x.q(16);
+  // record and failure read body poses through the particle's kinematics, so the loop computes them at every step.
+  static void record(const World&, const Kinematics& x, double, std::span<double> channels) {
+    channels[0] = x.pose(0).translation.x();
+    channels[1] = x.pose("ball").translation.z();
   }
-  static std::optional<std::string> failure(const World&, const State&, double) { return std::nullopt; }
+  static std::optional<std::string> failure(const World&, const Kinematics& x, double) {
+    if (x.geom_pose(2).translation.z() < 0.0) return "the ball sank below the ground";
+    return std::nullopt;
+  }
   static std::vector<NamedValue> metrics(const World&, const State& x, double) { return {{"ball_z", x.q(16)}}; }
 };
 
@@ -464,7 +494,7 @@ struct CountingShover {
 
 }  // namespace
 
-TEST_CASE("the whole particle loop allocates nothing after the first step, events and noisy sensors included") {
+TEST_CASE("the whole particle loop allocates nothing after the first step, events, noisy sensors and hook kinematics included") {
   using P = Particle<ShovedBoxes, decltype(no_uncertainty), CountingShover>;
   ParticleOptions options;
   options.duration = 1.0;

@@ -87,10 +87,6 @@ TEST_CASE("walker: the nominal params are valid and bad params throw naming the 
   bouncy.restitution = 1.5;
   CHECK(validation_error(bouncy).find("restitution = 1.5") != std::string::npos);
 
-  Params frozen = nominal();
-  frozen.time_step = 0.0;
-  CHECK(validation_error(frozen).find("time_step = 0") != std::string::npos);
-
   Params bad_contact = nominal();
   bad_contact.contact.friction_edges = 2;
   CHECK(validation_error(bad_contact).find("contact: ContactSettings: friction_edges") != std::string::npos);
@@ -166,7 +162,7 @@ TEST_CASE("walker: the stance foot rolls without slip and its contact is where t
   TimeStepper<> stepper(world);
   State stepped = state;
   Unactuated passive;
-  REQUIRE(stepper.step(passive, stepped, 0.0, params.time_step) == StepStatus::ok);
+  REQUIRE(stepper.step(passive, stepped, 0.0, time_step) == StepStatus::ok);
   bool found = false;
   for (const contact::ContactConstraint& point : stepper.contact_problem().contacts()) {
     if (point.body_a == right || point.body_b == right) {
@@ -285,9 +281,9 @@ TEST_CASE("walker: a stride with heel strike steps allocates nothing") {
   TimeStepper<> stepper(world);
   GaitTracker tracker(world, params, Leg::left);
   State state = make_state(params, nominal_fixed_point().state, Leg::left);
-  const int steps = static_cast<int>(1.5 * reference_period / params.time_step);
+  const int steps = static_cast<int>(1.5 * reference_period / time_step);
   const test::AllocationCounter allocations;
-  for (int k = 0; k < steps; ++k) stepper.step(tracker, state, k * params.time_step, params.time_step);
+  for (int k = 0; k < steps; ++k) stepper.step(tracker, state, k * time_step, time_step);
   CHECK(allocations.count() == 0);
   CHECK(tracker.heel_strike_count() == 1);
 }
@@ -312,6 +308,7 @@ using WalkerParticle = Particle<WalkerModel, decltype(walker_spread), PassiveCon
 TEST_CASE("walker particles: the nominal walker walks 30 time units, a doubled slope falls at a time") {
   ParticleOptions options;
   options.duration = 30.0;
+  options.time_step = time_step;
   options.nominal_first = true;
   const Trace nominal_trace = WalkerParticle(walker_spread, nominal(), options).run(1, 0);
   CHECK(nominal_trace.outcome == Outcome::success);
@@ -329,11 +326,16 @@ TEST_CASE("walker particles: the nominal walker walks 30 time units, a doubled s
   CHECK(steep_trace.outcome_detail.find("fell") != std::string::npos);
   CHECK(steep_trace.end_time > 0.0);
   CHECK(steep_trace.end_time < 30.0);
+  ParticleOptions other_step = options;
+  other_step.time_step = 2e-3;
+  CHECK_THROWS_WITH_AS(WalkerParticle(walker_spread, nominal(), other_step),
+                       doctest::Contains("time_step = 0.002, but the model is discretised at its time_step = 0.001"), std::invalid_argument);
 }
 
 TEST_CASE("walker particles: a short run is bit-identical on 1 and 2 threads") {
   ParticleOptions options;
   options.duration = 3.0;
+  options.time_step = time_step;
   const Ensemble<WalkerParticle> ensemble(WalkerParticle(walker_spread, nominal(), options), 6, 21);
   const std::vector<Trace> one = ensemble.run({.threads = 1});
   const std::vector<Trace> two = ensemble.run({.threads = 2});

@@ -2,10 +2,7 @@
 /// \file
 /// The numbers that tune the contact engine, validated when a World is made.
 
-#include <cmath>
-#include <sstream>
-#include <stdexcept>
-#include <string_view>
+#include <partrace/math/field_check.hpp>
 
 namespace partrace::contact {
 
@@ -27,40 +24,26 @@ struct ContactSettings {
 
   /// Throws std::invalid_argument naming the first setting out of range.
   void validate() const {
-    auto fail = [](std::string_view field, double value, std::string_view need) {
-      std::ostringstream message;
-      message << "ContactSettings: " << field << " = " << value << " is invalid; need " << need;
-      throw std::invalid_argument(message.str());
-    };
-    auto non_negative = [&](std::string_view field, double value) {
-      if (!(std::isfinite(value) && value >= 0.0)) fail(field, value, "a finite value >= 0");
-    };
-    auto positive = [&](std::string_view field, double value) {
-      if (!(std::isfinite(value) && value > 0.0)) fail(field, value, "a finite value > 0");
-    };
-    auto at_most = [&](std::string_view field, double value, double bound, std::string_view need) {
-      if (!(value <= bound)) fail(field, value, need);
-    };
-    if (friction_edges < 4) fail("friction_edges", friction_edges, "at least 4");
-    at_most("friction_edges", friction_edges, 64, "at most 64");
-    non_negative("margin", margin);
-    at_most("margin", margin, 1.0, "at most 1 m (a speculative band, not a search radius)");
-    positive("touch_distance", touch_distance);
-    at_most("touch_distance", touch_distance, 1e-2, "at most 0.01 m (it is also the accepted penetration at a first contact)");
-    if (!(stabilization >= 0.0 && stabilization <= 1.0)) fail("stabilization", stabilization, "a value in [0, 1]");
-    non_negative("max_correction_speed", max_correction_speed);
-    non_negative("restitution_threshold", restitution_threshold);
-    positive("slip_speed", slip_speed);
-    non_negative("impulse_threshold", impulse_threshold);
-    if (max_contacts < 1) fail("max_contacts", max_contacts, "at least 1");
-    at_most("max_contacts", max_contacts, 4096, "at most 4096 (the dense contact problem is reserved up front)");
-    if (max_substeps < 1) fail("max_substeps", max_substeps, "at least 1");
-    at_most("max_substeps", max_substeps, 1e6, "at most 1e6");
-    positive("min_substep", min_substep);
-    at_most("min_substep", min_substep, 1e-3, "at most 1e-3 s");
-    non_negative("regularization", regularization);
-    at_most("regularization", regularization, 1e-2, "at most 1e-2 (relative: more softens every contact visibly)");
-    if (margin < touch_distance) fail("margin", margin, "margin >= touch_distance");
+    const FieldCheck check("ContactSettings");
+    check.within("friction_edges", friction_edges, 4, 64);
+    check.non_negative("margin", margin);
+    check.require(margin <= 1.0, "margin", margin, "at most 1 m (a speculative band, not a search radius)");
+    check.positive("touch_distance", touch_distance);
+    check.require(touch_distance <= 1e-2, "touch_distance", touch_distance,
+                  "at most 0.01 m (it is also the accepted penetration at a first contact)");
+    check.within("stabilization", stabilization, 0.0, 1.0);
+    check.non_negative("max_correction_speed", max_correction_speed);
+    check.non_negative("restitution_threshold", restitution_threshold);
+    check.positive("slip_speed", slip_speed);
+    check.non_negative("impulse_threshold", impulse_threshold);
+    check.require(max_contacts >= 1 && max_contacts <= 4096, "max_contacts", max_contacts,
+                  "a value in [1, 4096] (the dense contact problem is reserved up front)");
+    check.within("max_substeps", max_substeps, 1, 1e6);
+    check.positive("min_substep", min_substep);
+    check.require(min_substep <= 1e-3, "min_substep", min_substep, "at most 1e-3 s");
+    check.non_negative("regularization", regularization);
+    check.require(regularization <= 1e-2, "regularization", regularization, "at most 1e-2 (relative: more softens every contact visibly)");
+    check.require(margin >= touch_distance, "margin", margin, "margin >= touch_distance");
   }
 };
 

@@ -25,12 +25,20 @@
 ///     telemetry, metrics), e.g. "finger_tap"; it leads the trace's outcome_detail
 ///     ("finger_tap: ball left on the table"), so summary.json carries it (a std::runtime_error
 ///     it throws ends the trace as a numerical failure; a std::logic_error stops the run);
+///   - optionally `static constexpr double time_step`: the step (s, or the model's time unit) the
+///     model is discretised at, when its initial_state depends on it (the walker's fixed-point
+///     search finds the cycle of the walker stepped at that step); a Particle then refuses
+///     ParticleOptions with another time_step, so the step has one source;
 ///   - optionally `static double margin(const Params& truth, const Trace&)`: the finished trace's
 ///     distance to failure in the model's own unit, negative exactly when it failed (the walker's
 ///     lowest hip height above the fall threshold), given the particle's true parameters; what
 ///     the rare-event searches of `search/` estimate P(margin < 0) of;
 ///   record, failure and metrics may instead take the particle's true `const Params&` first,
-///   when they need its dimensions; and, optionally, `static void apply_command([const Params&,] const World&,
+///   when they need its dimensions, and a `const Kinematics&` (particle/kinematics.hpp) in place
+///   of the `const State&`, when they need body poses or point positions: the particle computes
+///   them once per state in a workspace it owns, e.g. `static std::optional<std::string>
+///   failure(const Params&, const World&, const Kinematics& x, double time)` reading
+///   `x.pose("hand")` and `x.state().q`; and, optionally, `static void apply_command([const Params&,] const World&,
 ///     const State&, const Eigen::VectorXd& command, Eigen::Ref<Eigen::VectorXd> tau)` mapping the
 ///     controller's command to generalised forces (actuator saturation, or the true actuators of an
 ///     imported model when it takes the particle's true Params); without it tau = command.
@@ -39,6 +47,7 @@
 /// (s; infinity for none) and `void control(const SensorReadings&, Eigen::Ref<Eigen::VectorXd>
 /// command)` writing an nv-sized command.
 
+#include <partrace/particle/kinematics.hpp>
 #include <partrace/particle/sensors.hpp>
 #include <partrace/particle/telemetry_channels.hpp>
 #include <partrace/particle/trace.hpp>
@@ -49,6 +58,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace partrace {
@@ -88,49 +98,101 @@ concept NamesChannels = requires {
   { M::channel_names() } -> std::same_as<std::vector<std::string>>;
 };
 
+/// The argument forms of a hook called on a state (record, failure, metrics), most specific first:
+/// with the particle's true Params first or without, and with the state's Kinematics or the bare State.
+enum class StateHookForm { none, params_kinematics, params_state, kinematics, state };
+
+/// The form in which `Hook` (one of the callers below) accepts a state hook's arguments followed by `Extra`.
+template <class Hook, class P, class... Extra>
+consteval StateHookForm state_hook_form() {
+  if constexpr (std::invocable<const Hook&, const P&, const World&, const Kinematics&, double, Extra...>) {
+    return StateHookForm::params_kinematics;
+  } else if constexpr (std::invocable<const Hook&, const P&, const World&, const State&, double, Extra...>) {
+    return StateHookForm::params_state;
+  } else if constexpr (std::invocable<const Hook&, const World&, const Kinematics&, double, Extra...>) {
+    return StateHookForm::kinematics;
+  } else if constexpr (std::invocable<const Hook&, const World&, const State&, double, Extra...>) {
+    return StateHookForm::state;
+  } else {
+    return StateHookForm::none;
+  }
+}
+
+// Callers of the model's hooks by name, so that one form search serves every hook.
 template <class M>
-concept RecordsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t, std::span<double> c) {
-  M::record(p, w, x, t, c);
+struct RecordCaller {
+  template <class Model = M, class... Args>  // Model: a missing hook is a substitution failure, not an error
+  auto operator()(Args&&... args) const -> decltype(Model::record(std::forward<Args>(args)...)) {
+    return Model::record(std::forward<Args>(args)...);
+  }
 };
 template <class M>
-concept Records = RecordsWithParams<M> || requires(const World& w, const State& x, double t, std::span<double> c) {
-  M::record(w, x, t, c);
+struct FailureCaller {
+  template <class Model = M, class... Args>  // Model: a missing hook is a substitution failure, not an error
+  auto operator()(Args&&... args) const -> decltype(Model::failure(std::forward<Args>(args)...)) {
+    return Model::failure(std::forward<Args>(args)...);
+  }
+};
+template <class M>
+struct MetricsCaller {
+  template <class Model = M, class... Args>  // Model: a missing hook is a substitution failure, not an error
+  auto operator()(Args&&... args) const -> decltype(Model::metrics(std::forward<Args>(args)...)) {
+    return Model::metrics(std::forward<Args>(args)...);
+  }
 };
 
+/// True when M's hook (called through `Hook`) takes the state in one of its forms, followed by `Extra`.
+template <class M, class Hook, class... Extra>
+concept TakesState = state_hook_form<Hook, typename M::Params, Extra...>() != StateHookForm::none;
+
 template <class M>
-concept RecordsNamedWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t, TelemetryChannels& c) {
-  M::record(p, w, x, t, c);
-};
+concept Records = TakesState<M, RecordCaller<M>, std::span<double>>;
 template <class M>
-concept RecordsNamed = RecordsNamedWithParams<M> || requires(const World& w, const State& x, double t, TelemetryChannels& c) {
-  M::record(w, x, t, c);
-};
+concept RecordsNamed = TakesState<M, RecordCaller<M>, TelemetryChannels&>;
 
 /// Telemetry named where it is written, or a list of names and a record in that order.
 template <class M>
 concept HasTelemetry = RecordsNamed<M> || (NamesChannels<M> && Records<M>);
 
-template <class M>
-concept FailsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t) {
-  { M::failure(p, w, x, t) } -> std::same_as<std::optional<std::string>>;
+}  // namespace requirement
+
+namespace detail {
+
+// Calls `hook` with the arguments of its form (requirement::state_hook_form): the true `params`
+// when it takes them, and the kinematics view `x` or its bare state.
+template <class Hook, class P, class... Extra>
+decltype(auto) call_state_hook(const Hook& hook, const P& params, const World& world, const Kinematics& x, double time, Extra&&... extra) {
+  constexpr requirement::StateHookForm form = requirement::state_hook_form<Hook, P, Extra...>();
+  if constexpr (form == requirement::StateHookForm::params_kinematics) {
+    return hook(params, world, x, time, std::forward<Extra>(extra)...);
+  } else if constexpr (form == requirement::StateHookForm::params_state) {
+    return hook(params, world, x.state(), time, std::forward<Extra>(extra)...);
+  } else if constexpr (form == requirement::StateHookForm::kinematics) {
+    return hook(world, x, time, std::forward<Extra>(extra)...);
+  } else {
+    return hook(world, x.state(), time, std::forward<Extra>(extra)...);
+  }
+}
+
+}  // namespace detail
+
+namespace requirement {
+
+/// True when M's hook (called through `Hook`) takes the state in one of its forms and returns `Result`.
+template <class M, class Hook, class Result>
+concept StateHookReturning = TakesState<M, Hook> && requires(const typename M::Params& p, const World& w, const Kinematics& x, double t) {
+  { detail::call_state_hook(Hook{}, p, w, x, t) } -> std::same_as<Result>;
 };
+
 template <class M>
-concept HasFailure = FailsWithParams<M> || requires(const World& w, const State& x, double t) {
-  { M::failure(w, x, t) } -> std::same_as<std::optional<std::string>>;
-};
+concept HasFailure = StateHookReturning<M, FailureCaller<M>, std::optional<std::string>>;
 
 // Optional hooks: a model without a member of the hook's name is fine; one with the name must
 // provide the hook's signature (a near miss would otherwise be silently never called).
 template <class M>
 concept NamesMetrics = requires { &M::metrics; };
 template <class M>
-concept MetricsWithParams = requires(const typename M::Params& p, const World& w, const State& x, double t) {
-  { M::metrics(p, w, x, t) } -> std::same_as<std::vector<NamedValue>>;
-};
-template <class M>
-concept HasMetrics = MetricsWithParams<M> || requires(const World& w, const State& x, double t) {
-  { M::metrics(w, x, t) } -> std::same_as<std::vector<NamedValue>>;
-};
+concept HasMetrics = StateHookReturning<M, MetricsCaller<M>, std::vector<NamedValue>>;
 
 template <class M>
 concept NamesFailureClass = requires { &M::failure_class; };
@@ -150,6 +212,12 @@ template <class M>
 concept HasApplyCommand = ApplyCommandWithParams<M> || requires(const World& w, const State& x, const Eigen::VectorXd& command,
                                                                  Eigen::Ref<Eigen::VectorXd> tau) {
   { M::apply_command(w, x, command, tau) } -> std::same_as<void>;
+};
+
+/// A model that fixes the simulation step (see the file comment).
+template <class M>
+concept FixesTimeStep = requires {
+  { M::time_step } -> std::convertible_to<double>;
 };
 
 template <class M>
@@ -205,22 +273,16 @@ TraceStart trace_start(const typename M::Params& params, const World& world) {
   }
 }
 
-// Calls the model's record, failure and metrics in whichever form it provides.
+// Calls the model's record in whichever form it provides, writing `channels` (named `names`).
 template <class M>
-void record_channels(const typename M::Params& params, const World& world, const State& state, double time,
+void record_channels(const typename M::Params& params, const World& world, const Kinematics& x, double time,
                      std::span<const std::string> names, std::span<double> channels) {
   if constexpr (requirement::RecordsNamed<M>) {
     TelemetryChannels writer = TelemetryChannels::writing(names, channels);
-    if constexpr (requirement::RecordsNamedWithParams<M>) {
-      M::record(params, world, state, time, writer);
-    } else {
-      M::record(world, state, time, writer);
-    }
+    call_state_hook(requirement::RecordCaller<M>{}, params, world, x, time, writer);
     writer.check_complete();
-  } else if constexpr (requirement::RecordsWithParams<M>) {
-    M::record(params, world, state, time, channels);
   } else {
-    M::record(world, state, time, channels);
+    call_state_hook(requirement::RecordCaller<M>{}, params, world, x, time, channels);
   }
 }
 
@@ -232,30 +294,21 @@ std::vector<std::string> channel_names(const typename M::Params& params, const W
     std::vector<std::string> names;
     TelemetryChannels declaring = TelemetryChannels::declaring(names);
     const State start = trace_start<M>(params, world).state;
-    if constexpr (requirement::RecordsNamedWithParams<M>) {
-      M::record(params, world, start, 0.0, declaring);
-    } else {
-      M::record(world, start, 0.0, declaring);
-    }
+    KinematicsWorkspace kinematics(world);
+    call_state_hook(requirement::RecordCaller<M>{}, params, world, kinematics.of(start), 0.0, declaring);
     return names;
   } else {
     return M::channel_names();
   }
 }
 template <class M>
-std::optional<std::string> task_failure(const typename M::Params& params, const World& world, const State& state, double time) {
-  if constexpr (requirement::FailsWithParams<M>) {
-    return M::failure(params, world, state, time);
-  } else {
-    return M::failure(world, state, time);
-  }
+std::optional<std::string> task_failure(const typename M::Params& params, const World& world, const Kinematics& x, double time) {
+  return call_state_hook(requirement::FailureCaller<M>{}, params, world, x, time);
 }
 template <class M>
-std::vector<NamedValue> task_metrics(const typename M::Params& params, const World& world, const State& state, double time) {
-  if constexpr (requirement::MetricsWithParams<M>) {
-    return M::metrics(params, world, state, time);
-  } else if constexpr (requirement::HasMetrics<M>) {
-    return M::metrics(world, state, time);
+std::vector<NamedValue> task_metrics(const typename M::Params& params, const World& world, const Kinematics& x, double time) {
+  if constexpr (requirement::HasMetrics<M>) {
+    return call_state_hook(requirement::MetricsCaller<M>{}, params, world, x, time);
   } else {
     return {};
   }
@@ -301,13 +354,16 @@ consteval void check_particle_model() {
                   "a particle model needs `static void record([const Params&,] const World&, const State&, double time, "
                   "TelemetryChannels& channels)` adding each telemetry channel by name, or `static std::vector<std::string> "
                   "channel_names()` with `static void record([const Params&,] const World&, const State&, double time, "
-                  "std::span<double> channels)` writing them in that order");
+                  "std::span<double> channels)` writing them in that order (or any of these with `const Kinematics&` in "
+                  "place of the State)");
     static_assert(requirement::HasFailure<M>,
                   "a particle model needs `static std::optional<std::string> failure([const Params&,] const World&, const "
-                  "State&, double time)`; return std::nullopt while the task goes on");
+                  "State&, double time)` (or one with `const Kinematics&` in place of the State); return std::nullopt "
+                  "while the task goes on");
     static_assert(requirement::optional_hook<requirement::NamesMetrics<M>, requirement::HasMetrics<M>>,
                   "the model's `metrics` must be `static std::vector<NamedValue> metrics([const Params&,] const World&, "
-                  "const State&, double time)`; with another signature it would never be called");
+                  "const State&, double time)` (or one with `const Kinematics&` in place of the State); with another "
+                  "signature it would never be called");
     static_assert(requirement::optional_hook<requirement::NamesFailureClass<M>, requirement::HasFailureClass<M>>,
                   "the model's `failure_class` must be `static std::optional<std::string> failure_class(const Params& "
                   "nominal, const Trace&)`; with another signature it would never be called");

@@ -109,10 +109,19 @@ class Particle {
   /// A particle type perturbing `nominal` with `distributions`. Throws std::invalid_argument when
   /// the options are bad, when the nominal model cannot be built, or when the control lag spans
   /// more control periods than `options.command_capacity` commands can hold: such mistakes stop
-  /// the experiment before any particle runs instead of failing every particle.
+  /// the experiment before any particle runs instead of failing every particle; and when the
+  /// model fixes its time_step (particle/concepts.hpp) and `options.time_step` is another.
   Particle(distributions_type distributions, params_type nominal, ParticleOptions options)
       : distributions_(std::move(distributions)), nominal_(std::move(nominal)), options_(options) {
     options_.validate();
+    if constexpr (requirement::FixesTimeStep<Model>) {
+      if (options_.time_step != static_cast<double>(Model::time_step)) {
+        std::ostringstream message;
+        message << "ParticleOptions: time_step = " << options_.time_step << ", but the model is discretised at its time_step = "
+                << static_cast<double>(Model::time_step) << " (its initial states are found with that step); set time_step to the model's";
+        throw std::invalid_argument(message.str());
+      }
+    }
     const World nominal_world = Model::build_world(nominal_);
     channel_names_ = detail::channel_names<Model>(nominal_, nominal_world);
     const double period = Controller(nominal_).period();
@@ -216,6 +225,7 @@ class Particle {
     const int nv = world.model().nv;
     Controller controller(nominal_);
     TimeStepper<Solver> stepper(world);
+    KinematicsWorkspace kinematics(world);
     SensorSuite sensors(world, options_.sensor_noise);
     CommandPipeline commands(nv, options_.command_capacity);
     sampling::RandomStream noise_stream(seed, index, sampling::StreamId::sensor_noise);
@@ -248,14 +258,15 @@ class Particle {
     // The events recorded so far are named on every way out, an exception from a model hook too.
     try {
       while (true) {
+        const Kinematics now = kinematics.of(state);  // computed only if a hook reads it
         if (next_sample() <= time + resolution) {
-          detail::record_channels<Model>(truth, world, state, time, channel_names_, std::span<double>(channels));
+          detail::record_channels<Model>(truth, world, now, time, channel_names_, std::span<double>(channels));
           trace.telemetry.times.push_back(time);
           trace.telemetry.values.insert(trace.telemetry.values.end(), channels.begin(), channels.end());
           if (poses && sample_index % pose_stride == 0) poses->record(state, time);
           ++sample_index;
         }
-        if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, state, time)) {
+        if (std::optional<std::string> reason = detail::task_failure<Model>(truth, world, now, time)) {
           trace.outcome = Outcome::failure;
           trace.outcome_detail = *reason;
           break;
@@ -291,7 +302,7 @@ class Particle {
     trace.end_time = time;
     trace.final_state.assign(state.q.data(), state.q.data() + state.q.size());
     trace.final_state.insert(trace.final_state.end(), state.v.data(), state.v.data() + state.v.size());
-    std::vector<NamedValue> final_metrics = detail::task_metrics<Model>(truth, world, state, time);
+    std::vector<NamedValue> final_metrics = detail::task_metrics<Model>(truth, world, kinematics.of(state), time);
     trace.metrics.insert(trace.metrics.end(), final_metrics.begin(), final_metrics.end());
   }
 

@@ -17,6 +17,7 @@
 
 #include <partrace/geometry/collision_model.hpp>
 #include <partrace/multibody/model_builder.hpp>
+#include <partrace/particle/kinematics.hpp>
 #include <partrace/robots/arm/arm_params.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/world.hpp>
@@ -139,21 +140,13 @@ inline Transform pad_placement(const Params& params, double side) {
 }
 
 /// Distance (m) from the world point `point` to the sphere or box geom called `name` (0 inside it)
-/// for configuration q.
-inline double distance_to_geom(const World& world, const Eigen::VectorXd& q, std::string_view name, const Vector3& point) {
-  const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(name)];
-  const Transform X_WG = pose_in_ancestor(world.model(), q, geom.body, world_index) * geom.X_BG;
-  const Vector3 local = X_WG.apply_inverse(point);
+/// at the poses of `x`.
+inline double distance_to_geom(const Kinematics& x, std::string_view name, const Vector3& point) {
+  const geometry::Geom& geom = x.world().collision().geoms()[x.world().collision().geom_index(name)];
+  const Vector3 local = x.geom_pose(x.world().collision().geom_index(name)).apply_inverse(point);
   if (const auto* sphere = std::get_if<geometry::Sphere>(&geom.shape)) return std::max(0.0, local.norm() - sphere->radius);
   const Vector3& half = std::get<geometry::Box>(geom.shape).half_extents;
   return (local.cwiseAbs() - half).cwiseMax(0.0).norm();
-}
-
-/// Centre (m) of the fingertip geom `tip` in the hand frame.
-inline Vector3 tip_in_hand(const World& world, const Eigen::VectorXd& q, std::string_view tip) {
-  const geometry::Geom& geom = world.collision().geoms()[world.collision().geom_index(tip)];
-  const Model& model = world.model();
-  return pose_in_ancestor(model, q, geom.body, model.body_index(hand_name)).apply(geom.X_BG.translation);
 }
 
 }  // namespace detail
@@ -214,24 +207,24 @@ inline World build_world(const Params& params) {
 /// The ball's centre (world, m) in state `x`.
 inline Vector3 ball_centre(const State& x) { return x.q.segment<3>(ball_q_index); }
 
-/// The gap (m) between the two fingertip spheres' surfaces in state `x`.
-inline double gripper_opening(const World& world, const State& x) {
-  const Vector3 left = detail::tip_in_hand(world, x.q, left_tip_name);
-  const Vector3 right = detail::tip_in_hand(world, x.q, right_tip_name);
-  return (left - right).norm() - detail::sphere_radius(world, left_tip_name) - detail::sphere_radius(world, right_tip_name);
+/// The gap (m) between the two fingertip spheres' surfaces at the poses of `x`.
+inline double gripper_opening(const Kinematics& x) {
+  const Vector3 left = x.geom_pose(left_tip_name).translation;
+  const Vector3 right = x.geom_pose(right_tip_name).translation;
+  return (left - right).norm() - detail::sphere_radius(x.world(), left_tip_name) - detail::sphere_radius(x.world(), right_tip_name);
 }
 
-/// True when the ball is held: each finger (its pad or its tip sphere) within
+/// True when the ball is held at the poses of `x`: each finger (its pad or its tip sphere) within
 /// `held_contact_slack` of the ball's surface and the ball at least `held_clearance` above its
 /// resting height on the table.
-inline bool ball_held(const World& world, const State& x) {
-  const Vector3 ball = ball_centre(x);
-  const double ball_radius = detail::sphere_radius(world, ball_name);
+inline bool ball_held(const Kinematics& x) {
+  const Vector3 ball = ball_centre(x.state());
+  const double ball_radius = detail::sphere_radius(x.world(), ball_name);
   for (const auto& [tip, pad] : {std::pair{left_tip_name, left_pad_name}, std::pair{right_tip_name, right_pad_name}}) {
-    const double gap = std::min(detail::distance_to_geom(world, x.q, tip, ball), detail::distance_to_geom(world, x.q, pad, ball)) - ball_radius;
+    const double gap = std::min(detail::distance_to_geom(x, tip, ball), detail::distance_to_geom(x, pad, ball)) - ball_radius;
     if (gap > held_contact_slack) return false;
   }
-  return ball.z() > detail::table_top(world) + ball_radius + held_clearance;
+  return ball.z() > detail::table_top(x.world()) + ball_radius + held_clearance;
 }
 
 }  // namespace partrace::robots::arm

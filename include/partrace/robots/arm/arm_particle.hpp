@@ -44,12 +44,12 @@ inline double miss_distance(const Params& params, const State& x) { return (ball
 
 /// Why the pick of `params` has not succeeded in state `x`, or std::nullopt when the ball is held
 /// within success_tolerance of planned_ball_position(params).
-inline std::optional<std::string> pick_failure(const Params& params, const World& world, const State& x) {
-  if (!ball_held(world, x)) {
-    const double resting_limit = detail::table_top(world) + detail::sphere_radius(world, ball_name) + held_clearance;
-    return ball_centre(x).z() <= resting_limit ? "ball left on the table" : "ball dropped";
+inline std::optional<std::string> pick_failure(const Params& params, const Kinematics& x) {
+  if (!ball_held(x)) {
+    const double resting_limit = detail::table_top(x.world()) + detail::sphere_radius(x.world(), ball_name) + held_clearance;
+    return ball_centre(x.state()).z() <= resting_limit ? "ball left on the table" : "ball dropped";
   }
-  const double miss = miss_distance(params, x);
+  const double miss = miss_distance(params, x.state());
   if (miss <= success_tolerance) return std::nullopt;
   char reason[64];
   std::snprintf(reason, sizeof reason, "ball missed: %.1f cm from the planned position", 100.0 * miss);
@@ -76,34 +76,33 @@ struct Arm {
     return state;
   }
 
-  /// Telemetry: the ball's centre (m, world) and the gripper's opening (m).
   /// The telemetry: the ball's centre (world, m) and the gripper's opening (m).
-  static void record(const World& world, const State& x, double, TelemetryChannels& channels) {
-    const Vector3 ball = ball_centre(x);
+  static void record(const World&, const Kinematics& x, double, TelemetryChannels& channels) {
+    const Vector3 ball = ball_centre(x.state());
     channels.add("ball_x", ball.x());
     channels.add("ball_y", ball.y());
     channels.add("ball_z", ball.z());
-    channels.add("gripper_opening", gripper_opening(world, x));
+    channels.add("gripper_opening", gripper_opening(x));
   }
 
   /// "ball on the ground" at any time (its lowest point within ground_margin of z = 0); from
   /// the judgement time of `params` (judgement_time, s) on, pick_failure's reason. A particle
   /// whose duration ends before its judgement time is never judged: trace it for trace_duration.
-  static std::optional<std::string> failure(const Params& params, const World& world, const State& x, double time) {
-    if (ball_centre(x).z() < detail::sphere_radius(world, ball_name) + ground_margin) return "ball on the ground";
+  static std::optional<std::string> failure(const Params& params, const World& world, const Kinematics& x, double time) {
+    if (ball_centre(x.state()).z() < detail::sphere_radius(world, ball_name) + ground_margin) return "ball on the ground";
     if (time < judgement_time(world.model(), params)) return std::nullopt;
-    return pick_failure(params, world, x);
+    return pick_failure(params, x);
   }
 
   /// At the end: the ball's centre (`ball_x`, `ball_y`, `ball_z`, m, world), `held` (1 when
   /// ball_held, else 0) and `miss` (m, miss_distance from the planned position).
-  static std::vector<NamedValue> metrics(const Params& params, const World& world, const State& x, double) {
-    const Vector3 ball = ball_centre(x);
+  static std::vector<NamedValue> metrics(const Params& params, const World&, const Kinematics& x, double) {
+    const Vector3 ball = ball_centre(x.state());
     return {{"ball_x", ball.x()},
             {"ball_y", ball.y()},
             {"ball_z", ball.z()},
-            {"held", ball_held(world, x) ? 1.0 : 0.0},
-            {"miss", miss_distance(params, x)}};
+            {"held", ball_held(x) ? 1.0 : 0.0},
+            {"miss", miss_distance(params, x.state())}};
   }
 
   /// The grasp clearance of a trace (m): with the ball held at the end, how much closer to the

@@ -17,7 +17,7 @@
 /// map finds the *touchdown* itself: from the last step before the heel strike it steps the walker
 /// once more in a copy of the world without that foot's contact, with the step length solved
 /// (secant iterations) so that the foot's lowest rim point ends exactly on the ramp. The map's
-/// output is the state one step (params.time_step) after the touchdown, taken by one step of the
+/// output is the state one step (`time_step`) after the touchdown, taken by one step of the
 /// real world, which holds the plastic impact. Both steps are the TimeStepper's own.
 ///
 /// A walker with legs of different masses (m1 != m2) is not mirror-symmetric, and a fixed point of
@@ -109,7 +109,7 @@ class StrideMap {
   /// least height of the swing foot, after each step, while the legs are within the least strike
   /// angle of each other.
   Stride operator()(const GaitState& start, Leg stance = Leg::left) const {
-    const double dt = params_.time_step;
+    const double dt = time_step;
     const Leg swing = other(stance);
     TimeStepper<> stepper(world_);
     GaitTracker tracker(world_, params_, stance, options_.min_strike_angle);
@@ -158,7 +158,7 @@ class StrideMap {
   // From `before` (time `t`, the `swing` foot above the ramp, landing within about a step), finds
   // the touchdown, takes the impact step, and fills `result`.
   void finish_at_touchdown(const State& before, double t, Leg swing, const Vector3& stance_contact, Stride& result) const {
-    const double dt = params_.time_step;
+    const double dt = time_step;
     auto height_after = [&](double duration, State& reached) {
       reached = before;
       if (duration > 0.0 && !coast(swing, reached, t, duration)) return std::numeric_limits<double>::quiet_NaN();

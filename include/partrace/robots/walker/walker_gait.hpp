@@ -184,7 +184,7 @@ struct IgnoreSteps {
 };
 
 /// Walks the walker of `params` in `world` (made by build_world from them) from `start` at time 0
-/// with `stance` in stance, with steps of params.time_step, until it falls, the stepper fails,
+/// with `stance` in stance, with steps of `time_step`, until it falls, the stepper fails,
 /// `options.duration` passes or `options.max_heel_strikes` heel strikes happen. Calls
 /// `observe(state, t, tracker)` after every step.
 template <typename Observer = IgnoreSteps>
@@ -195,11 +195,11 @@ WalkResult walk(const World& world, const Params& params, const State& start, Le
   WalkResult result;
   State state = start;
   result.min_hip_height = posture(params, state).hip_height;
-  const long steps = std::lround(options.duration / params.time_step);
+  const long steps = std::lround(options.duration / time_step);
   for (long k = 0; k < steps; ++k) {
-    const double t = static_cast<double>(k) * params.time_step;
-    result.status = stepper.step(tracker, state, t, params.time_step);
-    result.end_time = t + params.time_step;
+    const double t = static_cast<double>(k) * time_step;
+    result.status = stepper.step(tracker, state, t, time_step);
+    result.end_time = t + time_step;
     if (result.status != StepStatus::ok) {
       result.outcome = WalkOutcome::step_failed;
       result.end_time = t;

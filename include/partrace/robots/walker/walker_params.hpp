@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// The parameters of the passive dynamic walker (Coleman and Ruina's uncontrolled 3D toy): the
-/// fifteen physical parameters the paper perturbs, the contact material and the time step.
+/// fifteen physical parameters the paper perturbs and the contact material, and the walker's time
+/// step (one constant: the fixed-point search, `walk` and a walker particle's
+/// ParticleOptions::time_step all take it from here).
 ///
 /// Units are nondimensional: lengths in leg lengths (the nominal l is 1), masses in nominal leg
 /// masses, time in sqrt(l / g) with g = 1, so gravity has magnitude 1. Inertias are in
@@ -33,7 +35,16 @@ namespace partrace::robots::walker {
 /// moves the gait by less than 1e-3 (reference/robots.md).
 inline constexpr double inertia_diagonal_padding = 5e-5;
 
-/// Everything that defines one walker. The first fifteen members are the paper's parameters,
+/// The walker's simulation step (units of sqrt(l / g)): about 1000 steps per walking step. The
+/// fixed-point search finds the cycle of the walker discretised with this step, so a particle
+/// traced with another step would not start on its cycle: a walker particle's
+/// ParticleOptions::time_step must be this. Against a step of 2e-4 the nominal fixed point moves
+/// by at most 5e-4 rad in angle and 1.1e-3 in rate, the step period by 0.08 % and the stride-map
+/// eigenvalue moduli by less than 2e-3, so 1e-3 is kept.
+inline constexpr double time_step = 1e-3;
+
+/// Everything that defines one walker, all of it physics (the walker has no controller and no
+/// task settings; its time step is `time_step`). The first fifteen members are the paper's parameters,
 /// named as in the paper (Coleman and Ruina's symbols); they describe the left leg, and the right
 /// leg is its mirror image with mass m2. Both legs use the one inertia tensor, whatever m1 and m2.
 ///
@@ -59,17 +70,13 @@ struct Params {
 
   double friction = 100.0;   ///< Coulomb friction of feet on the ramp (dimensionless); ~100 is no slip
   double restitution = 0.0;  ///< Newton restitution of foot strikes (dimensionless); 0 is plastic
-  /// Simulation step (units of sqrt(l / g)): about 1000 steps per walking step. Against a step of
-  /// 2e-4 the nominal fixed point moves by at most 5e-4 rad in angle and 1.1e-3 in rate, the step
-  /// period by 0.08 % and the stride-map eigenvalue moduli by less than 2e-3, so 1e-3 is kept.
-  double time_step = 1e-3;
   /// Contact-engine settings (lengths in l, speeds in sqrt(g l), times in sqrt(l / g)).
   contact::ContactSettings contact{};
 
   /// Throws std::invalid_argument naming the first field out of range: a non-finite value, a
   /// non-positive mass, length or radius, a foot radius not smaller than the leg, a slope not in
   /// (-pi/2, pi/2), an inertia that is not physical after the padding, a material out of range,
-  /// a non-positive time step, or invalid contact settings.
+  /// or invalid contact settings.
   void validate() const;
 };
 
@@ -105,10 +112,10 @@ inline void Params::validate() const {
   const std::pair<std::string_view, double> every_field[] = {
       {"Ixx", Ixx}, {"Iyy", Iyy}, {"Izz", Izz}, {"Ixy", Ixy}, {"Ixz", Ixz}, {"Iyz", Iyz}, {"m1", m1}, {"alpha", alpha},
       {"xcm", xcm}, {"ycm", ycm}, {"zcm", zcm}, {"l", l},     {"w", w},     {"r", r},     {"m2", m2}, {"friction", friction},
-      {"restitution", restitution}, {"time_step", time_step}};
+      {"restitution", restitution}};
   for (const auto& [field, value] : every_field) check.finite(field, value);
   const std::pair<std::string_view, double> positive_fields[] = {{"m1", m1}, {"m2", m2}, {"l", l}, {"w", w}, {"r", r},
-                                                                 {"Ixx", Ixx}, {"Iyy", Iyy}, {"Izz", Izz}, {"time_step", time_step}};
+                                                                 {"Ixx", Ixx}, {"Iyy", Iyy}, {"Izz", Izz}};
   for (const auto& [field, value] : positive_fields) check.positive(field, value);
   check.require(r < l, "r", r, "a foot radius smaller than the leg length l");
   check.require(std::abs(alpha) < 0.5 * std::numbers::pi, "alpha", alpha, "a slope in (-pi/2, pi/2)");

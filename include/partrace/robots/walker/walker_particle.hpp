@@ -61,6 +61,10 @@ inline Params with_physical_inertia(Params params) {
 struct WalkerModel {
   using Params = walker::Params;
 
+  /// The step its cycles are found with (walker::time_step): a walker particle's ParticleOptions
+  /// must have it.
+  static constexpr double time_step = walker::time_step;
+
   /// The toy and its ramp.
   static World build_world(const Params& params) { return walker::build_world(with_physical_inertia(params)); }
 
@@ -81,8 +85,7 @@ struct WalkerModel {
              {"cycle_stable", cycle.stable ? 1.0 : 0.0}}};
   }
 
-  /// Telemetry: roll and yaw of the hinge axis (rad), hip height and foot heights (l).
-  /// The telemetry: roll and yaw (rad), the hip's and the feet's heights (l).
+  /// The telemetry: roll and yaw of the hinge axis (rad), the hip's and the feet's heights (l).
   static void record(const Params& params, const World&, const State& state, double, TelemetryChannels& channels) {
     const Posture pose = posture(params, state);  // geometry only: r, w, l
     channels.add("roll", pose.roll);
