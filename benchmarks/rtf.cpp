@@ -267,13 +267,13 @@ struct QuadrupedWatch {
   /// straight distance from the start, Y the base's yaw.
   std::string verdict(const World&, const State& x) const {
     char text[192];
-    if (commanded.gait == robots::quadruped::Gait::stand) {
+    if (commanded.task.gait == robots::quadruped::Gait::stand) {
       std::snprintf(text, sizeof text, "base drift %.2e m, lowest base height %.4f m (%s)", (x.q.head<3>() - *start).norm(), lowest_base,
                     fell ? "fell" : "standing");
       return text;
     }
-    const double turn = commanded.yaw_rate * last_time;
-    const double arc = commanded.forward_speed * last_time;
+    const double turn = commanded.task.yaw_rate * last_time;
+    const double arc = commanded.task.forward_speed * last_time;
     const double chord = turn != 0.0 ? arc * std::sin(0.5 * turn) / (0.5 * turn) : arc;
     const Quaternion attitude(x.q(3), x.q(4), x.q(5), x.q(6));
     const double yaw = roll_pitch_yaw(attitude.normalized().toRotationMatrix())(2);
@@ -493,7 +493,7 @@ void print_quadruped_scenes() {
   const double quadruped_duration = 5.0;  // s
   const long quadruped_steps = step_count(quadruped_duration, robot_step);
   robots::quadruped::Params standing_params;
-  standing_params.gait = robots::quadruped::Gait::stand;
+  standing_params.task.gait = robots::quadruped::Gait::stand;
   SceneReport standing{"quadruped_standing", robot_step, quadruped_steps, "s",
                        partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
                        mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
@@ -502,9 +502,9 @@ void print_quadruped_scenes() {
 
   // examples/quadruped_gait.cpp's shortest gait period: the one-foot circle at 0.05 m/s.
   robots::quadruped::Params walking_params;
-  walking_params.gait_period = 0.6;                 // s
-  walking_params.forward_speed = 0.05;              // m/s
-  walking_params.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
+  walking_params.task.gait_period = 0.6;                 // s
+  walking_params.task.forward_speed = 0.05;              // m/s
+  walking_params.task.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
   SceneReport walking{"quadruped_walking", robot_step, quadruped_steps, "s",
                       partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
                       mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,

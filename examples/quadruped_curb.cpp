@@ -164,13 +164,13 @@ int main(int argc, char** argv) {
     const std::array<double, 3> step_heights{0.02, 0.03, 0.04};  // m
     for (const double step_height : step_heights) {
       Params nominal;
-      nominal.curb = true;
-      nominal.gait_period = 0.6;       // s
-      nominal.yaw_rate = -0.75;        // rad/s
-      nominal.forward_speed = -0.06;   // m/s
-      nominal.level_swing_feet = true;
-      nominal.sway = 0.003;            // m
-      nominal.step_height = step_height;
+      nominal.task.curb = true;
+      nominal.task.gait_period = 0.6;       // s
+      nominal.task.yaw_rate = -0.75;        // rad/s
+      nominal.task.forward_speed = -0.06;   // m/s
+      nominal.task.level_swing_feet = true;
+      nominal.task.sway = 0.003;            // m
+      nominal.task.step_height = step_height;
       ensemble.add_group("step_height=" + std::to_string(step_height).substr(0, 4), options.particles,
                          LinksInitialStateParticle(links_initial_state_uncertainty, nominal, particle));
     }

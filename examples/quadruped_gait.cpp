@@ -36,9 +36,9 @@ int main(int argc, char** argv) {
     Ensemble<LinksParticle> ensemble(options.seed);
     for (const double period : gait_periods) {
       Params nominal;
-      nominal.gait_period = period;
-      nominal.forward_speed = 0.05;                // m/s
-      nominal.yaw_rate = 0.05 / (0.5 * 0.3048);    // rad/s: forward speed over the circle's radius
+      nominal.task.gait_period = period;
+      nominal.task.forward_speed = 0.05;              // m/s
+      nominal.task.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s: forward speed over the circle's radius
       ensemble.add_group("gait_period=" + std::to_string(period).substr(0, 3), options.particles,
                          LinksParticle(links_uncertainty, nominal, particle));
     }

@@ -41,12 +41,12 @@ bool strikes_obstacle(const Trace& trace) {
 // The curb experiment's nominal robot (examples/quadruped_curb.cpp) with the step height `step_height` (m).
 Params curb_params(double step_height) {
   Params params;
-  params.curb = true;
-  params.yaw_rate = -0.75;
-  params.forward_speed = -0.06;
-  params.level_swing_feet = true;
-  params.sway = 0.003;
-  params.step_height = step_height;
+  params.task.curb = true;
+  params.task.yaw_rate = -0.75;
+  params.task.forward_speed = -0.06;
+  params.task.level_swing_feet = true;
+  params.task.sway = 0.003;
+  params.task.step_height = step_height;
   return params;
 }
 
@@ -78,7 +78,7 @@ double travelled_arc(const Trace& trace, double period) {
 Vector3 commanded_angles(GaitController& controller, const Params& params, const SensorReadings& readings, int leg) {
   Eigen::VectorXd command = Eigen::VectorXd::Zero(18);
   controller.control(readings, command);
-  return command.segment<3>(first_joint_dof + 3 * leg) / params.joint_stiffness;
+  return command.segment<3>(first_joint_dof + 3 * leg) / params.task.joint_stiffness;
 }
 
 }  // namespace
@@ -135,7 +135,7 @@ TEST_CASE("the actuators saturate in torque and speed") {
 
 TEST_CASE("the nominal robot stands for 5 s without drifting") {
   Params params;
-  params.gait = Gait::stand;
+  params.task.gait = Gait::stand;
   const Trace trace = nominal_trace(params, 5.0);
   REQUIRE(trace.outcome == Outcome::success);
   const std::size_t last = trace.telemetry.sample_count() - 1;
@@ -149,19 +149,19 @@ TEST_CASE("the nominal robot walks the one-foot circle at T = 0.6 s for 20 s: th
   // The commanded planar twist: 0.05 m/s forward turning at 0.05 / 0.1524 rad/s, a circle one foot
   // across; over 20 s that is an arc of 1 m and a turn of 6.56 rad.
   Params params;
-  params.forward_speed = 0.05;
-  params.yaw_rate = 0.05 / (0.5 * 0.3048);
+  params.task.forward_speed = 0.05;
+  params.task.yaw_rate = 0.05 / (0.5 * 0.3048);
   const double duration = 20.0;
   const Trace trace = nominal_trace(params, duration);
   REQUIRE(trace.outcome == Outcome::success);
   const double turn = unwrapped_yaw(trace).back() - unwrapped_yaw(trace).front();
-  const double arc = travelled_arc(trace, params.gait_period);
+  const double arc = travelled_arc(trace, params.task.gait_period);
   // Measured: a turn of 6.5627 rad (1.6e-4 relative off the command) and an arc of 0.768 m: the
   // base keeps the commanded yaw rate but covers 77 % of the commanded distance (a circle of
   // 0.117 m radius, not 0.152 m). A robot standing still, or walking straight, fails both.
-  CHECK(turn == doctest::Approx(params.yaw_rate * duration).epsilon(0.02));
-  CHECK(arc > 0.7 * params.forward_speed * duration);
-  CHECK(arc < 1.02 * params.forward_speed * duration);
+  CHECK(turn == doctest::Approx(params.task.yaw_rate * duration).epsilon(0.02));
+  CHECK(arc > 0.7 * params.task.forward_speed * duration);
+  CHECK(arc < 1.02 * params.task.forward_speed * duration);
 }
 
 TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns, with 0.02 m it strikes it and stops turning") {
@@ -179,7 +179,7 @@ TEST_CASE("with a 0.04 m step height the nominal robot clears the curb and turns
 
 TEST_CASE("levelled swing feet follow their targets in the heading frame, otherwise in the base frame") {
   Params params;
-  params.step_height = 0.04;
+  params.task.step_height = 0.04;
   const int swinging = static_cast<int>(Leg::left_front);  // the walk lifts LF over the first quarter period
   SensorReadings readings;
   readings.time = 0.075;  // LF halfway through its swing, its target 0.04 m up
@@ -188,7 +188,7 @@ TEST_CASE("levelled swing feet follow their targets in the heading frame, otherw
   const Matrix3 tilt = rotation_y(-0.05) * rotation_x(0.1);  // pitch and roll (rad), no heading
   readings.orientation = Quaternion(tilt);
   for (const bool levelled : {false, true}) {
-    params.level_swing_feet = levelled;
+    params.task.level_swing_feet = levelled;
     GaitController controller(params);
     const Vector3 angles = commanded_angles(controller, params, readings, swinging);
     const Vector3 target = controller.foot_targets()[swinging];

@@ -70,18 +70,18 @@ class GaitController {
  public:
   /// A controller for the robot `nominal` describes, with its gait settings.
   explicit GaitController(const Params& nominal)
-      : schedule_(gait_schedule(nominal.gait)),
-        period_(nominal.gait_period),
-        step_height_(nominal.step_height),
-        forward_speed_(nominal.forward_speed),
-        yaw_rate_(nominal.yaw_rate),
-        control_period_(nominal.control_period),
-        stiffness_(nominal.joint_stiffness),
-        damping_(nominal.joint_damping_gain),
+      : schedule_(gait_schedule(nominal.task.gait)),
+        period_(nominal.task.gait_period),
+        step_height_(nominal.task.step_height),
+        forward_speed_(nominal.task.forward_speed),
+        yaw_rate_(nominal.task.yaw_rate),
+        control_period_(nominal.task.control_period),
+        stiffness_(nominal.task.joint_stiffness),
+        damping_(nominal.task.joint_damping_gain),
         weight_(total_mass(nominal) * 9.80665),
-        sway_(nominal.sway),
-        level_swing_feet_(nominal.level_swing_feet),
-        nominal_gait_(nominal.gait) {
+        sway_(nominal.task.sway),
+        level_swing_feet_(nominal.task.level_swing_feet),
+        nominal_gait_(nominal.task.gait) {
     nominal.validate();
     for (int leg = 0; leg < leg_count; ++leg) {
       legs_[leg] = nominal.leg_geometry(leg);

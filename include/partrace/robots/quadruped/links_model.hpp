@@ -55,7 +55,7 @@ inline Quaternion base_attitude(const State& state) {
 struct Links {
   using Params = quadruped::Params;  ///< the parameters the uncertainty perturbs
 
-  /// The robot, the ground and (if `params.curb`) the curb. Throws std::invalid_argument for bad
+  /// The robot, the ground and (if `params.task.curb`) the curb. Throws std::invalid_argument for bad
   /// parameters.
   static World build_world(const Params& params) {
     params.validate();
@@ -69,9 +69,9 @@ struct Links {
     const geometry::Material robot{0.0, 0.0};  // the larger friction of a pair counts: the ground's
     collision.add({"ground", world_index, Transform{}, geometry::HalfSpace{}, ground, detail::ground_group,
                    detail::foot_group | detail::base_group});
-    if (params.curb) {
-      const Vector3 size(params.curb_length, params.curb_depth, params.curb_height);
-      const Transform placement{rotation_z(params.curb_heading), Vector3(params.curb_centre.x(), params.curb_centre.y(), 0.5 * params.curb_height)};
+    if (const Task& task = params.task; task.curb) {
+      const Vector3 size(task.curb_length, task.curb_depth, task.curb_height);
+      const Transform placement{rotation_z(task.curb_heading), Vector3(task.curb_centre.x(), task.curb_centre.y(), 0.5 * task.curb_height)};
       collision.add({"obstacle", world_index, placement, geometry::Box::from_size(size), ground,
                      detail::obstacle_group, detail::foot_group | detail::shin_group | detail::base_group});
     }

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// The parameters of the Links quadruped (reference/robots.md, the paper's Figure 3): the model
-/// quantities the uncertainty perturbs, the environment (ground, curb), the initial state, and
-/// the settings of the gait experiments.
+/// quantities and the initial state, which the uncertainty perturbs, and the task (`Task`: the
+/// curb's placement and the gait experiment's settings), which it does not.
 ///
 /// Per-leg arrays are indexed by `Leg` (LF, RF, LH, RH); per-joint arrays by
 /// `3 * leg + joint` with joints (abduction, hip pitch, knee), the order of the model's dofs.
@@ -63,7 +63,43 @@ inline std::array<double, joint_count> start_joint_angles() {
 
 }  // namespace detail
 
-/// Everything that defines one Links particle. SI units throughout.
+/// What a Links experiment sets up and the controller plays, which the uncertainty does not
+/// perturb: the curb's placement and the gait (its schedule, commanded twist and joint gains).
+struct Task {
+  // --- Curb ----------------------------------------------------------------------------------
+  /// Place the curb: a box named "obstacle" standing on the ground, `curb_length` long,
+  /// `curb_depth` thick and `curb_height` tall. The defaults make the curb experiment's sill
+  /// (examples/quadruped_curb.cpp): it runs from beside the robot's right flank, between its right
+  /// feet, out to the right, across the first step of the right front foot in that turn.
+  bool curb = false;
+  double curb_height = 0.03;                  ///< m
+  double curb_depth = 0.003;                  ///< thickness across its long axis, what a foot steps over (m)
+  double curb_length = 0.3;                   ///< along its long axis (m)
+  Eigen::Vector2d curb_centre{0.033, -0.205}; ///< world x, y of the middle of its footprint (m)
+  double curb_heading = 5.0 * M_PI / 9.0;     ///< angle of its long axis from world x, about z (rad): 100 degrees
+
+  // --- Gait (read by the controller) ---------------------------------------------------------
+  Gait gait = Gait::walk;           ///< foot schedule
+  double gait_period = 0.6;         ///< s
+  double step_height = 0.03;        ///< swing lift of the foot (m)
+  double sway = 0.0;                ///< walk: amplitude of the base's lean away from the swinging foot (m)
+  /// Swing feet follow their spline in the gravity-aligned heading frame (turned into the base
+  /// frame with the IMU's roll and pitch), so the step height is the foot's lift above level
+  /// ground however the base tilts; when false they follow it in the base frame and dip with the
+  /// base as it tips toward them.
+  bool level_swing_feet = false;
+  double forward_speed = 0.0;       ///< commanded base speed along its x axis (m/s)
+  double yaw_rate = 0.0;            ///< commanded base yaw rate (rad/s)
+  double control_period = 0.002;    ///< s
+  double joint_stiffness = 20.0;    ///< joint PD gain (N m/rad)
+  double joint_damping_gain = 0.3;  ///< joint PD gain (N m s/rad)
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
+};
+
+/// Everything that defines one Links particle. SI units throughout: the model and the initial
+/// state, which the uncertainty perturbs, and the task (`Task`), which it does not.
 struct Params {
   // --- Model -------------------------------------------------------------------------------
   double base_density = 2.6 / (0.15 * 0.08 * 0.05);        ///< kg/m^3 (2.6 kg for the nominal box)
@@ -87,16 +123,6 @@ struct Params {
 
   // --- Environment ---------------------------------------------------------------------------
   double ground_friction = 0.5;     ///< Coulomb friction of feet on the ground and the curb
-  /// Place the curb: a box named "obstacle" standing on the ground, `curb_length` long,
-  /// `curb_depth` thick and `curb_height` tall. The defaults make the curb experiment's sill
-  /// (examples/quadruped_curb.cpp): it runs from beside the robot's right flank, between its right
-  /// feet, out to the right, across the first step of the right front foot in that turn.
-  bool curb = false;
-  double curb_height = 0.03;                  ///< m
-  double curb_depth = 0.003;                  ///< thickness across its long axis, what a foot steps over (m)
-  double curb_length = 0.3;                   ///< along its long axis (m)
-  Eigen::Vector2d curb_centre{0.033, -0.205}; ///< world x, y of the middle of its footprint (m)
-  double curb_heading = 5.0 * M_PI / 9.0;     ///< angle of its long axis from world x, about z (rad): 100 degrees
 
   // --- Initial state -------------------------------------------------------------------------
   std::array<double, joint_count> initial_joint_angles = detail::start_joint_angles();  ///< rad
@@ -108,21 +134,8 @@ struct Params {
   Vector3 initial_base_velocity = Vector3::Zero();          ///< world frame (m/s)
   Vector3 initial_base_angular_velocity = Vector3::Zero();  ///< base frame (rad/s)
 
-  // --- Gait experiment (read by the controller) ---------------------------------------------
-  Gait gait = Gait::walk;           ///< foot schedule
-  double gait_period = 0.6;         ///< s
-  double step_height = 0.03;        ///< swing lift of the foot (m)
-  double sway = 0.0;                ///< walk: amplitude of the base's lean away from the swinging foot (m)
-  /// Swing feet follow their spline in the gravity-aligned heading frame (turned into the base
-  /// frame with the IMU's roll and pitch), so the step height is the foot's lift above level
-  /// ground however the base tilts; when false they follow it in the base frame and dip with the
-  /// base as it tips toward them.
-  bool level_swing_feet = false;
-  double forward_speed = 0.0;       ///< commanded base speed along its x axis (m/s)
-  double yaw_rate = 0.0;            ///< commanded base yaw rate (rad/s)
-  double control_period = 0.002;    ///< s
-  double joint_stiffness = 20.0;    ///< joint PD gain (N m/rad)
-  double joint_damping_gain = 0.3;  ///< joint PD gain (N m s/rad)
+  // --- Task (not perturbed) ---------------------------------------------------------------
+  Task task;  ///< the curb's placement and the gait the controller plays
 
   /// The nominal geometry of leg `leg`, as the controller knows it.
   LegGeometry leg_geometry(int leg) const {
@@ -155,6 +168,23 @@ inline double total_mass(const Params& params) {
   return mass;
 }
 
+inline void Task::validate() const {
+  const FieldCheck check("Links::Task");
+  check.positive("curb_height", curb_height);
+  check.positive("curb_depth", curb_depth);
+  check.positive("curb_length", curb_length);
+  check.finite("curb_centre", curb_centre);
+  check.finite("curb_heading", curb_heading);
+  check.positive("gait_period", gait_period);
+  check.non_negative("step_height", step_height);
+  check.non_negative("sway", sway);
+  check.finite("forward_speed", forward_speed);
+  check.finite("yaw_rate", yaw_rate);
+  check.positive("control_period", control_period);
+  check.positive("joint_stiffness", joint_stiffness);
+  check.non_negative("joint_damping_gain", joint_damping_gain);
+}
+
 inline void Params::validate() const {
   const FieldCheck check("Links::Params");
   check.positive("base_density", base_density);
@@ -178,23 +208,11 @@ inline void Params::validate() const {
   check.non_negative("joint_armature", joint_armature);
   check.non_negative("joint_damping", joint_damping);
   check.non_negative("ground_friction", ground_friction);
-  check.positive("curb_height", curb_height);
-  check.positive("curb_depth", curb_depth);
-  check.positive("curb_length", curb_length);
-  check.finite("curb_centre", curb_centre);
-  check.finite("curb_heading", curb_heading);
   check.finite("initial_base_offset", initial_base_offset);
   check.finite("initial_base_rotation", initial_base_rotation);
   check.finite("initial_base_velocity", initial_base_velocity);
   check.finite("initial_base_angular_velocity", initial_base_angular_velocity);
-  check.positive("gait_period", gait_period);
-  check.non_negative("step_height", step_height);
-  check.non_negative("sway", sway);
-  check.finite("forward_speed", forward_speed);
-  check.finite("yaw_rate", yaw_rate);
-  check.positive("control_period", control_period);
-  check.positive("joint_stiffness", joint_stiffness);
-  check.non_negative("joint_damping_gain", joint_damping_gain);
+  check.nested("task", task);
 }
 
 }  // namespace partrace::robots::quadruped
