@@ -299,7 +299,7 @@ struct ArmWatch {
     const std::optional<std::string> failure = robots::arm::pick_failure(params, kinematics.of(x));
     char text[192];
     std::snprintf(text, sizeof text, "ball lifted %.4f m at most (plan: %.3f m), ends %.1f mm from its planned position (%s)", highest_lift,
-                  params.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
+                  params.task.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
     return text;
   }
 };

@@ -50,7 +50,7 @@ Plan plan_of(const std::string& group_name) {
 /// along the plan's pinch axis and across it (in bins up to 1 cm, up to the open fingers'
 /// clearance, beyond): the two directions its open fingers meet differently.
 void report_offsets(const analysis::TraceGroup& group, const Params& nominal_params) {
-  const Vector3 pinch = (nominal_params.plan == Plan::path_a ? grasp_from_above(Vector3::Zero()) : grasp_from_side(Vector3::Zero())).pinch_axis;
+  const Vector3 pinch = (nominal_params.task.plan == Plan::path_a ? grasp_from_above(Vector3::Zero()) : grasp_from_side(Vector3::Zero())).pinch_axis;
   const double clearance = open_clearance(nominal_params);
   const std::array<double, 3> edges{0.01, clearance, std::numeric_limits<double>::infinity()};  // m
   for (const bool along : {true, false}) {
@@ -58,8 +58,8 @@ void report_offsets(const analysis::TraceGroup& group, const Params& nominal_par
     std::array<int, 3> trials{};
     for (const Trace* trace : group.traces) {
       if (trace->outcome == Outcome::numerical_failure) continue;
-      const Vector3 offset(trace->parameter("ball_position[0]").value_or(nominal_params.ball_estimate[0]) - nominal_params.ball_estimate[0],
-                           trace->parameter("ball_position[1]").value_or(nominal_params.ball_estimate[1]) - nominal_params.ball_estimate[1], 0.0);
+      const Vector3 offset(trace->parameter("ball_position[0]").value_or(nominal_params.task.ball_estimate[0]) - nominal_params.task.ball_estimate[0],
+                           trace->parameter("ball_position[1]").value_or(nominal_params.task.ball_estimate[1]) - nominal_params.task.ball_estimate[1], 0.0);
       const double distance = along ? std::abs(offset.dot(pinch)) : (offset - offset.dot(pinch) * pinch).norm();
       const std::size_t bin = static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), distance) - edges.begin());
       ++trials[bin];
@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
     Ensemble<PickParticle> ensemble(options.seed);
     for (const Plan plan : {Plan::path_a, Plan::path_b}) {
       Params params = nominal(plan);
-      params.hold_duration = options.duration;
+      params.task.hold_duration = options.duration;
       params.validate();  // a bad --duration is a usage error (std::invalid_argument)
       particle.duration = trace_duration(params);
       ensemble.add_group(std::string(to_string(plan)), options.particles, PickParticle(pick_uncertainty, params, particle));

@@ -79,7 +79,7 @@ TEST_CASE("the arm has 11 robot dofs plus the ball's free joint") {
   bad.ball_radius = -1.0;
   CHECK_THROWS_AS(build_world(bad), std::invalid_argument);
   bad = nominal();
-  bad.hold_duration = 0.0;
+  bad.task.hold_duration = 0.0;
   CHECK_THROWS_AS(bad.validate(), std::invalid_argument);
 }
 
@@ -112,7 +112,7 @@ TEST_CASE("a plan lasts as long as its trajectory, on the robot alone and in its
     CHECK(plan_duration(build_world(params).model(), params) == doctest::Approx(trajectory_end).epsilon(1e-12));
     const PlanPhases phases = plan_phases(robot_model(params), params);
     CHECK(0.0 < phases.closing);
-    CHECK(phases.closing + params.gains.close_duration + params.gains.settle_duration == doctest::Approx(phases.lifting).epsilon(1e-12));
+    CHECK(phases.closing + params.task.gains.close_duration + params.task.gains.settle_duration == doctest::Approx(phases.lifting).epsilon(1e-12));
   }
 }
 
@@ -134,7 +134,7 @@ TEST_CASE("every sampled arm's own plan ends within judgement_margin of the nomi
 
 TEST_CASE("path A comes down onto the ball with the fingers pointing down, path B slides in sideways at the ball's height") {
   const double ball_height = resting_ball_height(nominal());
-  const Vector3 ball(nominal().ball_estimate[0], nominal().ball_estimate[1], ball_height);
+  const Vector3 ball(nominal().task.ball_estimate[0], nominal().task.ball_estimate[1], ball_height);
   for (const Plan plan : {Plan::path_a, Plan::path_b}) {
     CAPTURE(to_string(plan));
     const Params params = nominal(plan);
@@ -145,15 +145,15 @@ TEST_CASE("path A comes down onto the ball with the fingers pointing down, path 
     const Vector3 pinch = plan == Plan::path_a ? Vector3::UnitY() : Vector3::UnitX();
     CHECK((grasp.rotation.col(2) - pinch).norm() < 1e-6);
     const Transform lifted = planned_hand(params, phases.end);
-    CHECK((lifted.translation - ball - params.lift_height * Vector3::UnitZ()).norm() < 1e-6);
+    CHECK((lifted.translation - ball - params.task.lift_height * Vector3::UnitZ()).norm() < 1e-6);
   }
   // Path B's last move before closing: the grasp point at the ball's height, half-way along -y.
   const Params side = nominal(Plan::path_b);
-  const double slide_time = std::max(side.gains.shortest_move, side.side_offset / side.gains.cruise_speed);
+  const double slide_time = std::max(side.task.gains.shortest_move, side.task.side_offset / side.task.gains.cruise_speed);
   const Transform halfway = planned_hand(side, plan_phases(robot_model(side), side).closing - 0.5 * slide_time);
   CHECK(halfway.translation.z() == doctest::Approx(ball_height).epsilon(1e-4));
   CHECK(halfway.translation.x() == doctest::Approx(ball.x()).epsilon(1e-4));
-  CHECK(halfway.translation.y() == doctest::Approx(ball.y() + 0.5 * side.side_offset).epsilon(1e-3));
+  CHECK(halfway.translation.y() == doctest::Approx(ball.y() + 0.5 * side.task.side_offset).epsilon(1e-3));
 }
 
 TEST_CASE("the pick is judged at the end of the hold, a ball on the ground fails at any time") {
@@ -162,7 +162,7 @@ TEST_CASE("the pick is judged at the end of the hold, a ball on the ground fails
   State state = Arm::initial_state(params, world);
   KinematicsWorkspace kinematics(world);
   const double judged = judgement_time(world.model(), params);
-  CHECK(judged == doctest::Approx(plan_duration(world.model(), params) + params.hold_duration).epsilon(1e-12));
+  CHECK(judged == doctest::Approx(plan_duration(world.model(), params) + params.task.hold_duration).epsilon(1e-12));
   CHECK_FALSE(Arm::failure(params, world, kinematics.of(state), 0.0).has_value());
   CHECK_FALSE(Arm::failure(params, world, kinematics.of(state), 0.99 * judged).has_value());
   CHECK(Arm::failure(params, world, kinematics.of(state), judged) == "ball left on the table");
@@ -197,7 +197,7 @@ TEST_CASE("a ball estimate 5 cm off makes each plan fail, classified by how its 
   for (const Case& test : {Case{Plan::path_a, 1, PickFailure::finger_tap}, Case{Plan::path_a, 0, PickFailure::missed},
                            Case{Plan::path_b, 0, PickFailure::finger_tap}, Case{Plan::path_b, 1, PickFailure::missed}}) {
     Params params = nominal(test.plan);
-    params.ball_estimate[test.axis] += 0.05;
+    params.task.ball_estimate[test.axis] += 0.05;
     const Trace trace = trace_nominal(params);
     CAPTURE(to_string(test.plan));
     CAPTURE(test.axis);
@@ -260,7 +260,7 @@ TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
   // Pinched between flat pads the ball neither swings nor creeps: over the two seconds it stays
   // within 0.5 mm of where it was when the hold began.
   Params params = nominal(Plan::path_a);
-  params.hold_duration = 2.0;
+  params.task.hold_duration = 2.0;
   const double hold_start = plan_duration(robot_model(params), params) + 0.05;  // the lift's last motion has settled
   const Trace trace = trace_nominal(params);
   CAPTURE(trace.outcome_detail);
@@ -270,7 +270,7 @@ TEST_CASE("a grasped ball stays in the gripper for 2 s of holding") {
   double largest_excursion = 0.0;
   int samples = 0;
   for (std::size_t i = 0; i < telemetry.sample_count(); ++i) {
-    if (telemetry.times[i] < hold_start || telemetry.times[i] > hold_start + params.hold_duration) continue;
+    if (telemetry.times[i] < hold_start || telemetry.times[i] > hold_start + params.task.hold_duration) continue;
     const Vector3 ball(telemetry.at(i, 0), telemetry.at(i, 1), telemetry.at(i, 2));
     if (!start) start = ball;
     largest_excursion = std::max(largest_excursion, (ball - *start).norm());

@@ -20,12 +20,12 @@ class PickController {
  public:
   /// Plans on the nominal robot of `nominal`; throws std::runtime_error if the plan is out of reach.
   explicit PickController(const Params& nominal)
-      : gains_(nominal.gains),
+      : gains_(nominal.task.gains),
         model_(robot_model(nominal)),
         data_(model_),
         trajectory_(model_, nominal),
-        open_angle_(nominal.open_angle),
-        closed_angle_(contact_angle(nominal) + nominal.squeeze_angle) {}
+        open_angle_(nominal.task.open_angle),
+        closed_angle_(contact_angle(nominal) + nominal.task.squeeze_angle) {}
 
   /// Control period (s).
   double period() const { return gains_.period; }

@@ -73,7 +73,42 @@ struct ControlGains {
   double ik_sample_spacing = 0.005;    ///< hand travel between inverse-kinematics samples of a move (m)
 };
 
-/// Everything that defines one arm, its ball and its plan.
+/// The pick the arm is asked to make, which the uncertainty does not perturb: the plan, where it
+/// believes the ball is, where the arm starts, and how the controller drives the gripper.
+struct PickTask {
+  Plan plan = Plan::path_a;                        ///< which approach
+  std::array<double, 2> ball_estimate{0.25, 0.0};  ///< where the plan believes the ball is (x, y, m): the estimation parameter
+  std::array<double, arm_joint_count> start_arm_angles{1.655, 2.581, 2.493, -2.456, 0.985, -2.253, -2.576};  ///< arm pose at t = 0 (rad): the grasp point at (0.3, 0, 0.33) m
+  double open_angle = -0.785;     ///< inner finger joint angle of the open gripper (rad; negative opens): robots.md's start pose of the fingers
+  double squeeze_angle = 0.35;    ///< how far past the ball's surface the closing gripper aims its inner joints (rad)
+  double approach_height = 0.1;   ///< height of the hover point above the grasp (m)
+  double side_offset = 0.08;      ///< path B: how far beside the ball (along +y) the hand comes down before it slides in (m)
+  double lift_height = 0.1;       ///< how far the ball is lifted (m)
+  double hold_duration = 1.0;     ///< how long the arm holds the lifted ball after its plan before the pick is judged (s)
+  ControlGains gains;             ///< controller gains and pace
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const {
+    const FieldCheck check("arm::PickTask");
+    check.finite("ball_estimate", ball_estimate);
+    check.finite("start_arm_angles", start_arm_angles);
+    check.finite("open_angle", open_angle);
+    check.finite("squeeze_angle", squeeze_angle);
+    check.positive("lift_height", lift_height);
+    check.positive("hold_duration", hold_duration);
+    check.positive("approach_height", approach_height);
+    check.positive("side_offset", side_offset);
+    check.positive("gains.period", gains.period);
+    check.positive("gains.cruise_speed", gains.cruise_speed);
+    check.positive("gains.turn_rate", gains.turn_rate);
+    check.positive("gains.shortest_move", gains.shortest_move);
+    check.positive("gains.close_duration", gains.close_duration);
+    check.positive("gains.ik_sample_spacing", gains.ik_sample_spacing);
+  }
+};
+
+/// Everything that defines one arm, its ball and its pick: the physics, which the uncertainty
+/// perturbs, and the task (`PickTask`), which it does not.
 struct Params {
   // The arm.
   Vector3 base_position{0.0, 0.0, 0.4};       ///< centre of the base cube in the world (m)
@@ -90,7 +125,6 @@ struct Params {
   double arm_armature = 0.01;                 ///< rotor inertia of each arm joint (kg m^2)
   double finger_armature = 1e-4;              ///< rotor inertia of each finger joint (kg m^2)
   double joint_damping = 0.01;                ///< viscous friction of every joint (N m s/rad)
-  std::array<double, arm_joint_count> start_arm_angles{1.655, 2.581, 2.493, -2.456, 0.985, -2.253, -2.576};  ///< arm pose at t = 0 (rad): the grasp point at (0.3, 0, 0.33) m
 
   // The gripper.
   double finger_base_offset = 0.035;  ///< the finger bases' distance from the hand axis, along the pinch axis (m)
@@ -107,28 +141,18 @@ struct Params {
   /// the line through the two contact points.
   Vector3 pad_size{0.03, 0.03, 0.005};
   double finger_friction = 1.0;       ///< Coulomb friction of the fingers and palm
-  double open_angle = -0.785;         ///< inner finger joint angle of the open gripper (rad; negative opens): robots.md's start pose of the fingers
-  double squeeze_angle = 0.35;        ///< how far past the ball's surface the closing gripper aims its inner joints (rad)
 
   // The ball and its table.
   double ball_radius = 0.035;            ///< m
   double ball_mass = 0.1;                ///< kg
   double ball_friction = 0.5;            ///< Coulomb friction of the ball (the pair uses the larger of its two materials)
   std::array<double, 2> ball_position{0.25, 0.0};  ///< true (x, y) of the ball's centre on the table (m)
-  std::array<double, 2> ball_estimate{0.25, 0.0};  ///< where the plan believes the ball is (m): the estimation parameter
   double table_top_height = 0.1;         ///< m above the ground
   std::array<double, 2> table_centre{0.35, 0.0};    ///< (x, y) of the table's centre (m)
   std::array<double, 2> table_extent{0.5, 0.8};    ///< table top's length along x and width along y (m)
   double table_friction = 0.5;           ///< Coulomb friction of the table and the ground
 
-  // The plan.
-  Plan plan = Plan::path_a;       ///< which approach
-  double approach_height = 0.1;   ///< height of the hover point above the grasp (m)
-  double side_offset = 0.08;      ///< path B: how far beside the ball (along +y) the hand comes down before it slides in (m)
-  double lift_height = 0.1;       ///< how far the ball is lifted (m)
-  double hold_duration = 1.0;     ///< how long the arm holds the lifted ball after its plan before the pick is judged (s)
-  ControlGains gains;             ///< controller gains and pace
-
+  PickTask task;                       ///< the pick: plan, ball estimate, start pose, gripper settings (not perturbed)
   contact::ContactSettings contact{};  ///< contact-engine settings
 
   /// Throws std::invalid_argument naming the first field out of range.
@@ -144,7 +168,6 @@ struct Params {
       check.require(joint_axis[j].allFinite() && length > 1e-9, "joint_axis[" + std::to_string(j) + "]", length, "a finite non-zero axis");
     }
     check.finite("joint_zero_offset", joint_zero_offset);
-    check.finite("start_arm_angles", start_arm_angles);
     check.positive("arm_armature", arm_armature);
     check.positive("finger_armature", finger_armature);
     check.non_negative("joint_damping", joint_damping);
@@ -159,22 +182,13 @@ struct Params {
     check.positive("ball_mass", ball_mass);
     check.positive("table_top_height", table_top_height);
     check.positive("table_extent", table_extent);
-    check.positive("lift_height", lift_height);
-    check.positive("hold_duration", hold_duration);
-    check.positive("approach_height", approach_height);
-    check.positive("side_offset", side_offset);
-    check.positive("gains.period", gains.period);
-    check.positive("gains.cruise_speed", gains.cruise_speed);
-    check.positive("gains.turn_rate", gains.turn_rate);
-    check.positive("gains.shortest_move", gains.shortest_move);
-    check.positive("gains.close_duration", gains.close_duration);
-    check.positive("gains.ik_sample_spacing", gains.ik_sample_spacing);
     check.non_negative("finger_friction", finger_friction);
     check.non_negative("ball_friction", ball_friction);
     check.non_negative("table_friction", table_friction);
     const double reach = std::abs(ball_radius + tip_radius - finger_base_offset);
     check.require(reach < proximal_length, "|ball_radius + tip_radius - finger_base_offset|", reach,
                   "less than proximal_length, or the fingers cannot reach the ball's surface");
+    check.nested("task", task);
     check.nested("contact", contact);
   }
 };
@@ -182,7 +196,7 @@ struct Params {
 /// The nominal arm of reference/robots.md (with the departures of the file comment) running `plan`.
 inline Params nominal(Plan plan = Plan::path_a) {
   Params params;
-  params.plan = plan;
+  params.task.plan = plan;
   return params;
 }
 
@@ -195,7 +209,7 @@ inline double contact_angle(const Params& params) {
 /// The gap (m) between each open fingertip and a ball centred between the fingers: how far the
 /// ball may lie off the plan's grasp point along the pinch axis before an open finger meets it.
 inline double open_clearance(const Params& params) {
-  return params.finger_base_offset + params.proximal_length * std::sin(-params.open_angle) - params.tip_radius - params.ball_radius;
+  return params.finger_base_offset + params.proximal_length * std::sin(-params.task.open_angle) - params.tip_radius - params.ball_radius;
 }
 
 /// Depth of the grasp point along the hand's approach axis from joint 7 (m): where the ball's
@@ -210,7 +224,7 @@ inline double resting_ball_height(const Params& params) { return params.table_to
 
 /// Where the plan puts the ball (world, m): its estimated position lifted by `lift_height`.
 inline Vector3 planned_ball_position(const Params& params) {
-  return {params.ball_estimate[0], params.ball_estimate[1], resting_ball_height(params) + params.lift_height};
+  return {params.task.ball_estimate[0], params.task.ball_estimate[1], resting_ball_height(params) + params.task.lift_height};
 }
 
 }  // namespace partrace::robots::arm

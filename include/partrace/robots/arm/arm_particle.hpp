@@ -33,7 +33,7 @@ inline constexpr double judgement_margin = 0.3;
 
 /// When the pick of `params` on `model` (the robot alone or its World's model) is judged (s): the
 /// end of its plan plus `hold_duration`.
-inline double judgement_time(const Model& model, const Params& params) { return plan_duration(model, params) + params.hold_duration; }
+inline double judgement_time(const Model& model, const Params& params) { return plan_duration(model, params) + params.task.hold_duration; }
 
 /// How long to trace a particle of `nominal` (s) so that it is judged: the nominal judgement time
 /// plus judgement_margin.
@@ -67,10 +67,10 @@ struct Arm {
   /// on the table at its true position.
   static State initial_state(const Params& params, const World& world) {
     State state = State::neutral(world.model());
-    for (int j = 0; j < arm_joint_count; ++j) state.q(j) = params.start_arm_angles[j];
+    for (int j = 0; j < arm_joint_count; ++j) state.q(j) = params.task.start_arm_angles[j];
     for (int finger = 0; finger < 2; ++finger) {
-      state.q(arm_joint_count + 2 * finger) = params.open_angle;
-      state.q(arm_joint_count + 2 * finger + 1) = -params.open_angle;
+      state.q(arm_joint_count + 2 * finger) = params.task.open_angle;
+      state.q(arm_joint_count + 2 * finger + 1) = -params.task.open_angle;
     }
     state.q.segment<3>(ball_q_index) = Vector3(params.ball_position[0], params.ball_position[1], resting_ball_height(params));
     return state;

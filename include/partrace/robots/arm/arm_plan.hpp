@@ -83,7 +83,7 @@ inline double grasp_pose_iterations(const Model& model, Data& data, const Params
   const int hand = model.body_index(hand_name);
   const Vector3 grasp_point(grasp_depth(params), 0.0, 0.0);
   Eigen::MatrixXd jacobian(6, model.nv);
-  const double damping_squared = params.gains.ik_damping * params.gains.ik_damping;
+  const double damping_squared = params.task.gains.ik_damping * params.task.gains.ik_damping;
   double pose_error = 0.0;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     update_poses(model, data, angles);
@@ -129,31 +129,31 @@ inline Eigen::VectorXd solve_inverse_kinematics(const Model& model, Data& data, 
                            std::to_string(target.position.y()) + ", " + std::to_string(target.position.z()) + ") m");
 }
 
-/// The moves of `params.plan` from the grasp pose `start`, aimed at `params.ball_estimate`.
+/// The moves of `params.task.plan` from the grasp pose `start`, aimed at `params.task.ball_estimate`.
 /// Path A: a straight line to `approach_height` above the ball, turning the fingers down; descend
 /// onto it; close; settle; lift. Path B: a straight line to the same point above the ball, the
 /// fingers turned to close along x; sideways (along +y) and down to `side_offset` beside the
 /// ball at its height; slide in along -y so that the open fingers pass either side of it; close;
 /// settle; lift.
 inline std::vector<Move> plan_moves(const Params& params, const GraspPose& start) {
-  const Vector3 grasp(params.ball_estimate[0], params.ball_estimate[1], resting_ball_height(params));
-  const Vector3 above = grasp + params.approach_height * Vector3::UnitZ();
+  const Vector3 grasp(params.task.ball_estimate[0], params.task.ball_estimate[1], resting_ball_height(params));
+  const Vector3 above = grasp + params.task.approach_height * Vector3::UnitZ();
   std::vector<Move> moves;
   GraspPose held;
-  if (params.plan == Plan::path_a) {
+  if (params.task.plan == Plan::path_a) {
     held = grasp_from_above(grasp);
     moves = {{grasp_from_above(above), 0.0}, {held, 0.0}};
   } else {
     held = grasp_from_side(grasp);
-    moves = {{grasp_from_side(above), 0.0}, {grasp_from_side(grasp + params.side_offset * Vector3::UnitY()), 0.0}, {held, 0.0}};
+    moves = {{grasp_from_side(above), 0.0}, {grasp_from_side(grasp + params.task.side_offset * Vector3::UnitY()), 0.0}, {held, 0.0}};
   }
   GraspPose lifted = held;
-  lifted.position += params.lift_height * Vector3::UnitZ();
+  lifted.position += params.task.lift_height * Vector3::UnitZ();
   moves.push_back({held, 1.0});
   moves.push_back({held, 1.0});
   moves.push_back({lifted, 1.0});
 
-  const ControlGains& gains = params.gains;
+  const ControlGains& gains = params.task.gains;
   GraspPose from = start;
   double closure = 0.0;
   for (Move& move : moves) {
@@ -171,10 +171,10 @@ inline std::vector<Move> plan_moves(const Params& params, const GraspPose& start
 }
 
 /// The grasp frame of `model` (the robot alone, or its World's model: the robot's bodies come
-/// first in both) with the arm at `params.start_arm_angles`: where every plan starts.
+/// first in both) with the arm at `params.task.start_arm_angles`: where every plan starts.
 inline GraspPose start_grasp_pose(const Model& model, const Params& params) {
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
-  for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.start_arm_angles[j];
+  for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.task.start_arm_angles[j];
   const Transform X_WH = detail::pose_in_ancestor(model, angles, model.body_index(hand_name), world_index);
   return {X_WH.apply(Vector3(grasp_depth(params), 0.0, 0.0)), X_WH.rotation.col(0), X_WH.rotation.col(2)};
 }
@@ -222,12 +222,12 @@ struct Reference {
 /// A plan sampled into joint space: each move's arm angles at evenly spaced points of its path.
 class JointTrajectory {
  public:
-  /// Plans `params.plan` on the nominal robot `model` (made by robot_model(params)) from the
-  /// start pose `params.start_arm_angles`. Throws std::runtime_error if a pose is out of reach.
+  /// Plans `params.task.plan` on the nominal robot `model` (made by robot_model(params)) from the
+  /// start pose `params.task.start_arm_angles`. Throws std::runtime_error if a pose is out of reach.
   JointTrajectory(const Model& model, const Params& params) {
     Data data(model);
     Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nq);
-    for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.start_arm_angles[j];
+    for (int j = 0; j < arm_joint_count; ++j) angles(j) = params.task.start_arm_angles[j];
     GraspPose from = start_grasp_pose(model, params);
     double start_time = 0.0;
     double closure = 0.0;
@@ -236,7 +236,7 @@ class JointTrajectory {
       // Samples as dense along the fingertips' path as along the grasp point's: a turn moves the
       // fingertips by the grasp depth times the angle.
       const double path = std::max((move.target.position - from.position).norm(), grasp_depth(params) * turn_angle(from, move.target));
-      const int intervals = std::max(1, static_cast<int>(std::ceil(path / params.gains.ik_sample_spacing)));
+      const int intervals = std::max(1, static_cast<int>(std::ceil(path / params.task.gains.ik_sample_spacing)));
       segment.samples.resize(arm_joint_count, intervals + 1);
       segment.samples.col(0) = angles.head<arm_joint_count>();
       for (int k = 1; k <= intervals; ++k) {
