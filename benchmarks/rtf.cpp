@@ -158,10 +158,11 @@ Measurement partrace_walker(const robots::walker::Params& params, const State& s
   Unactuated passive;
   test::SceneResult timing;
   double lowest_hip = std::numeric_limits<double>::infinity();
-  test::run_scene(stepper, passive, x, params.time_step, step_count(duration, params.time_step), timing, [&](const State& state, double) {
+  const double dt = robots::walker::time_step;
+  test::run_scene(stepper, passive, x, dt, step_count(duration, dt), timing, [&](const State& state, double) {
     lowest_hip = std::min(lowest_hip, robots::walker::posture(params, state).hip_height);
   });
-  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, params.time_step)), timing.contacts_per_step,
+  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, dt)), timing.contacts_per_step,
           walker_check(lowest_hip)};
 }
 
@@ -272,13 +273,13 @@ struct QuadrupedWatch {
   /// straight distance from the start, Y the base's yaw.
   std::string verdict(const World&, const State& x) const {
     char text[192];
-    if (commanded.gait == robots::quadruped::Gait::stand) {
+    if (commanded.task.gait == robots::quadruped::Gait::stand) {
       std::snprintf(text, sizeof text, "base drift %.2e m, lowest base height %.4f m (%s)", (x.q.head<3>() - *start).norm(), lowest_base,
                     fell ? "fell" : "standing");
       return text;
     }
-    const double turn = commanded.yaw_rate * last_time;
-    const double arc = commanded.forward_speed * last_time;
+    const double turn = commanded.task.yaw_rate * last_time;
+    const double arc = commanded.task.forward_speed * last_time;
     const double chord = turn != 0.0 ? arc * std::sin(0.5 * turn) / (0.5 * turn) : arc;
     const Quaternion attitude(x.q(3), x.q(4), x.q(5), x.q(6));
     const double yaw = roll_pitch_yaw(attitude.normalized().toRotationMatrix())(2);
@@ -300,10 +301,11 @@ struct ArmWatch {
 
   /// "ball lifted L m at most (plan: P m), ends M mm from its planned position (picked|why not)".
   std::string verdict(const World& world, const State& x) const {
-    const std::optional<std::string> failure = robots::arm::pick_failure(params, world, x);
+    KinematicsWorkspace kinematics(world);
+    const std::optional<std::string> failure = robots::arm::pick_failure(params, kinematics.of(x));
     char text[192];
     std::snprintf(text, sizeof text, "ball lifted %.4f m at most (plan: %.3f m), ends %.1f mm from its planned position (%s)", highest_lift,
-                  params.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
+                  params.task.lift_height, 1e3 * robots::arm::miss_distance(params, x), failure ? failure->c_str() : "picked");
     return text;
   }
 };
@@ -382,7 +384,7 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
   int left_leg = -1;
   int right_leg = -1;
   Measurement measured = run_mujoco(
-      "walker", params.time_step, step_count(duration, params.time_step),
+      "walker", robots::walker::time_step, step_count(duration, robots::walker::time_step),
       [&](const mjModel* model, mjData* data) {
         left_leg = mujoco_body(model, "left_leg");
         right_leg = mujoco_body(model, "right_leg");
@@ -504,7 +506,7 @@ SceneReport quadruped_standing() {
   const double quadruped_duration = 5.0;  // s
   const long quadruped_steps = step_count(quadruped_duration, robot_step);
   robots::quadruped::Params standing_params;
-  standing_params.gait = robots::quadruped::Gait::stand;
+  standing_params.task.gait = robots::quadruped::Gait::stand;
   SceneReport standing{"quadruped_standing", robot_step, quadruped_steps, "s",
                        partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
                        mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
@@ -520,9 +522,9 @@ SceneReport quadruped_walking() {
   const double quadruped_duration = 5.0;  // s
   const long quadruped_steps = step_count(quadruped_duration, robot_step);
   robots::quadruped::Params walking_params;
-  walking_params.gait_period = 0.6;                 // s
-  walking_params.forward_speed = 0.05;              // m/s
-  walking_params.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
+  walking_params.task.gait_period = 0.6;                 // s
+  walking_params.task.forward_speed = 0.05;              // m/s
+  walking_params.task.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
   SceneReport walking{"quadruped_walking", robot_step, quadruped_steps, "s",
                       partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
                       mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,
@@ -549,7 +551,7 @@ SceneReport walker() {
   const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
   if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
   const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
-  return {"walker", params.time_step, step_count(walker_duration, params.time_step), "sqrt(l/g)",
+  return {"walker", robots::walker::time_step, step_count(walker_duration, robots::walker::time_step), "sqrt(l/g)",
           partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
 }
 
