@@ -39,20 +39,35 @@
 // traces struck; every particle's first strike is written to curb_strikes.csv and each step
 // height's strike rate with its interval to curb_strike_rates.csv in the output folder.
 //
+// The switching step height (--step-boundary). Every particle of the run, whatever its group, is
+// one draw of the start; keeping its start and its noise streams, the step height is bisected
+// between 0.02 m (strikes) and 0.04 m (clears) to 0.1 mm, labelled by whether any contact with the
+// curb begins (search::design_boundaries with search::touch_label("obstacle")). Each particle so
+// gets the height h* at which striking turns into clearing, with the contact pairs that differ on
+// the two sides; they go to curb_step_boundary.csv. The check against plain Monte Carlo: at each
+// step height d, the fraction of the *other* groups' particles with h* above d (they strike at d)
+// against the strike rate that d's own group measured, both with Wilson 95 % intervals, and for
+// d's own particles whether h* > d says what their trace at d did. `--search boundary` bisects
+// within each group between striking and clearing starts (the same label).
+//
 //   quadruped_curb [--particles N (per step height) --threads T --seed S --duration SECONDS --out DIR
-//                   --quiet --resume --help]
+//                   --step-boundary --search boundary --quiet --resume --help]
 
 #include <partrace/partrace.hpp>
 #include <partrace/robots/quadruped/quadruped.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <stdexcept>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,6 +81,30 @@ namespace {
 /// foot's before, the left feet's after), so that its contact sequence is the one the paper lists.
 constexpr double crossing_step_begin = 0.25;
 constexpr double crossing_step_end = 0.7;
+
+/// m: the experiment's step heights.
+constexpr std::array<double, 3> step_heights{0.02, 0.03, 0.04};
+
+/// The particle of one step-height group (see main).
+LinksInitialStateParticle curb_particle(double step_height, const io::CommonOptions& options) {
+  ParticleOptions particle;
+  particle.duration = options.duration;
+  particle.time_step = 5e-4;  // s: the paper's step
+  particle.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2, .orientation = 1e-3, .angular_velocity = 1e-2};
+  particle.control_lag = {0.002, 0.0005};  // s: 2 ms +- 0.5 ms
+  Params nominal;
+  nominal.curb = true;
+  nominal.gait_period = 0.6;       // s
+  nominal.yaw_rate = -0.75;        // rad/s
+  nominal.forward_speed = -0.06;   // m/s
+  nominal.level_swing_feet = true;
+  nominal.sway = 0.003;            // m
+  nominal.step_height = step_height;
+  return LinksInitialStateParticle(links_initial_state_uncertainty, nominal, particle);
+}
+
+/// Sets the step height (m), the one design coordinate of the step-boundary search.
+void set_step_height(Params& params, std::span<const double> design) { params.step_height = design[0]; }
 
 /// The first contact of the robot with the curb in `trace`, if any.
 std::optional<TraceEvent> first_strike(const Trace& trace) {
@@ -135,6 +174,94 @@ void report_strikes(const io::FinishedRun& run) {
   if (!rates.flush()) throw std::runtime_error("cannot write " + rates_path.string());
 }
 
+/// The step-boundary search and its check against plain Monte Carlo (see the file comment), into
+/// the run's folder; throws std::runtime_error when the table cannot be written.
+void report_step_boundary(const io::FinishedRun& run, const io::CommonOptions& options) {
+  const LinksInitialStateParticle particle = curb_particle(step_heights[1], options);
+  search::BoundaryOptions boundary;
+  boundary.tolerance = 0.005;  // of the 0.02 m segment: 0.1 mm
+  boundary.threads = static_cast<int>(options.threads);
+  const search::DesignBoundaries found = search::design_boundaries(particle, options.seed, run.traces, {{step_heights.front()}, {step_heights.back()}},
+                                                                   set_step_height, search::touch_label("obstacle"), boundary);
+  // h* of each particle: +inf when it strikes at both ends, -inf when it clears at both.
+  std::map<std::size_t, double> switch_height;
+  for (const search::BoundaryPoint& point : found.points) {
+    switch_height[point.index] = point.inside_label == "touches obstacle" ? point.point[0] : -point.point[0];
+  }
+  for (const search::UnswitchedParticle& alike : found.same_at_both_ends) {
+    switch_height[alike.index] = alike.label == "touches obstacle" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  }
+  std::map<std::size_t, int> group_of;
+  for (const Trace& trace : run.traces) group_of[trace.index] = trace.group;
+  std::printf("step-boundary search: %zu particles, %zu switch from striking to clearing between %.2f and %.2f m, %zu behave alike at both "
+              "ends; %zu simulations\n",
+              run.traces.size(), found.points.size(), step_heights.front(), step_heights.back(), found.same_at_both_ends.size(), found.simulations);
+  std::vector<double> heights;
+  std::map<std::string, std::size_t> differing;
+  std::size_t reversed = 0;
+  for (const search::BoundaryPoint& point : found.points) {
+    if (point.inside_label != "touches obstacle") {
+      ++reversed;
+      continue;
+    }
+    heights.push_back(point.point[0]);
+    for (const std::string& event : point.differing_events) ++differing[event];
+  }
+  std::sort(heights.begin(), heights.end());
+  if (!heights.empty()) {
+    auto quantile = [&](double q) { return heights[static_cast<std::size_t>(q * static_cast<double>(heights.size() - 1) + 0.5)]; };
+    std::printf("  switching height h*: min %.5f, quartiles %.5f %.5f %.5f, max %.5f m\n", heights.front(), quantile(0.25), quantile(0.5),
+                quantile(0.75), heights.back());
+  }
+  if (reversed > 0) std::printf("  %zu particles clear at %.2f m and strike at %.2f m\n", reversed, step_heights.front(), step_heights.back());
+  std::printf("  contact pairs that differ across h* (striking side to clearing side):\n");
+  for (const auto& [event, count] : differing) std::printf("    %2zu of %zu: %s\n", count, heights.size(), event.c_str());
+  std::printf("  against plain Monte Carlo (strike rates with Wilson 95 %% intervals):\n");
+  bool consistent = true;
+  for (const analysis::TraceGroup& group : analysis::split_by_group(run.traces)) {
+    const double height = step_heights.at(static_cast<std::size_t>(group.traces.front()->group));
+    std::size_t measured = 0;
+    std::size_t disagreeing = 0;
+    std::set<std::size_t> own;
+    for (const Trace* trace : group.traces) {
+      own.insert(trace->index);
+      const bool struck = first_strike(*trace).has_value();
+      measured += struck ? 1 : 0;
+      disagreeing += struck != (switch_height.at(trace->index) > height) ? 1 : 0;
+    }
+    std::size_t predicted = 0;
+    std::size_t others = 0;
+    for (const auto& [index, h] : switch_height) {
+      if (own.contains(index)) continue;
+      ++others;
+      predicted += h > height ? 1 : 0;
+    }
+    const analysis::ProportionInterval measured_interval = analysis::wilson_interval(measured, group.traces.size());
+    const analysis::ProportionInterval predicted_interval = analysis::wilson_interval(predicted, others);
+    const bool overlap = measured_interval.low <= predicted_interval.high && predicted_interval.low <= measured_interval.high;
+    consistent = consistent && overlap && disagreeing == 0;
+    std::printf("    %.2f m: measured %zu of %zu (%.0f-%.0f %%); h* > %.2f m for %zu of the other %zu particles (%.0f-%.0f %%); own particles "
+                "where h* disagrees with the trace: %zu\n",
+                height, measured, group.traces.size(), 100.0 * measured_interval.low, 100.0 * measured_interval.high, height, predicted, others,
+                100.0 * predicted_interval.low, 100.0 * predicted_interval.high, disagreeing);
+  }
+  std::printf("  %s\n", consistent ? "consistent: the intervals overlap at every step height and every particle's h* agrees with its own trace"
+                                    : "NOT consistent with plain Monte Carlo (see above)");
+  const std::filesystem::path path = run.folder / "curb_step_boundary.csv";
+  std::ofstream table(path);
+  table << "index,group,switch_height,inside_label,outside_label,bracket_low,bracket_high,differing_events\n";
+  for (const search::BoundaryPoint& point : found.points) {
+    std::string events;
+    for (const std::string& event : point.differing_events) events += (events.empty() ? "" : "; ") + event;
+    char line[512];
+    std::snprintf(line, sizeof line, "%zu,%d,%.6f,%s,%s,%.6f,%.6f,%s\n", point.index, group_of.at(point.index), point.point[0],
+                  point.inside_label.c_str(), point.outside_label.c_str(), std::min(point.inside[0], point.outside[0]),
+                  std::max(point.inside[0], point.outside[0]), events.c_str());
+    table << line;
+  }
+  if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -153,27 +280,25 @@ int main(int argc, char** argv) {
   experiment.analysis.sequence_begin = crossing_step_begin;
   experiment.analysis.sequence_end = crossing_step_end;
   experiment.configuration["contact_sequences"] = "of the crossing step, 0.25 to 0.7 s";
-  experiment.after_analysis = report_strikes;
-  return io::run_experiment(argc, argv, experiment, [](io::CommandLine&) {}, [](const io::CommonOptions& options) {
-    ParticleOptions particle;
-    particle.duration = options.duration;
-    particle.time_step = 5e-4;  // s: the paper's step
-    particle.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2, .orientation = 1e-3, .angular_velocity = 1e-2};
-    particle.control_lag = {0.002, 0.0005};  // s: 2 ms +- 0.5 ms
-    Ensemble<LinksInitialStateParticle> ensemble(options.seed);
-    const std::array<double, 3> step_heights{0.02, 0.03, 0.04};  // m
-    for (const double step_height : step_heights) {
-      Params nominal;
-      nominal.curb = true;
-      nominal.gait_period = 0.6;       // s
-      nominal.yaw_rate = -0.75;        // rad/s
-      nominal.forward_speed = -0.06;   // m/s
-      nominal.level_swing_feet = true;
-      nominal.sway = 0.003;            // m
-      nominal.step_height = step_height;
-      ensemble.add_group("step_height=" + std::to_string(step_height).substr(0, 4), options.particles,
-                         LinksInitialStateParticle(links_initial_state_uncertainty, nominal, particle));
-    }
-    return ensemble;
-  });
+  experiment.boundary_label = search::touch_label("obstacle");
+  bool step_boundary = false;
+  io::CommonOptions run_options;
+  experiment.after_analysis = [&](const io::FinishedRun& run) {
+    report_strikes(run);
+    if (step_boundary) report_step_boundary(run, run_options);
+  };
+  return io::run_experiment(
+      argc, argv, experiment,
+      [&](io::CommandLine& command_line) {
+        command_line.add_flag("--step-boundary", "bisect each particle's step height between 0.02 and 0.04 m for where striking turns into clearing",
+                              &step_boundary);
+      },
+      [&](const io::CommonOptions& options) {
+        run_options = options;
+        Ensemble<LinksInitialStateParticle> ensemble(options.seed);
+        for (const double step_height : step_heights) {
+          ensemble.add_group("step_height=" + std::to_string(step_height).substr(0, 4), options.particles, curb_particle(step_height, options));
+        }
+        return ensemble;
+      });
 }

@@ -7,7 +7,10 @@
 
 #include <partrace/search/boundary_search.hpp>
 #include <partrace/search/cross_entropy.hpp>
+#include <partrace/search/design_boundaries.hpp>
 #include <partrace/search/failure_probability.hpp>
 #include <partrace/search/limit_state.hpp>
+#include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/standard_normal_space.hpp>
+#include <partrace/search/stopping_rule.hpp>
 #include <partrace/search/subset_simulation.hpp>

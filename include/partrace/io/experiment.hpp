@@ -63,6 +63,9 @@ struct Experiment {
   /// summary written (not after an interrupted run). An exception it throws ends the run with
   /// exit status 1 and its message.
   std::function<void(const FinishedRun&)> after_analysis;
+  /// What `--search boundary` tells apart: the traces' outcomes (the default), or a contact-sequence
+  /// label such as search::touch_label("obstacle").
+  search::TraceLabeller boundary_label = search::outcome_label;
 };
 
 namespace detail {
@@ -278,7 +281,7 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
       }
     }
     if (search.method != "none") {
-      const std::vector<GroupSearch> searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options);
+      const std::vector<GroupSearch> searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options, experiment.boundary_label);
       add_search_results(options.out, searches);
       write_search_plots(options.out, traces, searches, experiment.plots.render);
       if (!options.quiet) {

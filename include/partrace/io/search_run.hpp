@@ -7,7 +7,8 @@
 ///     levels while the --budget allows; the evaluations of group g are indices (g + 1) 2^32 on, so
 ///     they never share noise streams with the run's own particles;
 ///   - `boundary`: bisection between the nearest pairs of the group's traces with different
-///     outcomes (8 pairs, tolerance 0.02 standard deviations, one normal refinement).
+///     labels (`boundary_label`: outcomes, or e.g. whether the robot touches an obstacle; 8 pairs,
+///     tolerance 0.02 standard deviations, one normal refinement).
 /// Every step is deterministic, so the results depend only on the seed and the options.
 
 #include <partrace/io/command_line.hpp>
@@ -32,7 +33,7 @@ namespace partrace::io {
 /// run's `traces`; throws std::invalid_argument when the method needs a margin the model lacks.
 template <class P>
 std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::vector<Trace>& traces, const SearchOptions& search,
-                                      const CommonOptions& options) {
+                                      const CommonOptions& options, const search::TraceLabeller& boundary_label = search::outcome_label) {
   using Model = typename P::model_type;
   using Set = std::remove_cvref_t<decltype(std::declval<const P&>().distributions())>;
   std::vector<GroupSearch> results;
@@ -56,7 +57,7 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
         search::BoundaryOptions boundary;
         boundary.normal_iterations = 1;
         boundary.threads = static_cast<int>(options.threads);
-        result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary);
+        result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary, boundary_label);
         for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
       } else if constexpr (HasMargin<Model>) {
         const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());

@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// Boundary search on particles: the points are particles' true parameters (flattened as
-/// `DistributionSet::values` names them), the label of a point is the outcome of
-/// `particle.run(truth, seed, index)`, so both ends of a bisection share one particle's sensor
-/// noise and lag jitter, and each boundary point reports the contact pairs whose `begin` events
-/// appear or disappear between its two sides ("RF/obstacle appears").
+/// `DistributionSet::values` names them), the label of a point is a function of the trace of
+/// `particle.run(truth, seed, index)` (its outcome by default, or a contact-sequence label such as
+/// `touch_label("obstacle")`), so both ends of a bisection share one particle's sensor noise and
+/// lag jitter, and each boundary point reports the contact pairs whose `begin` events appear or
+/// disappear between its two sides ("RF/obstacle appears").
 
 #include <partrace/particle/particle.hpp>
 #include <partrace/sampling/detail/field_parts.hpp>
@@ -13,10 +14,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace partrace::search {
@@ -54,6 +57,21 @@ Params params_from_values(const Set& set, const Params& nominal, std::span<const
 /// "numerical_failure").
 inline std::string outcome_label(const Trace& trace) { return std::string(to_string(trace.outcome)); }
 
+/// A label of a trace for boundary search (called concurrently: keep it free of shared state).
+using TraceLabeller = std::function<std::string(const Trace&)>;
+
+/// A contact-sequence label: "touches SHAPE" when a contact of any shape with `shape` begins in the
+/// trace, "never touches SHAPE" otherwise; the boundary between the two is where striking the
+/// shape turns into clearing it.
+inline TraceLabeller touch_label(std::string shape) {
+  return [shape = std::move(shape)](const Trace& trace) {
+    for (const TraceEvent& event : trace.events) {
+      if (event.kind == contact::ContactEventKind::begin && (event.shape_a == shape || event.shape_b == shape)) return "touches " + shape;
+    }
+    return "never touches " + shape;
+  };
+}
+
 /// The shape pairs whose contacts begin in `outside` but never in `inside` ("X/Y appears") and the
 /// reverse ("X/Y disappears"), in name order.
 inline std::vector<std::string> differing_contacts(const Trace& inside, const Trace& outside) {
@@ -80,9 +98,10 @@ inline std::vector<std::string> differing_contacts(const Trace& inside, const Tr
 template <class P>
 class ParticleBoundaryProblem {
  public:
-  /// Particles of `particle` with the noise streams of an ensemble seeded with `seed`. Holds a
-  /// reference: keep the particle alive.
-  ParticleBoundaryProblem(const P& particle, std::uint64_t seed) : particle_(&particle), seed_(seed) {}
+  /// Particles of `particle` with the noise streams of an ensemble seeded with `seed`, labelled by
+  /// `labeller`. Holds a reference: keep the particle alive.
+  ParticleBoundaryProblem(const P& particle, std::uint64_t seed, TraceLabeller labeller = outcome_label)
+      : particle_(&particle), seed_(seed), labeller_(std::move(labeller)) {}
 
   /// Number of flattened parameter values.
   std::size_t dimensions() const { return std::remove_cvref_t<decltype(particle_->distributions())>::value_count(); }
@@ -90,26 +109,29 @@ class ParticleBoundaryProblem {
   Trace trace(std::span<const double> x, std::size_t index) const {
     return particle_->run(params_from_values(particle_->distributions(), particle_->nominal(), x), seed_, index);
   }
-  /// The outcome at x.
-  std::string label(std::span<const double> x, std::size_t index) const { return outcome_label(trace(x, index)); }
+  /// The label at x.
+  std::string label(std::span<const double> x, std::size_t index) const { return labeller_(trace(x, index)); }
+  /// The label of a finished trace.
+  std::string label(const Trace& trace) const { return labeller_(trace); }
 
  private:
   const P* particle_;
   std::uint64_t seed_;
+  TraceLabeller labeller_;
 };
 
-/// The boundaries between the outcomes of `traces` (particles of `particle` seeded with `seed`),
-/// with the contact differences between each boundary's sides; scales are each parameter's
-/// standard deviation over the traces (1 where it does not vary).
+/// The boundaries between the labels of `traces` (particles of `particle` seeded with `seed`; by
+/// default their outcomes), with the contact differences between each boundary's sides; scales are
+/// each parameter's standard deviation over the traces (1 where it does not vary).
 template <class P>
 std::vector<BoundaryPoint> particle_boundaries(const P& particle, std::uint64_t seed, const std::vector<Trace>& traces,
-                                               const BoundaryOptions& options) {
-  const ParticleBoundaryProblem<P> problem(particle, seed);
+                                               const BoundaryOptions& options, TraceLabeller labeller = outcome_label) {
+  const ParticleBoundaryProblem<P> problem(particle, seed, std::move(labeller));
   const std::size_t d = problem.dimensions();
   std::vector<LabelledPoint> points;
   for (const Trace& trace : traces) {
     if (trace.parameters.size() != d) continue;
-    LabelledPoint point{std::vector<double>(d), outcome_label(trace), trace.index};
+    LabelledPoint point{std::vector<double>(d), problem.label(trace), trace.index};
     for (std::size_t i = 0; i < d; ++i) point.x[i] = trace.parameters[i].value;
     points.push_back(std::move(point));
   }
