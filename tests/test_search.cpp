@@ -1,12 +1,15 @@
 // The search layer on problems with known answers: the standard-normal maps against closed forms,
 // subset simulation and cross-entropy importance sampling against exact tail probabilities
-// (interval coverage over 30 seeds), boundary search against a plane and a circle, and
-// bit-reproducibility over thread counts.
+// (interval coverage over 30 seeds), boundary search against a plane and a circle, the curb's
+// switching step height against plain runs either side of it, and bit-reproducibility over thread
+// counts.
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/particle/ensemble.hpp>
+#include <partrace/robots/quadruped/quadruped.hpp>
 #include <partrace/sampling/distribution_set.hpp>
 #include <partrace/search/boundary_search.hpp>
 #include <partrace/search/cross_entropy.hpp>
+#include <partrace/search/design_boundaries.hpp>
 #include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/standard_normal_space.hpp>
 #include <partrace/search/stopping_rule.hpp>
@@ -345,6 +348,57 @@ TEST_CASE("search: boundary search between particles finds the launch speed that
     CHECK(boundary.normal[1] == doctest::Approx(sign).epsilon(slope_error * slope_error));
     CHECK(boundary.differing_events.empty());
   }
+}
+
+namespace {
+
+// The curb experiment's particle (examples/quadruped_curb.cpp) with step height `step_height` (m),
+// traced for the crossing step only (0.8 s).
+robots::quadruped::LinksInitialStateParticle curb_particle(double step_height) {
+  ParticleOptions options;
+  options.duration = 0.8;
+  options.time_step = 5e-4;
+  options.control_lag = {0.002, 0.0005};
+  robots::quadruped::Params nominal;
+  nominal.curb = true;
+  nominal.yaw_rate = -0.75;
+  nominal.forward_speed = -0.06;
+  nominal.level_swing_feet = true;
+  nominal.sway = 0.003;
+  nominal.step_height = step_height;
+  return {robots::quadruped::links_initial_state_uncertainty, nominal, options};
+}
+
+void set_step_height(robots::quadruped::Params& params, std::span<const double> design) { params.step_height = design[0]; }
+
+}  // namespace
+
+TEST_CASE("search: design boundary finds each curb start's step height where striking turns into clearing, as plain runs either side show") {
+  const std::uint64_t seed = 7;
+  const auto particle = curb_particle(0.03);
+  std::vector<Trace> starts(3);
+  for (std::size_t k = 0; k < starts.size(); ++k) starts[k].index = k + 1;
+  BoundaryOptions options;
+  options.tolerance = 0.02;  // of the 0.02 m segment
+  options.threads = 2;
+  const DesignSegment segment{{0.02}, {0.04}};
+  const DesignBoundaries found = design_boundaries(particle, seed, starts, segment, set_step_height, touch_label("obstacle"), options);
+  REQUIRE(found.points.size() == starts.size());
+  CHECK(found.same_at_both_ends.empty());
+  for (const BoundaryPoint& point : found.points) {
+    CHECK(point.inside_label == "touches obstacle");
+    CHECK(point.outside_label == "never touches obstacle");
+    CHECK(std::abs(point.outside[0] - point.inside[0]) <= options.tolerance * 0.02 + 1e-15);
+    CHECK(point.point[0] > 0.02);
+    CHECK(point.point[0] < 0.04);
+    CHECK(point.differing_events == std::vector<std::string>{"obstacle/RF disappears"});
+    // The oracle: the plain Monte Carlo particle of each bracket end's step height, which samples
+    // the same start itself, strikes at the lower end and clears at the upper.
+    CHECK(touch_label("obstacle")(curb_particle(point.inside[0]).run(seed, point.index)) == "touches obstacle");
+    CHECK(touch_label("obstacle")(curb_particle(point.outside[0]).run(seed, point.index)) == "never touches obstacle");
+  }
+  CHECK_THROWS_WITH_AS(design_boundaries(particle, seed, starts, {{0.02}, {0.02}}, set_step_height, touch_label("obstacle"), options),
+                       doctest::Contains("same point"), std::invalid_argument);
 }
 
 TEST_CASE("search: --until-ci grows each group in batches until its interval is narrow, the same on 2 threads and when resumed") {
