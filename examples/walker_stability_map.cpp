@@ -2,7 +2,7 @@
 // (from 0) and the leg mass m1 (from 1.0); each cell is one walker started from its own walking
 // cycle and walked for 8 time units, coloured by how long it stays upright. Cells run in parallel.
 //
-// The boundary (--boundary). After the map, boundary search bisects between the nearest pairs of
+// The boundary (--boundary). After the map, boundary search bisects between the 8 nearest pairs of
 // cells that stay upright ("success") and fall ("failure"), to 0.02 cells, each point with its
 // normal (search::find_boundaries over (xcm, m1), in units of one cell); they go to
 // walker_boundary.csv. Through the nominal walker (xcm = 0, m1 = 1) it bisects up and down m1 to
@@ -108,6 +108,7 @@ void report_nominal_interval(const CellProblem& problem, const std::vector<searc
               bisected_edge[1], grid_edge[0], grid_edge[1]);
   std::printf("  robust change: m1 %+.4f (to the middle %.4f of the bisected interval; from the grid alone %+.4f)\n", middle - 1.0, middle,
               0.5 * (grid_edge[0] + grid_edge[1]) - 1.0);
+  std::fflush(stdout);
 }
 
 /// The boundary search of --boundary (see the file comment) into the run's folder; throws
@@ -116,9 +117,11 @@ void report_boundary(const io::FinishedRun& run, const CellProblem& problem, dou
   const std::vector<search::LabelledPoint> points = cell_points(run.traces);
   search::BoundaryOptions options;
   options.tolerance = 0.02;  // cells
-  options.max_pairs = 16;
+  options.max_pairs = 8;
   options.normal_step = 0.25;  // cells
+  options.normal_iterations = 1;
   options.threads = threads;
+  report_nominal_interval(problem, points, m1_step, options);
   const std::vector<search::BoundaryPoint> boundaries = search::find_boundaries(problem, points, {xcm_step, m1_step}, options);
   std::printf("walker boundary: %zu points between upright and falling cells (tolerance 0.02 cells; normals in cells, toward the second label)\n",
               boundaries.size());
@@ -136,7 +139,6 @@ void report_boundary(const io::FinishedRun& run, const CellProblem& problem, dou
     table << line;
   }
   if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
-  report_nominal_interval(problem, points, m1_step, options);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // (interval coverage over 30 seeds), boundary search against a plane and a circle, the curb's
 // switching step height against plain runs either side of it, and bit-reproducibility over thread
 // counts.
+#include <partrace/io/search_journal.hpp>
 #include <partrace/multibody/model_builder.hpp>
 #include <partrace/particle/ensemble.hpp>
 #include <partrace/robots/quadruped/quadruped.hpp>
@@ -17,7 +18,9 @@
 
 #include <doctest/doctest.h>
 
+#include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <span>
 #include <vector>
@@ -399,6 +402,61 @@ TEST_CASE("search: design boundary finds each curb start's step height where str
   }
   CHECK_THROWS_WITH_AS(design_boundaries(particle, seed, starts, {{0.02}, {0.02}}, set_step_height, touch_label("obstacle"), options),
                        doctest::Contains("same point"), std::invalid_argument);
+}
+
+namespace {
+
+// A limit state that raises `cancel` once it has computed `trip` margins, as Ctrl-C would.
+template <class L>
+struct TrippingLimitState {
+  const L& inner;
+  std::atomic<std::size_t>& computed;
+  std::atomic<bool>& cancel;
+  std::size_t trip;
+  std::size_t dimensions() const { return inner.dimensions(); }
+  double margin(std::span<const double> z, std::size_t index) const {
+    if (++computed >= trip) cancel.store(true);
+    return inner.margin(z, index);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("search: a subset simulation interrupted mid-level resumes from its journal to the same bits, simulating only the rest") {
+  Coaster::rail_end = 1.7;
+  const CoasterParticle particle = coaster();
+  const ParticleLimitState<CoasterParticle> limit_state(particle, 11);
+  SubsetSimulationOptions options;
+  options.samples_per_level = 200;
+  options.threads = 2;
+  const FailureProbability uninterrupted = subset_simulation(limit_state, options);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "partrace_test_search_journal.tsv";
+  std::atomic<std::size_t> computed{0};
+  std::atomic<bool> cancel{false};
+  const TrippingLimitState<ParticleLimitState<CoasterParticle>> tripping{limit_state, computed, cancel, 300};  // within the second level
+  {
+    io::SearchJournal journal(path, false);
+    CHECK_THROWS_AS(subset_simulation(io::JournaledLimitState(tripping, journal, &cancel), options), io::SearchInterrupted);
+    CHECK(journal.size() >= 300);
+    CHECK(journal.size() < uninterrupted.simulations);
+  }
+  const std::size_t before_resume = computed.load();
+  cancel.store(false);
+  io::SearchJournal journal(path, true);
+  const std::size_t kept = journal.size();
+  const TrippingLimitState<ParticleLimitState<CoasterParticle>> counting{limit_state, computed, cancel, std::size_t(-1)};
+  const FailureProbability resumed = subset_simulation(io::JournaledLimitState(counting, journal, &cancel), options);
+  CHECK(resumed.estimate == uninterrupted.estimate);
+  CHECK(resumed.cv == uninterrupted.cv);
+  CHECK(resumed.ci95.low == uninterrupted.ci95.low);
+  CHECK(resumed.simulations == uninterrupted.simulations);
+  REQUIRE(resumed.failing.size() == uninterrupted.failing.size());
+  for (std::size_t k = 0; k < resumed.failing.size(); ++k) {
+    CHECK(resumed.failing[k].index == uninterrupted.failing[k].index);
+    CHECK(resumed.failing[k].z == uninterrupted.failing[k].z);
+  }
+  CHECK(computed.load() - before_resume == uninterrupted.simulations - kept);
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("search: --until-ci grows each group in batches until its interval is narrow, the same on 2 threads and when resumed") {

@@ -281,7 +281,21 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
       }
     }
     if (search.method != "none") {
-      const std::vector<GroupSearch> searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options, experiment.boundary_label);
+      std::vector<GroupSearch> searches;
+      {
+        // Ctrl-C stops the search at its next evaluation; --resume continues it from the journal.
+        SearchJournal journal(options.out / "search_journal.tsv", resume);
+        detail::interrupted().store(false);
+        const detail::InterruptHandler interrupt_handler;
+        try {
+          searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options, experiment.boundary_label, &journal,
+                                  &detail::interrupted());
+        } catch (const SearchInterrupted&) {
+          std::cerr << program << ": interrupted during --search " << search.method << "; its " << journal.size() << " evaluations are kept in "
+                    << (options.out / "search_journal.tsv").string() << " (rerun with --resume to finish)\n";
+          return 130;
+        }
+      }
       add_search_results(options.out, searches);
       write_search_plots(options.out, traces, searches, experiment.plots.render);
       if (!options.quiet) {

@@ -9,9 +9,13 @@
 ///   - `boundary`: bisection between the nearest pairs of the group's traces with different
 ///     labels (`boundary_label`: outcomes, or e.g. whether the robot touches an obstacle; 8 pairs,
 ///     tolerance 0.02 standard deviations, one normal refinement).
-/// Every step is deterministic, so the results depend only on the seed and the options.
+/// Every step is deterministic, so the results depend only on the seed and the options. Given a
+/// journal (io/search_journal.hpp), every evaluation goes through it: a search interrupted through
+/// `cancel` (Ctrl-C in run_experiment) throws SearchInterrupted, and run again with the journal
+/// read back it continues where it stopped, to the same bits.
 
 #include <partrace/io/command_line.hpp>
+#include <partrace/io/search_journal.hpp>
 #include <partrace/io/search_output.hpp>
 #include <partrace/particle/ensemble.hpp>
 #include <partrace/search/cross_entropy.hpp>
@@ -19,6 +23,7 @@
 #include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/subset_simulation.hpp>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -33,7 +38,8 @@ namespace partrace::io {
 /// run's `traces`; throws std::invalid_argument when the method needs a margin the model lacks.
 template <class P>
 std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::vector<Trace>& traces, const SearchOptions& search,
-                                      const CommonOptions& options, const search::TraceLabeller& boundary_label = search::outcome_label) {
+                                      const CommonOptions& options, const search::TraceLabeller& boundary_label = search::outcome_label,
+                                      SearchJournal* journal = nullptr, const std::atomic<bool>* cancel = nullptr) {
   using Model = typename P::model_type;
   using Set = std::remove_cvref_t<decltype(std::declval<const P&>().distributions())>;
   std::vector<GroupSearch> results;
@@ -57,7 +63,9 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
         search::BoundaryOptions boundary;
         boundary.normal_iterations = 1;
         boundary.threads = static_cast<int>(options.threads);
-        result.boundaries = search::particle_boundaries(particle, ensemble.seed(), group_traces, boundary, boundary_label);
+        const search::ParticleBoundaryProblem<P> problem(particle, ensemble.seed(), boundary_label);
+        result.boundaries = journal ? search::trace_boundaries(JournaledBoundaryProblem(problem, *journal, cancel), group_traces, boundary)
+                                    : search::trace_boundaries(problem, group_traces, boundary);
         for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
       } else if constexpr (HasMargin<Model>) {
         const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());
@@ -70,7 +78,8 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
           subset.seed = ensemble.seed();
           subset.first_index = first_index;
           subset.threads = static_cast<int>(options.threads);
-          result.failure_probability = search::subset_simulation(limit_state, subset);
+          result.failure_probability = journal ? search::subset_simulation(JournaledLimitState(limit_state, *journal, cancel), subset)
+                                               : search::subset_simulation(limit_state, subset);
         } else {
           search::CrossEntropyOptions entropy;
           entropy.samples_per_level = per_level;
@@ -79,7 +88,8 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
           entropy.seed = ensemble.seed();
           entropy.first_index = first_index;
           entropy.threads = static_cast<int>(options.threads);
-          result.failure_probability = search::cross_entropy(limit_state, entropy);
+          result.failure_probability = journal ? search::cross_entropy(JournaledLimitState(limit_state, *journal, cancel), entropy)
+                                               : search::cross_entropy(limit_state, entropy);
         }
         for (const search::Sample& sample : result.failure_probability->failing) {
           result.failing.push_back({sample.index, sample.margin, particle.distributions().values(limit_state.params(sample.z))});

@@ -11,7 +11,9 @@
 #include <partrace/sampling/detail/field_parts.hpp>
 #include <partrace/search/boundary_search.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -120,13 +122,17 @@ class ParticleBoundaryProblem {
   TraceLabeller labeller_;
 };
 
-/// The boundaries between the labels of `traces` (particles of `particle` seeded with `seed`; by
-/// default their outcomes), with the contact differences between each boundary's sides; scales are
-/// each parameter's standard deviation over the traces (1 where it does not vary).
-template <class P>
-std::vector<BoundaryPoint> particle_boundaries(const P& particle, std::uint64_t seed, const std::vector<Trace>& traces,
-                                               const BoundaryOptions& options, TraceLabeller labeller = outcome_label) {
-  const ParticleBoundaryProblem<P> problem(particle, seed, std::move(labeller));
+/// A boundary problem over particles' flattened true parameters that can also trace a point
+/// (ParticleBoundaryProblem, or a wrapper of it that records its labels).
+template <class B>
+concept TracingBoundaryProblem = BoundaryProblem<B> && requires(const B& problem, std::span<const double> x, std::size_t index, const Trace& trace) {
+  { problem.trace(x, index) } -> std::convertible_to<Trace>;
+  { problem.label(trace) } -> std::convertible_to<std::string>;
+};
+
+/// The boundaries between the labels of `traces` under `problem` (see particle_boundaries).
+template <TracingBoundaryProblem B>
+std::vector<BoundaryPoint> trace_boundaries(const B& problem, const std::vector<Trace>& traces, const BoundaryOptions& options) {
   const std::size_t d = problem.dimensions();
   std::vector<LabelledPoint> points;
   for (const Trace& trace : traces) {
@@ -150,9 +156,19 @@ std::vector<BoundaryPoint> particle_boundaries(const P& particle, std::uint64_t 
   std::vector<BoundaryPoint> boundaries = find_boundaries(problem, points, scales, options);
   detail::parallel_for(boundaries.size(), options.threads, [&](std::size_t k) {
     BoundaryPoint& boundary = boundaries[k];
-    boundary.differing_events = differing_contacts(problem.trace(boundary.inside, boundary.index), problem.trace(boundary.outside, boundary.index));
+    boundary.differing_events = differing_contacts(problem.trace(std::span<const double>(boundary.inside), boundary.index),
+                                                   problem.trace(std::span<const double>(boundary.outside), boundary.index));
   });
   return boundaries;
+}
+
+/// The boundaries between the labels of `traces` (particles of `particle` seeded with `seed`; by
+/// default their outcomes), with the contact differences between each boundary's sides; scales are
+/// each parameter's standard deviation over the traces (1 where it does not vary).
+template <class P>
+std::vector<BoundaryPoint> particle_boundaries(const P& particle, std::uint64_t seed, const std::vector<Trace>& traces,
+                                               const BoundaryOptions& options, TraceLabeller labeller = outcome_label) {
+  return trace_boundaries(ParticleBoundaryProblem<P>(particle, seed, std::move(labeller)), traces, options);
 }
 
 }  // namespace partrace::search
