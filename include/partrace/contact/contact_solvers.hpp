@@ -528,11 +528,19 @@ class TolerantPgsContactSolver : public PgsContactSolver {
   explicit TolerantPgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, {.max_sweeps = 500, .tolerance = 1e-4}) {}
 };
 
+/// Projected Gauss-Seidel with 64 sweeps (its active-set solve tried after 8, 16, 32 and 64):
+/// the first stage of FastContactSolver, past which Lemke's method is the cheaper way to an answer
+/// (a walker's foot sliding into an impact can take PGS hundreds of sweeps).
+class QuickPgsContactSolver : public PgsContactSolver {
+ public:
+  explicit QuickPgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, {.max_sweeps = 64}) {}
+};
+
 /// The reference: Lemke's method, with projected Gauss-Seidel when Lemke fails its check.
 using ReferenceContactSolver = FallbackContactSolver<LemkeContactSolver, PgsContactSolver>;
-/// The fast choice: warm-started projected Gauss-Seidel with its active-set solve; Lemke's method
+/// The fast choice: warm-started projected Gauss-Seidel with its active-set solve (64 sweeps); Lemke's method
 /// when that does not converge; and, when neither meets its tolerance, TolerantPgsContactSolver.
-using FastContactSolver = FallbackContactSolver<PgsContactSolver, FallbackContactSolver<LemkeContactSolver, TolerantPgsContactSolver>>;
+using FastContactSolver = FallbackContactSolver<QuickPgsContactSolver, FallbackContactSolver<LemkeContactSolver, TolerantPgsContactSolver>>;
 /// What a TimeStepper and a Particle use unless told otherwise.
 using DefaultContactSolver = FastContactSolver;
 
