@@ -45,6 +45,33 @@ else()
   message(STATUS "partrace: three.js (libjs-three) not found; report.html will have no 3D replay")
 endif()
 
+# partrace::compiled: the same library with the bodies of its non-template functions compiled
+# once, into a static library, instead of in every translation unit (include/partrace/
+# compilation.hpp). The shipped examples and benchmarks use it; the tests compile the same sources
+# into their executable with their own flags. One translation unit per layer, each including the
+# layer's impl/all.ipp, which must list every .ipp of the layer.
+set(partrace_compiled_layers analysis contact geometry io multibody particle sampling search sim)
+set(partrace_compiled_sources "")
+foreach(layer IN LISTS partrace_compiled_layers)
+  set(layer_listing_file "${CMAKE_CURRENT_SOURCE_DIR}/include/partrace/${layer}/impl/all.ipp")
+  file(READ "${layer_listing_file}" layer_listing)
+  file(GLOB_RECURSE layer_definitions RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/include" CONFIGURE_DEPENDS
+       "${CMAKE_CURRENT_SOURCE_DIR}/include/partrace/${layer}/*.ipp")
+  foreach(definitions IN LISTS layer_definitions)
+    string(FIND "${layer_listing}" "#include <${definitions}>" listed)
+    if(listed EQUAL -1 AND NOT definitions MATCHES "/all\\.ipp$")
+      message(FATAL_ERROR "partrace: ${definitions} is not included by ${layer_listing_file}; partrace::compiled would miss its functions")
+    endif()
+  endforeach()
+  set(layer_source "${CMAKE_CURRENT_BINARY_DIR}/partrace_compiled/${layer}.cpp")
+  file(CONFIGURE OUTPUT "${layer_source}" CONTENT "#include <partrace/${layer}/impl/all.ipp>\n")
+  list(APPEND partrace_compiled_sources "${layer_source}")
+endforeach()
+add_library(partrace_compiled STATIC ${partrace_compiled_sources})
+add_library(partrace::compiled ALIAS partrace_compiled)
+target_compile_definitions(partrace_compiled PUBLIC PARTRACE_SEPARATE_COMPILATION)
+target_link_libraries(partrace_compiled PUBLIC partrace PRIVATE $<BUILD_INTERFACE:partrace_project_options>)
+
 install(DIRECTORY include/partrace DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS partrace EXPORT partraceTargets)
 

@@ -2,7 +2,7 @@ file(GLOB partrace_benchmark_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 foreach(source ${partrace_benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE partrace::partrace partrace_project_options)
+  target_link_libraries(${name} PRIVATE partrace::compiled partrace_project_options)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
 

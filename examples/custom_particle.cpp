@@ -4,7 +4,7 @@
 // particles fall, and the analysis says which parameter drives the falls.
 //
 //   custom_particle [--particles N --threads T --seed S --duration SECONDS --out DIR --quiet --resume --help]
-#include <partrace/partrace.hpp>
+#include <partrace/experiment.hpp>
 
 using namespace partrace;
 

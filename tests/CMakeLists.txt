@@ -28,6 +28,11 @@ if(PARTRACE_UNITY_TESTS)
   set_source_files_properties(main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 target_link_libraries(partrace_tests PRIVATE partrace::partrace partrace_project_options doctest::doctest)
+# The separately compiled definitions (../CMakeLists.txt), compiled here with the suites' own flags
+# (eigen_checks.hpp below must reach every use of Eigen), each as a translation unit of its own.
+target_sources(partrace_tests PRIVATE ${partrace_compiled_sources})
+set_source_files_properties(${partrace_compiled_sources} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_compile_definitions(partrace_tests PRIVATE PARTRACE_SEPARATE_COMPILATION)
 if(TARGET partrace::mjcf)
   # The MJCF suite: its fixtures, the project's MJCF scenes, and MuJoCo as the oracle when it is
   # installed (its sample models found through the libmujoco-samples package, see ../CMakeLists.txt).

@@ -40,6 +40,14 @@ void check_scene(const SceneResult& result) {
   CHECK(result.error() <= result.tolerance);
 }
 
+// For a scene whose closed form the engine meets to rounding: the scene's own (documented,
+// accuracy-report) tolerance, and `bound`, about a hundred times the error measured, so that a
+// regression far inside the documented tolerance still fails.
+void check_scene_to_rounding(const SceneResult& result, double bound) {
+  check_scene(result);
+  CHECK(result.error() <= bound);
+}
+
 }  // namespace
 
 TEST_CASE("scene 1: a box at rest on a plane for 10 s neither sinks, drifts nor moves") {
@@ -52,15 +60,17 @@ TEST_CASE("scene 2: a block sliding at 2 m/s with mu = 0.3 stops after v^2 / (2 
 
 TEST_CASE("scene 3: a block on an incline sticks below the friction angle and slides at g (sin - mu cos) above it") {
   check_scene(block_on_incline(0.2, 0.5));  // tan 0.2 = 0.20 < 0.5: sticks
-  check_scene(block_on_incline(0.5, 0.3));  // tan 0.5 = 0.55 > 0.3: slides
+  check_scene_to_rounding(block_on_incline(0.5, 0.3), 1e-12);  // tan 0.5 = 0.55 > 0.3: slides (measured 4e-15)
 }
 
-TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu cos) whatever the heading of the incline and the block") {
+TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu cos) whatever the heading of the incline and the block, "
+          "to 1e-10") {
   const double headings[] = {0.0, 0.3, 0.785, 1.1, 1.9, 2.6, 3.7, 5.1};
   int k = 0;
   for (const auto& [tilt, friction] : {std::pair{0.4, 0.3}, std::pair{0.6, 0.3}, std::pair{0.9, 0.6}}) {
     for (const double heading : headings) {
-      for (const SceneResult& result : turned_incline(tilt, friction, heading, 0.37 * k++)) check_scene(result);
+      // Measured: acceleration to 4e-15 relative, sideways drift to 2.4e-13 of the downhill speed.
+      for (const SceneResult& result : turned_incline(tilt, friction, heading, 0.37 * k++)) check_scene_to_rounding(result, 1e-10);
     }
   }
 }
@@ -68,7 +78,15 @@ TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu c
 TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu g) on its line whatever its heading") {
   int k = 0;
   for (const double heading : {0.0, 0.4, 0.785, 1.3, 2.2, 3.0, 4.4}) {
-    for (const SceneResult& result : sliding_block_heading(heading, 0.53 * k++)) check_scene(result);
+    // The stopping distance carries the time step's error (1.5e-3 relative); the sideways drift is at
+    // rounding (1.6e-13 of the distance).
+    for (const SceneResult& result : sliding_block_heading(heading, 0.53 * k++)) {
+      if (result.scene.find("sideways") != std::string::npos) {
+        check_scene_to_rounding(result, 1e-10);
+      } else {
+        check_scene(result);
+      }
+    }
   }
 }
 
@@ -76,8 +94,8 @@ TEST_CASE("local regularisation: a 1000 kg box beside a 1 mg pebble and a needle
   for (const SceneResult& result : mass_ratio_rest()) check_scene(result);
 }
 
-TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta) within 1 %") {
-  check_scene(rolling_sphere(0.2));
+TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta), to 3e-8 relative") {
+  check_scene_to_rounding(rolling_sphere(0.2), 3e-8);  // measured 2.75e-10
 }
 
 TEST_CASE("scene 5: a ball with restitution e bounces to e^2 of its height and with e = 0 stays down") {

@@ -3,6 +3,7 @@
 /// A trace's contact sequence: the shape pairs of its `begin` events in time order, with chatter
 /// folded away, and the edit distance between two sequences.
 
+#include <partrace/compilation.hpp>
 #include <partrace/particle/trace.hpp>
 
 #include <algorithm>
@@ -23,28 +24,8 @@ using ContactSequence = std::vector<std::string>;
 /// flickered (chatter) and continues the one before. Only contacts that begin within [`begin`,
 /// `end`] (s) enter it, e.g. one step of a walk; by default the whole trace (a contact that ended
 /// before `begin` can still make one inside it chatter).
-inline ContactSequence contact_sequence(const Trace& trace, double chatter_window, double begin = 0.0,
-                                        double end = std::numeric_limits<double>::infinity()) {
-  std::vector<std::size_t> order(trace.events.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return trace.events[a].time < trace.events[b].time; });
-  std::map<std::string, double> last_end_time;
-  ContactSequence sequence;
-  for (std::size_t i : order) {
-    const TraceEvent& event = trace.events[i];
-    if (event.kind == contact::ContactEventKind::end) {
-      last_end_time[event.pair()] = event.time;
-    } else if (event.kind == contact::ContactEventKind::begin) {
-      std::string pair = event.pair();
-      const auto ended = last_end_time.find(pair);
-      const bool chatter = ended != last_end_time.end() && event.time - ended->second <= chatter_window;
-      if (ended != last_end_time.end()) last_end_time.erase(ended);
-      if (!chatter && event.time >= begin && event.time <= end) sequence.push_back(std::move(pair));
-    }
-  }
-  return sequence;
-}
+PARTRACE_DECL ContactSequence contact_sequence(const Trace& trace, double chatter_window, double begin = 0.0,
+                                               double end = std::numeric_limits<double>::infinity());
 
 namespace detail {
 
@@ -87,19 +68,13 @@ std::size_t bounded_edit_distance(const std::vector<Token>& a, const std::vector
 
 /// The Levenshtein distance between `a` and `b` counted in pair tokens: the fewest insertions,
 /// deletions and substitutions of whole pairs that turn one into the other.
-inline std::size_t edit_distance(const ContactSequence& a, const ContactSequence& b) {
-  return detail::bounded_edit_distance(a, b, std::max(a.size(), b.size()));
-}
+PARTRACE_DECL std::size_t edit_distance(const ContactSequence& a, const ContactSequence& b);
 
 /// The sequence written as the paper writes it: `{RH/ground, LH/ground, RF/obstacle}`.
-inline std::string signature_text(const ContactSequence& sequence) {
-  std::string text = "{";
-  for (std::size_t i = 0; i < sequence.size(); ++i) {
-    if (i > 0) text += ", ";
-    text += sequence[i];
-  }
-  text += "}";
-  return text;
-}
+PARTRACE_DECL std::string signature_text(const ContactSequence& sequence);
 
 }  // namespace partrace::analysis
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/analysis/impl/contact_sequence.ipp>
+#endif

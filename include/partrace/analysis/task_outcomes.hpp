@@ -3,6 +3,7 @@
 /// Task-level divergence: how many traces of a group succeeded or failed (and of which kind), the
 /// success rate with its Wilson interval, and the time to failure (Kaplan-Meier, successes censored at their end).
 
+#include <partrace/compilation.hpp>
 #include <partrace/analysis/statistics.hpp>
 #include <partrace/analysis/survival.hpp>
 #include <partrace/analysis/trace_set.hpp>
@@ -27,36 +28,12 @@ struct OutcomeCounts {
 };
 
 /// Counts the outcomes of `traces`.
-inline OutcomeCounts count_outcomes(const TraceSet& traces) {
-  OutcomeCounts counts;
-  for (const Trace* trace : traces) {
-    switch (trace->outcome) {
-      case Outcome::success:
-        ++counts.success;
-        break;
-      case Outcome::failure:
-        ++counts.failure;
-        break;
-      case Outcome::numerical_failure:
-        ++counts.numerical_failure;
-        break;
-    }
-  }
-  return counts;
-}
+PARTRACE_DECL OutcomeCounts count_outcomes(const TraceSet& traces);
 
 /// How many task failures of `traces` there are of each kind: a failure's kind is its
 /// outcome_detail up to the first ": " (the class a model's failure_class puts there, e.g.
 /// "finger_tap"), or the whole detail when it has none ("base roll beyond pi/2").
-inline std::map<std::string, std::size_t> count_failure_kinds(const TraceSet& traces) {
-  std::map<std::string, std::size_t> kinds;
-  for (const Trace* trace : traces) {
-    if (trace->outcome != Outcome::failure) continue;
-    const std::string& detail = trace->outcome_detail;
-    ++kinds[detail.substr(0, detail.find(": "))];
-  }
-  return kinds;
-}
+PARTRACE_DECL std::map<std::string, std::size_t> count_failure_kinds(const TraceSet& traces);
 
 /// The task success rate. Numerical failures are left out of the denominator: they say the
 /// simulator could not go on, not that the robot failed its task, so counting them either way
@@ -67,13 +44,7 @@ struct SuccessRate {
 };
 
 /// The success rate of `counts`, numerical failures excluded.
-inline SuccessRate success_rate(const OutcomeCounts& counts) {
-  const std::size_t trials = counts.success + counts.failure;
-  SuccessRate result;
-  if (trials > 0) result.rate = static_cast<double>(counts.success) / static_cast<double>(trials);
-  result.ci95 = wilson_interval(counts.success, trials);
-  return result;
-}
+PARTRACE_DECL SuccessRate success_rate(const OutcomeCounts& counts);
 
 /// Time to failure of a group. A failure is observed at its end time; a success, and a numerical
 /// failure (the run stopped, but the robot had not failed), is censored at its end time.
@@ -84,15 +55,10 @@ struct TimeToFailure {
 };
 
 /// The time to failure of `traces`.
-inline TimeToFailure time_to_failure(const TraceSet& traces) {
-  std::vector<SurvivalObservation> observations;
-  observations.reserve(traces.size());
-  for (const Trace* trace : traces) observations.push_back({trace->end_time, trace->outcome == Outcome::failure});
-  TimeToFailure result;
-  result.survival = kaplan_meier(std::move(observations));
-  result.mean = restricted_mean(result.survival);
-  result.median = median_survival(result.survival);
-  return result;
-}
+PARTRACE_DECL TimeToFailure time_to_failure(const TraceSet& traces);
 
 }  // namespace partrace::analysis
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/analysis/impl/task_outcomes.ipp>
+#endif

@@ -3,6 +3,7 @@
 /// `TraceSet`: the traces one analysis looks at (usually one group), held by pointer, and the
 /// split of an ensemble's traces into its groups.
 
+#include <partrace/compilation.hpp>
 #include <partrace/particle/trace.hpp>
 
 #include <algorithm>
@@ -17,12 +18,7 @@ namespace partrace::analysis {
 using TraceSet = std::vector<const Trace*>;
 
 /// Every trace of `traces`, in order.
-inline TraceSet all_traces(const std::vector<Trace>& traces) {
-  TraceSet set;
-  set.reserve(traces.size());
-  for (const Trace& trace : traces) set.push_back(&trace);
-  return set;
-}
+PARTRACE_DECL TraceSet all_traces(const std::vector<Trace>& traces);
 
 /// The traces of one group.
 struct TraceGroup {
@@ -33,24 +29,10 @@ struct TraceGroup {
 
 /// Splits `traces` by Trace::group, in ascending group id; within a group, traces are in
 /// ascending particle index.
-inline std::vector<TraceGroup> split_by_group(const std::vector<Trace>& traces) {
-  std::map<int, TraceGroup> groups;
-  for (const Trace& trace : traces) {
-    auto [entry, inserted] = groups.try_emplace(trace.group);
-    if (inserted) {
-      entry->second.group = trace.group;
-      entry->second.name = trace.group_name;
-    }
-    entry->second.traces.push_back(&trace);
-  }
-  std::vector<TraceGroup> result;
-  result.reserve(groups.size());
-  for (auto& [id, group] : groups) {
-    std::stable_sort(group.traces.begin(), group.traces.end(),
-                     [](const Trace* a, const Trace* b) { return a->index < b->index; });
-    result.push_back(std::move(group));
-  }
-  return result;
-}
+PARTRACE_DECL std::vector<TraceGroup> split_by_group(const std::vector<Trace>& traces);
 
 }  // namespace partrace::analysis
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/analysis/impl/trace_set.ipp>
+#endif

@@ -3,6 +3,7 @@
 /// The polyhedral Coulomb cone: tangent bases, edge directions and the friction polygon with its
 /// projection, the one place the solvers take the friction model from.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/frames.hpp>
 
 #include <algorithm>
@@ -15,17 +16,10 @@ namespace partrace::contact {
 
 /// Two unit tangents completing `normal` (unit) to a right-handed frame (t1, t2, n). The choice is
 /// a fixed function of the normal, so the same contact always gets the same tangents.
-inline void tangent_basis(const Vector3& normal, Vector3& t1, Vector3& t2) {
-  const Vector3 helper = std::abs(normal.x()) < 0.57 ? Vector3::UnitX() : Vector3::UnitY();
-  t1 = helper.cross(normal).normalized();
-  t2 = normal.cross(t1);
-}
+PARTRACE_DECL void tangent_basis(const Vector3& normal, Vector3& t1, Vector3& t2);
 
 /// Direction of edge `j` of a cone with `edges` edges, as (cos, sin) in the (t1, t2) basis.
-inline Eigen::Vector2d cone_edge(int j, int edges) {
-  const double angle = 2.0 * M_PI * static_cast<double>(j) / static_cast<double>(edges);
-  return {std::cos(angle), std::sin(angle)};
-}
+PARTRACE_DECL Eigen::Vector2d cone_edge(int j, int edges);
 
 /// The friction polygon of a cone with `edges` edges: the regular polygon inscribed in the circle
 /// of radius mu * normal impulse whose vertices point along cone_edge(j). Its directions are
@@ -36,13 +30,7 @@ class FrictionPolygon {
   static constexpr int max_edges = 64;
 
   /// Throws std::invalid_argument unless 3 <= edges <= max_edges.
-  explicit FrictionPolygon(int edges) : edges_(edges), apothem_(std::cos(M_PI / edges)) {
-    if (edges < 3 || edges > max_edges) throw std::invalid_argument("FrictionPolygon: edges = " + std::to_string(edges) + "; need 3 to 64");
-    for (int j = 0; j < edges; ++j) {
-      vertices_[j] = cone_edge(j, edges);
-      outward_normals_[j] = cone_edge(2 * j + 1, 2 * edges);
-    }
-  }
+  explicit FrictionPolygon(int edges);
 
   int edges() const { return edges_; }                                         ///< number of edges
   const Eigen::Vector2d& vertex(int j) const { return vertices_[j]; }          ///< unit vertex j (cos, sin)
@@ -58,51 +46,20 @@ class FrictionPolygon {
   };
   /// Classifies `f` (in the polygon or on its boundary) with the relative tolerance `slack`: on the
   /// boundary when within slack * limit of it, at a vertex when within slack of an end of its edge.
-  Place place(const Eigen::Vector2d& f, double limit, double slack) const {
-    const int facing = facing_edge(f);
-    if (outward_normals_[facing].dot(f) < (1.0 - slack) * limit * apothem_) return {Place::inside, 0};
-    const Eigen::Vector2d a = limit * vertices_[facing];
-    const Eigen::Vector2d edge = limit * vertices_[(facing + 1) % edges_] - a;
-    const double s = (f - a).dot(edge) / edge.squaredNorm();
-    if (s <= slack) return {Place::vertex, facing};
-    if (s >= 1.0 - slack) return {Place::vertex, (facing + 1) % edges_};
-    return {Place::edge, facing};
-  }
+  Place place(const Eigen::Vector2d& f, double limit, double slack) const;
 
   /// Euclidean projection of the tangential impulse `f` (N s, in the (t1, t2) basis) onto the
   /// polygon of radius `limit` (mu times the normal impulse; none when limit <= 0). Outside the
   /// polygon, the nearest point lies on the edge whose outward normal is most aligned with f (the
   /// edge of f's angular sector), clamped to that edge's ends.
-  Eigen::Vector2d project(const Eigen::Vector2d& f, double limit) const {
-    if (limit <= 0.0) return Eigen::Vector2d::Zero();
-    const int facing = facing_edge(f);
-    if (outward_normals_[facing].dot(f) <= limit * apothem_) return f;
-    const Eigen::Vector2d a = limit * vertices_[facing];
-    const Eigen::Vector2d edge = limit * vertices_[(facing + 1) % edges_] - a;
-    const double s = std::clamp((f - a).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
-    return a + s * edge;
-  }
+  Eigen::Vector2d project(const Eigen::Vector2d& f, double limit) const;
 
   /// True when `f` lies in the polygon of radius `limit` (boundary included).
-  bool contains(const Eigen::Vector2d& f, double limit) const {
-    if (limit <= 0.0) return f.isZero(0.0);
-    return outward_normals_[facing_edge(f)].dot(f) <= limit * apothem_;
-  }
+  bool contains(const Eigen::Vector2d& f, double limit) const;
 
  private:
   // The edge whose outward normal is most aligned with f.
-  int facing_edge(const Eigen::Vector2d& f) const {
-    int facing = 0;
-    double reach = outward_normals_[0].dot(f);
-    for (int j = 1; j < edges_; ++j) {
-      const double along = outward_normals_[j].dot(f);
-      if (along > reach) {
-        reach = along;
-        facing = j;
-      }
-    }
-    return facing;
-  }
+  int facing_edge(const Eigen::Vector2d& f) const;
 
   int edges_;
   double apothem_;  // distance of each edge from the centre, for radius 1
@@ -118,3 +75,7 @@ inline Eigen::Vector2d project_onto_friction_polygon(const Eigen::Vector2d& f, d
 }
 
 }  // namespace partrace::contact
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/contact/impl/friction_cone.ipp>
+#endif

@@ -12,6 +12,7 @@
 /// contact either pushes or separates, never both. `LemkeSolver` reports an `LcpResult` and
 /// measures its answer with `complementarity_residual`.
 
+#include <partrace/compilation.hpp>
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -77,32 +78,12 @@ struct LcpResult {
 namespace detail {
 
 /// Shortest decimal text that reads back as `value` (e.g. "1e-12"), for error messages.
-inline std::string format_number(double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return std::string(buffer.data(), result.ptr);
-}
+PARTRACE_DECL std::string format_number(double value);
 
 /// Throws std::invalid_argument unless M is square and q and z both have M's row count; the
 /// message starts with `caller` and names the offending argument and the sizes involved.
-inline void check_lcp_sizes(std::string_view caller, const Eigen::Ref<const Eigen::MatrixXd>& M,
-                            Eigen::Index q_size, Eigen::Index z_size) {
-  const auto shape_of_M = [&] {
-    return std::to_string(M.rows()) + " x " + std::to_string(M.cols());
-  };
-  if (M.rows() != M.cols()) {
-    throw std::invalid_argument(std::string(caller) + ": M is " + shape_of_M() +
-                                ", expected a square matrix");
-  }
-  if (q_size != M.rows()) {
-    throw std::invalid_argument(std::string(caller) + ": q has size " + std::to_string(q_size) +
-                                ", M is " + shape_of_M());
-  }
-  if (z_size != M.rows()) {
-    throw std::invalid_argument(std::string(caller) + ": z has size " + std::to_string(z_size) +
-                                ", M is " + shape_of_M());
-  }
-}
+PARTRACE_DECL void check_lcp_sizes(std::string_view caller, const Eigen::Ref<const Eigen::MatrixXd>& M,
+                            Eigen::Index q_size, Eigen::Index z_size);
 
 }  // namespace detail
 
@@ -130,3 +111,7 @@ inline void check_lcp_sizes(std::string_view caller, const Eigen::Ref<const Eige
 }
 
 }  // namespace partrace::contact
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/contact/impl/lcp.ipp>
+#endif

@@ -3,6 +3,7 @@
 /// The broad phase: which candidate pairs of a CollisionModel have overlapping world bounding
 /// boxes at the current poses. Its buffers are sized once, so `update` never allocates.
 
+#include <partrace/compilation.hpp>
 #include <partrace/geometry/aabb.hpp>
 #include <partrace/geometry/collision_model.hpp>
 
@@ -30,24 +31,7 @@ class BroadPhase {
   /// whenever their shapes are closer than `margin` (m, >= 0), and lists the candidate pairs whose
   /// boxes overlap. Returns that list. Throws std::invalid_argument if `model` is not the one
   /// this workspace was sized for or the number of poses is wrong.
-  const std::vector<GeomPair>& update(const CollisionModel& model, std::span<const Transform> geom_poses, double margin) {
-    const std::vector<GeomPair>& candidates = model.candidate_pairs();
-    if (geom_poses.size() != aabbs_.size() || model.geoms().size() != aabbs_.size() || candidates.size() != candidate_count_) {
-      throw std::invalid_argument("BroadPhase::update: sized for " + std::to_string(aabbs_.size()) + " geoms and " +
-                                  std::to_string(candidate_count_) + " candidate pairs, got " +
-                                  std::to_string(geom_poses.size()) + " poses for a model with " +
-                                  std::to_string(model.geoms().size()) + " geoms and " +
-                                  std::to_string(candidates.size()) + " candidate pairs");
-    }
-    if (!(margin >= 0.0)) throw std::invalid_argument("BroadPhase::update: margin must be non-negative");
-    const std::vector<Geom>& geoms = model.geoms();
-    for (std::size_t g = 0; g < aabbs_.size(); ++g) aabbs_[g] = world_aabb(geoms[g].shape, geom_poses[g]).inflated(0.5 * margin);
-    overlapping_pairs_.clear();
-    for (const GeomPair& pair : candidates) {
-      if (aabbs_[pair.a].overlaps(aabbs_[pair.b])) overlapping_pairs_.push_back(pair);
-    }
-    return overlapping_pairs_;
-  }
+  const std::vector<GeomPair>& update(const CollisionModel& model, std::span<const Transform> geom_poses, double margin);
 
   /// World bounding boxes (m) of the geoms, inflated by margin / 2; filled by update().
   const std::vector<Aabb>& aabbs() const { return aabbs_; }
@@ -62,3 +46,7 @@ class BroadPhase {
 };
 
 }  // namespace partrace::geometry
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/geometry/impl/broad_phase.ipp>
+#endif

@@ -11,6 +11,7 @@
 /// - witness points satisfy `point_on_b = point_on_a + distance * normal`, and a contact's
 ///   `position` is their midpoint.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/frames.hpp>
 
 #include <array>
@@ -37,17 +38,7 @@ struct ContactManifold {
   int count = 0;                            ///< number of valid points
 
   /// Adds `point`; when full, it replaces the shallowest point if it is deeper than that one.
-  void add(const ContactPoint& point) {
-    if (count < capacity) {
-      points[count++] = point;
-      return;
-    }
-    int shallowest = 0;
-    for (int i = 1; i < capacity; ++i) {
-      if (points[i].distance > points[shallowest].distance) shallowest = i;
-    }
-    if (point.distance < points[shallowest].distance) points[shallowest] = point;
-  }
+  void add(const ContactPoint& point);
 
   /// Removes every point.
   void clear() { count = 0; }
@@ -56,13 +47,7 @@ struct ContactManifold {
   bool empty() const { return count == 0; }
 
   /// The point with the smallest distance; the manifold must not be empty.
-  const ContactPoint& deepest() const {
-    int best = 0;
-    for (int i = 1; i < count; ++i) {
-      if (points[i].distance < points[best].distance) best = i;
-    }
-    return points[best];
-  }
+  const ContactPoint& deepest() const;
 
   /// The valid points, for range-for loops.
   const ContactPoint* begin() const { return points.data(); }
@@ -84,3 +69,7 @@ struct DistanceResult {
 };
 
 }  // namespace partrace::geometry
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/geometry/impl/contact_point.ipp>
+#endif

@@ -7,6 +7,7 @@
 /// pair (convex_pair.hpp: GJK when apart, MPR when overlapping). Conventions are those of
 /// contact_point.hpp: world frame, metres, normals from A toward B. Nothing here allocates.
 
+#include <partrace/compilation.hpp>
 #include <partrace/geometry/box_box.hpp>
 #include <partrace/geometry/contact_point.hpp>
 #include <partrace/geometry/convex_pair.hpp>
@@ -73,26 +74,17 @@ DistanceResult shape_signed_distance(const A& a, const Transform& X_WA, const B&
 /// `b` at `X_WB` whose signed distance is below `margin` (m, >= 0; points with 0 <= distance <
 /// margin are speculative contacts for a velocity-level solver). Two half-spaces give nothing.
 /// Throws std::invalid_argument if `margin` is negative or not a number.
-inline void collide(const Shape& a, const Transform& X_WA, const Shape& b, const Transform& X_WB, double margin,
-                    ContactManifold& out) {
-  if (!(margin >= 0.0)) {
-    std::ostringstream message;
-    message << "collide: margin must be non-negative, got " << margin;
-    throw std::invalid_argument(message.str());
-  }
-  out.clear();
-  std::visit([&](const auto& shape_a, const auto& shape_b) { detail::collide_shapes(shape_a, X_WA, shape_b, X_WB, margin, out); },
-             a, b);
-}
+PARTRACE_DECL void collide(const Shape& a, const Transform& X_WA, const Shape& b, const Transform& X_WB, double margin,
+                           ContactManifold& out);
 
 /// The signed distance of shape `a` at `X_WA` and shape `b` at `X_WB`, with witness points and
 /// the normal from A toward B (world, m): exact for the closed-form pairs and for separated
 /// shapes (GJK), MPR's estimate for overlapping general convex pairs; for penetrating boxes, the
 /// deepest point of the clipped contact patch. Throws std::invalid_argument when both are half-spaces.
-inline DistanceResult signed_distance(const Shape& a, const Transform& X_WA, const Shape& b, const Transform& X_WB) {
-  return std::visit(
-      [&](const auto& shape_a, const auto& shape_b) { return detail::shape_signed_distance(shape_a, X_WA, shape_b, X_WB); },
-      a, b);
-}
+PARTRACE_DECL DistanceResult signed_distance(const Shape& a, const Transform& X_WA, const Shape& b, const Transform& X_WB);
 
 }  // namespace partrace::geometry
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/geometry/impl/narrow_phase.ipp>
+#endif

@@ -9,6 +9,7 @@
 /// sphere, which keeps GJK exact on them; `detail::core_support` and `detail::sweep_radius`
 /// give that split.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/frames.hpp>
 
 #include <cmath>
@@ -27,20 +28,11 @@ namespace partrace::geometry {
 namespace detail {
 
 /// Throws std::invalid_argument "`shape`: `field` must be positive and finite, got `value`".
-inline void require_positive(double value, std::string_view shape, std::string_view field) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    std::ostringstream message;
-    message << shape << ": " << field << " must be positive and finite, got " << value;
-    throw std::invalid_argument(message.str());
-  }
-}
+PARTRACE_DECL void require_positive(double value, std::string_view shape, std::string_view field);
 
 /// Throws std::invalid_argument unless each component of `vector` is positive and finite,
 /// naming the component ("Box: size.y must be ...").
-inline void require_positive(const Vector3& vector, std::string_view shape, std::string_view field) {
-  static constexpr std::string_view component[] = {".x", ".y", ".z"};
-  for (int i = 0; i < 3; ++i) require_positive(vector(i), shape, std::string(field) + std::string(component[i]));
-}
+PARTRACE_DECL void require_positive(const Vector3& vector, std::string_view shape, std::string_view field);
 
 }  // namespace detail
 
@@ -49,11 +41,7 @@ struct Sphere {
   double radius = 0.0;  ///< m, > 0
 
   /// A validated sphere; throws std::invalid_argument naming the radius if it is not positive.
-  static Sphere make(double radius) {
-    const Sphere sphere{radius};
-    sphere.validate();
-    return sphere;
-  }
+  static Sphere make(double radius);
   /// Throws std::invalid_argument unless the fields describe a real sphere.
   void validate() const { detail::require_positive(radius, "Sphere", "radius"); }
 };
@@ -63,16 +51,9 @@ struct Box {
   Vector3 half_extents = Vector3::Zero();  ///< half edge lengths along x, y, z (m), each > 0
 
   /// A validated box from its half edge lengths (m).
-  static Box make(const Vector3& half_extents) {
-    const Box box{half_extents};
-    box.validate();
-    return box;
-  }
+  static Box make(const Vector3& half_extents);
   /// A validated box from its full edge lengths (m); errors name `size`.
-  static Box from_size(const Vector3& size) {
-    detail::require_positive(size, "Box", "size");
-    return Box{0.5 * size};
-  }
+  static Box from_size(const Vector3& size);
   /// Throws std::invalid_argument unless every half extent is positive and finite.
   void validate() const { detail::require_positive(half_extents, "Box", "half_extents"); }
 };
@@ -83,16 +64,9 @@ struct Cylinder {
   double half_length = 0.0;  ///< half the length along z (m), > 0
 
   /// A validated cylinder of `radius` and `half_length` (m).
-  static Cylinder make(double radius, double half_length) {
-    const Cylinder cylinder{radius, half_length};
-    cylinder.validate();
-    return cylinder;
-  }
+  static Cylinder make(double radius, double half_length);
   /// Throws std::invalid_argument unless radius and half length are positive and finite.
-  void validate() const {
-    detail::require_positive(radius, "Cylinder", "radius");
-    detail::require_positive(half_length, "Cylinder", "half_length");
-  }
+  void validate() const;
 };
 
 /// The points within `radius` of the segment from (0, 0, -half_length) to (0, 0, +half_length).
@@ -101,20 +75,9 @@ struct Capsule {
   double half_length = 0.0;  ///< half the segment length along z (m), >= 0 (0 is a sphere)
 
   /// A validated capsule of `radius` and `half_length` (m).
-  static Capsule make(double radius, double half_length) {
-    const Capsule capsule{radius, half_length};
-    capsule.validate();
-    return capsule;
-  }
+  static Capsule make(double radius, double half_length);
   /// Throws std::invalid_argument unless the radius is positive and the half length non-negative.
-  void validate() const {
-    detail::require_positive(radius, "Capsule", "radius");
-    if (!(std::isfinite(half_length) && half_length >= 0.0)) {
-      std::ostringstream message;
-      message << "Capsule: half_length must be non-negative and finite, got " << half_length;
-      throw std::invalid_argument(message.str());
-    }
-  }
+  void validate() const;
 };
 
 /// The solid z <= 0 of its frame; its boundary is the plane z = 0 and its outward normal +z.
@@ -129,11 +92,7 @@ struct DiskEdge {
   double radius = 0.0;  ///< m, > 0
 
   /// A validated disk edge of `radius` (m).
-  static DiskEdge make(double radius) {
-    const DiskEdge disk{radius};
-    disk.validate();
-    return disk;
-  }
+  static DiskEdge make(double radius);
   /// Throws std::invalid_argument unless the radius is positive and finite.
   void validate() const { detail::require_positive(radius, "DiskEdge", "radius"); }
 };
@@ -147,48 +106,21 @@ struct Convex {
   double bounding_radius = 0.0;
 
   /// A validated convex shape; see `validate`.
-  static Convex make(std::function<Vector3(const Vector3& direction)> support, double bounding_radius) {
-    Convex convex{std::move(support), bounding_radius};
-    convex.validate();
-    return convex;
-  }
+  static Convex make(std::function<Vector3(const Vector3& direction)> support, double bounding_radius);
   /// Throws std::invalid_argument if the support function is empty, the bounding radius is not
   /// positive, or a support point along one of the six axis directions is not finite or lies
   /// outside the bounding sphere.
-  void validate() const {
-    if (!support) throw std::invalid_argument("Convex: support must be a callable, got an empty function");
-    detail::require_positive(bounding_radius, "Convex", "bounding_radius");
-    static constexpr std::string_view axis_name[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-    for (int k = 0; k < 6; ++k) {
-      const Vector3 direction = (k % 2 == 0 ? 1.0 : -1.0) * Vector3::Unit(k / 2);
-      const Vector3 point = support(direction);
-      if (!point.allFinite() || point.norm() > bounding_radius * (1.0 + 1e-9)) {
-        std::ostringstream message;
-        message << "Convex: support(" << axis_name[k] << ") = (" << point.transpose()
-                << ") is not finite or lies outside bounding_radius " << bounding_radius;
-        throw std::invalid_argument(message.str());
-      }
-    }
-  }
+  void validate() const;
 };
 
 /// Any collision shape.
 using Shape = std::variant<Sphere, Box, Cylinder, Capsule, HalfSpace, DiskEdge, Convex>;
 
 /// Throws std::invalid_argument (naming the shape and field) unless `shape` is valid.
-inline void validate(const Shape& shape) {
-  std::visit(
-      [](const auto& s) {
-        if constexpr (!std::is_same_v<std::decay_t<decltype(s)>, HalfSpace>) s.validate();
-      },
-      shape);
-}
+PARTRACE_DECL void validate(const Shape& shape);
 
 /// Lower-case name of the kind of `shape`, e.g. "half-space", for messages.
-inline std::string_view shape_name(const Shape& shape) {
-  static constexpr std::string_view names[] = {"sphere", "box", "cylinder", "capsule", "half-space", "disk edge", "convex"};
-  return names[shape.index()];
-}
+PARTRACE_DECL std::string_view shape_name(const Shape& shape);
 
 namespace detail {
 
@@ -200,19 +132,11 @@ inline Vector3 core_support(const Capsule& capsule, const Vector3& direction) {
   return {0.0, 0.0, direction.z() >= 0.0 ? capsule.half_length : -capsule.half_length};
 }
 
-inline Vector3 core_support(const Box& box, const Vector3& direction) {
-  const Vector3& h = box.half_extents;
-  return {direction.x() >= 0.0 ? h.x() : -h.x(), direction.y() >= 0.0 ? h.y() : -h.y(),
-          direction.z() >= 0.0 ? h.z() : -h.z()};
-}
+PARTRACE_DECL Vector3 core_support(const Box& box, const Vector3& direction);
 
 /// The point of a circle of `radius` in the plane at height `z` (axis z) farthest along
 /// `direction`; along the axis every point of the face supports, and the centre is returned.
-inline Vector3 rim_support(double radius, double z, const Vector3& direction) {
-  const double planar = std::hypot(direction.x(), direction.y());
-  if (!(planar > 0.0)) return {0.0, 0.0, z};
-  return {radius * direction.x() / planar, radius * direction.y() / planar, z};
-}
+PARTRACE_DECL Vector3 rim_support(double radius, double z, const Vector3& direction);
 
 inline Vector3 core_support(const Cylinder& cylinder, const Vector3& direction) {
   return rim_support(cylinder.radius, direction.z() >= 0.0 ? cylinder.half_length : -cylinder.half_length, direction);
@@ -255,17 +179,7 @@ inline double bounding_radius_of(const Convex& c) { return c.bounding_radius; }
 
 /// The point (shape frame, m) of `shape` farthest along `direction_in_shape_frame`. Throws
 /// std::invalid_argument for a half-space, which is unbounded.
-inline Vector3 support(const Shape& shape, const Vector3& direction_in_shape_frame) {
-  return std::visit(
-      [&](const auto& s) -> Vector3 {
-        if constexpr (std::is_same_v<std::decay_t<decltype(s)>, HalfSpace>) {
-          throw std::invalid_argument("support: a half-space is unbounded and has no support point");
-        } else {
-          return detail::full_support(s, direction_in_shape_frame);
-        }
-      },
-      shape);
-}
+PARTRACE_DECL Vector3 support(const Shape& shape, const Vector3& direction_in_shape_frame);
 
 /// Radius (m) of a sphere about the shape-frame origin containing the shape; infinity for a half-space.
 inline double bounding_radius(const Shape& shape) {
@@ -273,3 +187,7 @@ inline double bounding_radius(const Shape& shape) {
 }
 
 }  // namespace partrace::geometry
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/geometry/impl/shapes.ipp>
+#endif

@@ -13,45 +13,47 @@
 ///                             [](const io::CommonOptions& options) { return make_ensemble(options); });
 /// }
 /// ```
+///
+/// The template is a thin shell: it wraps the ensemble's particle-dependent operations in an
+/// `ExperimentEnsemble` and hands them to the driver, `run_experiment_driver`, whose body does not
+/// depend on the particle type (compiled once with PARTRACE_SEPARATE_COMPILATION).
 
-#include <partrace/analysis.hpp>
+#include <partrace/compilation.hpp>
+#include <partrace/analysis/analysis_options.hpp>
+#include <partrace/analysis/group_report.hpp>
 #include <partrace/io/command_line.hpp>
-#include <partrace/io/html_report.hpp>
-#include <partrace/io/output_folder.hpp>
-#include <partrace/io/pose_file.hpp>
-#include <partrace/io/progress.hpp>
+#include <partrace/io/plots.hpp>
 #include <partrace/io/search_run.hpp>
 #include <partrace/particle/ensemble.hpp>
+#include <partrace/search/particle_boundaries.hpp>
 #include <partrace/search/stopping_rule.hpp>
 #ifdef PARTRACE_WITH_MPI
 #include <partrace/io/mpi_ensemble.hpp>
 #endif
 
+#include <nlohmann/json.hpp>
+
 #include <atomic>
-#include <csignal>
-#include <exception>
+#include <cstddef>
 #include <filesystem>
 #include <functional>
-#include <iostream>
 #include <optional>
-#include <sstream>
-#include <set>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
-
-#include <unistd.h>
 
 namespace partrace::io {
 
-/// What a binary says about its experiment.
 /// What an experiment's own post-run step is given: the finished run.
 struct FinishedRun {
-  const std::filesystem::path& folder;             ///< the output folder
-  const std::vector<Trace>& traces;                ///< every trace of the run (resumed ones too), in index order
+  const std::filesystem::path& folder;                ///< the output folder
+  const std::vector<Trace>& traces;                   ///< every trace of the run (resumed ones too), in index order
   const std::vector<analysis::GroupReport>& reports;  ///< the analysis of each group, as in summary.json
-  const analysis::AnalysisOptions& analysis;       ///< the options it was made with
+  const analysis::AnalysisOptions& analysis;          ///< the options it was made with
 };
 
+/// What a binary says about its experiment.
 struct Experiment {
   std::string name;                         ///< e.g. "passive_walker": names the run in summary.json
   std::string summary;                      ///< one sentence for the usage text
@@ -68,36 +70,42 @@ struct Experiment {
   search::TraceLabeller boundary_label = search::outcome_label;
 };
 
-namespace detail {
-inline std::atomic<bool>& interrupted() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-extern "C" inline void on_interrupt(int) { interrupted().store(true); }
-
-/// Installs the Ctrl-C handler that asks the ensemble to stop, and puts the previous one back
-/// when it goes out of scope, however the run ends.
-class InterruptHandler {
- public:
-  InterruptHandler() : previous_(std::signal(SIGINT, on_interrupt)) {}
-  InterruptHandler(const InterruptHandler&) = delete;
-  InterruptHandler& operator=(const InterruptHandler&) = delete;
-  ~InterruptHandler() { std::signal(SIGINT, previous_); }
-
- private:
-  void (*previous_)(int);
+/// This process's place among the MPI ranks of a distributed run (rank 0 of 1 otherwise).
+struct RankLayout {
+  int rank = 0;  ///< this process's rank
+  int size = 1;  ///< number of ranks
 };
 
-/// Bytes of memory on this machine (0 when the system does not say).
-inline double physical_memory_bytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES);
-  const long page_size = sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && page_size > 0 ? static_cast<double>(pages) * static_cast<double>(page_size) : 0.0;
-}
+/// What run_experiment's driver needs of the ensemble it runs, whatever its particle type.
+struct ExperimentEnsemble {
+  /// One group: its name and its number of particles.
+  struct Group {
+    std::string name;
+    std::size_t particles = 0;
+  };
+  std::vector<Group> groups;  ///< the groups, in order
+  std::size_t size = 0;       ///< particles in all groups
+  /// Runs the ensemble (Ensemble::run).
+  std::function<std::vector<Trace>(const Execution&)> run;
+  /// Grows the groups until their intervals are narrow (search::run_until_interval), given the
+  /// traces of an earlier run.
+  std::function<std::vector<Trace>(const search::StoppingRule&, const Execution&, const std::vector<Trace>&)> run_until_interval;
+  /// This rank's share over MPI, with rank 0 gathering every trace (io/mpi_ensemble.hpp); empty
+  /// without PARTRACE_WITH_MPI.
+  std::function<std::vector<Trace>(const Execution&)> run_distributed;
+  /// The --search step (io::run_searches) on the run's traces.
+  std::function<std::vector<GroupSearch>(const std::vector<Trace>&, const SearchOptions&, const CommonOptions&, const search::TraceLabeller&,
+                                         SearchJournal*, const std::atomic<bool>*)>
+      run_searches;
+};
 
-/// Bytes an ensemble holds per particle at least, whatever its model: the trace's slot and
-/// bookkeeping (its telemetry and events come on top).
-inline constexpr double bytes_per_particle_at_least = 512.0;
+/// How the driver starts and ends MPI; every member is empty without PARTRACE_WITH_MPI.
+struct RankControl {
+  std::function<RankLayout()> start;     ///< initialises MPI when needed, once the command line is parsed
+  std::function<void(int status)> abort;  ///< ends every rank of the job with `status`
+};
+
+namespace detail {
 
 /// `ensemble` with every group's particle recording no body poses (`--poses none`, and the
 /// searches, whose traces go to no replay); the traces are otherwise the same bits.
@@ -112,27 +120,27 @@ Ensemble<P> without_pose_recording(const Ensemble<P>& ensemble) {
   return copy;
 }
 
+/// Bytes an ensemble holds per particle at least, whatever its model: the trace's slot and
+/// bookkeeping (its telemetry and events come on top).
+inline constexpr double bytes_per_particle_at_least = 512.0;
+
 /// Throws std::invalid_argument when `particles` traces cannot fit in this machine's memory,
 /// saying what they would need.
-inline void check_memory(std::size_t particles) {
-  const double needed = static_cast<double>(particles) * bytes_per_particle_at_least;
-  const double available = physical_memory_bytes();
-  if (available > 0.0 && needed > available) {
-    std::ostringstream message;
-    message << particles << " particles need at least " << needed / double(1 << 30) << " GiB of memory for their traces; this machine has "
-            << available / double(1 << 30) << " GiB (run fewer, or split the run with --shard K/N)";
-    throw std::invalid_argument(message.str());
-  }
-}
+PARTRACE_DECL void check_memory(std::size_t particles);
+
 }  // namespace detail
 
 /// Prints what went wrong in rendering the plots, and returns the exit status it deserves: 0
 /// when every plot rendered or gnuplot is not installed (the scripts wait for it), 1 when
 /// gnuplot failed to write a picture.
-inline int report_rendering(const std::string& program, const RenderReport& rendering) {
-  for (const std::string& failure : rendering.failures) std::cerr << program << ": " << failure << "\n";
-  return rendering.gnuplot_found && !rendering.failures.empty() ? 1 : 0;
-}
+PARTRACE_DECL int report_rendering(const std::string& program, const RenderReport& rendering);
+
+/// The body of run_experiment (see there): `add_options` registers the experiment's own options,
+/// `make_ensemble(options, record_poses)` makes the ensemble to run (without pose recording when
+/// `record_poses` is false), and `ranks` starts and ends MPI.
+PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment& experiment, const std::function<void(CommandLine&)>& add_options,
+                                        const std::function<ExperimentEnsemble(const CommonOptions&, bool record_poses)>& make_ensemble,
+                                        const RankControl& ranks);
 
 /// Runs an experiment binary and returns its exit status: 0 when it finished; 2 for a bad
 /// command line (a bad option, or an output folder holding other results without --resume or
@@ -142,8 +150,8 @@ inline int report_rendering(const std::string& program, const RenderReport& rend
 /// configuration with every experiment option's value and the shard, and `--resume` continues
 /// only a run with the same ones. Built with PARTRACE_WITH_MPI and started by mpirun with several
 /// ranks, each rank runs its share and rank 0 gathers the traces and writes the folder (it
-/// appends the other ranks' traces when they arrive at the end; --shard and --resume are then
-/// refused); a rank that fails aborts the whole job with its message.
+/// appends the other ranks' traces when they arrive at the end; --shard, --resume and --until-ci
+/// are then refused); a rank that fails aborts the whole job with its message.
 /// `add_options(CommandLine&)` registers the experiment's own options;
 /// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and throws for a
 /// configuration it cannot run. `--until-ci WIDTH` grows the groups in batches
@@ -151,180 +159,50 @@ inline int report_rendering(const std::string& program, const RenderReport& rend
 /// analysis, adding to summary.json and the plots (io/search_run.hpp, io/search_output.hpp).
 template <typename AddOptions, typename MakeEnsemble>
 int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptions&& add_options, MakeEnsemble&& make_ensemble) {
-  CommandLine command_line(argc > 0 ? argv[0] : experiment.name, experiment.summary, experiment.defaults);
-  bool resume = false;
-  bool overwrite = false;
-  command_line.add_flag("--resume", "keep the finished particles of an interrupted run in --out and run the rest", &resume);
-  command_line.add_flag("--overwrite", "replace the results of an earlier run in --out", &overwrite);
-  const std::size_t common_option_count = command_line.values().size();
-  SearchOptions search;
-  add_search_options(command_line, search);
-  add_options(command_line);
-  if (std::optional<int> status = command_line.handle(command_line.parse(argc, argv))) return *status;
-  if (resume && overwrite) {
-    return *command_line.handle(command_line.usage_error("--overwrite", "--resume and --overwrite exclude each other"));
-  }
-  if (const std::optional<ParseResult> error = search_options_error(command_line, search)) return *command_line.handle(*error);
-  const CommonOptions& options = command_line.options();
-  const std::string program = experiment.name;
-#ifdef PARTRACE_WITH_MPI
-  int initialised = 0;
-  MPI_Initialized(&initialised);
-  if (!initialised) MPI_Init(&argc, &argv);
-  struct Finalize {
-    ~Finalize() { MPI_Finalize(); }
-  } finalize;
-  const MpiLayout layout = MpiLayout::world();
-  if (layout.size > 1 && (options.shard.count > 1 || resume || search.until_ci > 0.0)) {
-    std::cerr << program << ": --shard, --resume and --until-ci cannot be combined with several MPI ranks\n";
-    return 2;
-  }
-  const bool writer = layout.rank == 0;
-  // A failing rank ends the whole job: the others would otherwise wait for it forever.
-  const auto fail = [&](int status) {
-    if (layout.size > 1) MPI_Abort(MPI_COMM_WORLD, status);
-    return status;
-  };
-#else
-  const bool writer = true;
-  const auto fail = [](int status) { return status; };
-#endif
-  try {
-    const auto ensemble = [&] {
-      auto made = make_ensemble(options);
-      return options.poses == PoseRecording::none ? detail::without_pose_recording(made) : made;
-    }();
-    experiment.analysis.validate();
-    detail::check_memory(ensemble.size() / options.shard.count + 1);
-    nlohmann::ordered_json configuration = experiment.configuration;
-    configuration["particles"] = options.particles;
-    configuration["duration"] = options.duration;
-    configuration["groups"] = nlohmann::ordered_json::array();
-    // With --until-ci the groups grow until their intervals are narrow: their sizes are not known.
-    for (const auto& group : ensemble.groups()) {
-      if (search.until_ci > 0.0) {
-        configuration["groups"].push_back({{"name", group.name}});
-      } else {
-        configuration["groups"].push_back({{"name", group.name}, {"particles", group.particles}});
-      }
-    }
-    configuration["shard"] = {{"index", options.shard.index}, {"count", options.shard.count}};
-    nlohmann::ordered_json own_options = nlohmann::ordered_json::object();
-    const auto values = command_line.values();
-    for (std::size_t i = common_option_count; i < values.size(); ++i) own_options[values[i].first] = values[i].second;
-    configuration["options"] = std::move(own_options);
-    if (!writer) {
-#ifdef PARTRACE_WITH_MPI
-      Execution execution;
-      execution.threads = static_cast<int>(options.threads);
-      run_distributed(ensemble, execution, layout);
-#endif
-      return 0;
-    }
-    const OpenMode mode = resume ? OpenMode::resume : overwrite ? OpenMode::overwrite : OpenMode::create;
-    OutputFolder folder(options.out, {experiment.name, options.seed, configuration}, mode);
-    Execution execution;
-    execution.threads = static_cast<int>(options.threads);
-    execution.shard = options.shard;
-    for (const Trace& trace : folder.resumed()) execution.finished.insert(trace.index);
-    PoseFile poses(options.out, options.poses, folder.resumed());
-    std::size_t remaining = 0;
-    for (std::size_t i = 0; i < ensemble.size(); ++i) remaining += options.shard.owns(i) && !execution.finished.contains(i);
-    const search::StoppingRule stopping_rule{search.until_ci, search.budget};
-    ProgressReporter progress(remaining, options.quiet);
-    execution.on_finished = [&](const Trace& trace) {
-      folder.append(trace);
-      poses.append(trace);
-      progress.completed();
+  using EnsembleType = std::remove_cvref_t<std::invoke_result_t<MakeEnsemble&, const CommonOptions&>>;
+  // The ensemble outlives the driver's calls into it: the operations below refer to it.
+  std::optional<EnsembleType> ensemble;
+  const auto erase = [&](const CommonOptions& options, bool record_poses) {
+    EnsembleType made = make_ensemble(options);
+    ensemble.emplace(record_poses ? std::move(made) : detail::without_pose_recording(made));
+    ExperimentEnsemble erased;
+    for (const auto& group : ensemble->groups()) erased.groups.push_back({group.name, group.particles});
+    erased.size = ensemble->size();
+    erased.run = [&](const Execution& execution) { return ensemble->run(execution); };
+    erased.run_until_interval = [&](const search::StoppingRule& rule, const Execution& execution, const std::vector<Trace>& earlier) {
+      return search::run_until_interval(*ensemble, rule, execution, earlier);
     };
-    detail::interrupted().store(false);
-    execution.cancel = &detail::interrupted();
-    std::vector<Trace> traces;
-    {
-      const detail::InterruptHandler interrupt_handler;
+    erased.run_searches = [&](const std::vector<Trace>& traces, const SearchOptions& search, const CommonOptions& common,
+                              const search::TraceLabeller& label, SearchJournal* journal, const std::atomic<bool>* cancel) {
+      return run_searches(detail::without_pose_recording(*ensemble), traces, search, common, label, journal, cancel);
+    };
 #ifdef PARTRACE_WITH_MPI
-      if (layout.size > 1) {
-        traces = run_distributed(ensemble, execution, layout);
-        // Rank 0's own traces (index % size == 0) went to the folder as they finished.
-        for (const Trace& trace : traces) {
-          if (trace.index % static_cast<std::size_t>(layout.size) != 0) {
-            folder.append(trace);
-            poses.append(trace);
-            progress.completed();
-          }
-        }
-      } else {
-        traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed())
-                                       : ensemble.run(execution);
-      }
-#else
-      traces = search.until_ci > 0.0 ? search::run_until_interval(ensemble, stopping_rule, execution, folder.resumed())
-                                     : ensemble.run(execution);
+    erased.run_distributed = [&](const Execution& execution) { return run_distributed(*ensemble, execution, MpiLayout::world()); };
 #endif
-    }
-    progress.finish();
-    if (detail::interrupted().load()) {
-      std::cerr << program << ": interrupted; " << folder.resumed().size() + traces.size() << " finished particles are kept in "
-                << options.out.string() << " (rerun with --resume to finish)\n";
-      return 130;
-    }
-    traces.insert(traces.end(), folder.resumed().begin(), folder.resumed().end());
-    std::sort(traces.begin(), traces.end(), [](const Trace& a, const Trace& b) { return a.index < b.index; });
-    const std::vector<analysis::GroupReport> reports = analysis::analyse(traces, experiment.analysis);
-    const FinishReport finished = folder.finish(traces, reports, experiment.plots);
-    poses.keep(pose_selection(traces, reports, options.poses));
-    if (experiment.after_analysis) experiment.after_analysis({options.out, traces, reports, experiment.analysis});
-    if (!options.quiet) {
-      for (const analysis::GroupReport& report : reports) {
-        std::cerr << program << ": " << report.name << ": " << report.outcomes.success << " success, " << report.outcomes.failure
-                  << " failure, " << report.outcomes.numerical_failure << " numerical failure\n";
-      }
-    }
-    if (search.method != "none") {
-      std::vector<GroupSearch> searches;
-      {
-        // Ctrl-C stops the search at its next evaluation; --resume continues it from the journal.
-        SearchJournal journal(options.out / "search_journal.tsv", resume);
-        detail::interrupted().store(false);
-        const detail::InterruptHandler interrupt_handler;
-        try {
-          searches = run_searches(detail::without_pose_recording(ensemble), traces, search, options, experiment.boundary_label, &journal,
-                                  &detail::interrupted());
-        } catch (const SearchInterrupted&) {
-          std::cerr << program << ": interrupted during --search " << search.method << "; its " << journal.size() << " evaluations are kept in "
-                    << (options.out / "search_journal.tsv").string() << " (rerun with --resume to finish)\n";
-          return 130;
-        }
-      }
-      add_search_results(options.out, searches);
-      write_search_plots(options.out, traces, searches, experiment.plots.render);
-      if (!options.quiet) {
-        for (const GroupSearch& result : searches) {
-          const std::string& name = ensemble.groups()[result.group].name;
-          if (result.failure_probability) {
-            const search::FailureProbability& p = *result.failure_probability;
-            std::cerr << program << ": " << name << ": P(margin < 0) = " << p.estimate << " (cv " << p.cv << ", 95 % " << p.ci95.low << " to "
-                      << p.ci95.high << ") from " << p.simulations << " simulations (" << p.method << ")\n";
-          } else {
-            std::cerr << program << ": " << name << ": " << result.boundaries.size() << " boundary points\n";
-          }
-        }
-      }
-    }
-    // After the searches: the page shows their results from summary.json.
-    const HtmlReport page = write_html_report(options.out, folder.run(), traces, reports);
-    if (!options.quiet) {
-      std::cerr << program << ": wrote " << finished.summary.string() << " and " << page.file.string()
-                << (page.replay ? "" : " (summary only: " + page.why_no_replay + ")") << "\n";
-    }
-    return report_rendering(program, finished.plots.rendering);
-  } catch (const FolderInUse& error) {
-    std::cerr << program << ": " << error.what() << "\n";
-    return fail(2);
-  } catch (const std::exception& error) {
-    std::cerr << program << ": " << error.what() << "\n";
-    return fail(1);
-  }
+    return erased;
+  };
+  RankControl ranks;
+#ifdef PARTRACE_WITH_MPI
+  bool started_mpi = false;
+  ranks.start = [&] {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) MPI_Init(&argc, &argv);
+    started_mpi = true;
+    const MpiLayout layout = MpiLayout::world();
+    return RankLayout{layout.rank, layout.size};
+  };
+  ranks.abort = [](int status) { MPI_Abort(MPI_COMM_WORLD, status); };
+  const int status = run_experiment_driver(argc, argv, experiment, add_options, erase, ranks);
+  if (started_mpi) MPI_Finalize();
+  return status;
+#else
+  return run_experiment_driver(argc, argv, experiment, add_options, erase, ranks);
+#endif
 }
 
 }  // namespace partrace::io
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/io/impl/experiment.ipp>
+#endif

@@ -14,6 +14,7 @@
 /// if (auto exit_status = parser.handle(parser.parse(argc, argv))) return *exit_status;
 /// ```
 
+#include <partrace/compilation.hpp>
 #include <partrace/io/detail/exact_numbers.hpp>
 
 #include <algorithm>
@@ -105,147 +106,39 @@ class OptionParser {
   }
 
   /// Registers the flag `--name` (no value), which sets `*value` to true. Throws as add_option.
-  void add_flag(std::string name, std::string help, bool* value) {
-    Option option;
-    option.name = std::move(name);
-    option.help = std::move(help);
-    option.flag = value;
-    register_option(std::move(option));
-  }
+  void add_flag(std::string name, std::string help, bool* value);
 
   /// Declares the positional arguments (those not starting with `-`), collected into `*values` in
   /// order: at least `min_count` and at most `max_count`. `synopsis` shows them in the usage
   /// line (e.g. "OUT SHARD_DIR..."). Without this declaration a positional argument is an error.
   void set_positionals(std::string synopsis, std::string help, std::vector<std::string>* values, std::size_t min_count,
-                       std::size_t max_count = std::numeric_limits<std::size_t>::max()) {
-    positional_synopsis_ = std::move(synopsis);
-    positional_help_ = std::move(help);
-    positionals_ = values;
-    positional_min_ = min_count;
-    positional_max_ = max_count;
-  }
+                       std::size_t max_count = std::numeric_limits<std::size_t>::max());
 
   /// Parses `argv[1 .. argc)`; an option given twice keeps its last value. Writes the values it
   /// reads into the registered places; the first bad argument stops it with a usage error
   /// naming it.
-  ParseResult parse(int argc, const char* const* argv) {
-    std::size_t positional_count = 0;
-    for (int i = 1; i < argc; ++i) {
-      const std::string_view argument(argv[i]);
-      if (argument == "--help" || argument == "-h") return {ParseStatus::help, std::string(argument), {}};
-      if (!argument.starts_with("-") && positionals_ != nullptr) {
-        if (positional_count == positional_max_) {
-          return usage_error(std::string(argument), "too many arguments: \"" + std::string(argument) + "\"");
-        }
-        positionals_->emplace_back(argument);
-        ++positional_count;
-        continue;
-      }
-      const std::size_t equals = argument.find('=');
-      const std::string name(argument.substr(0, equals));
-      Option* option = find(name);
-      if (!argument.starts_with("--") || option == nullptr) {
-        return usage_error(
-            name, argument.starts_with("-") ? "unknown option " + name : "unexpected argument \"" + name + "\"");
-      }
-      if (option->flag != nullptr) {
-        if (equals != std::string_view::npos) return usage_error(name, name + " takes no value");
-        *option->flag = true;
-        continue;
-      }
-      std::string_view text;
-      if (equals != std::string_view::npos) {
-        text = argument.substr(equals + 1);
-      } else if (i + 1 < argc) {
-        text = argv[++i];
-      } else {
-        return usage_error(name, name + " needs a value " + option->placeholder);
-      }
-      if (const std::optional<std::string> problem = option->read(text)) {
-        return usage_error(name, name + ": " + *problem + ", got \"" + std::string(text) + "\"");
-      }
-      option->given_text = std::string(text);
-    }
-    if (positionals_ != nullptr && positional_count < positional_min_) {
-      return usage_error(positional_synopsis_, "expected " + positional_synopsis_);
-    }
-    return {};
-  }
+  ParseResult parse(int argc, const char* const* argv);
 
   /// A usage error about `option`, for checks the binary makes after parsing (pass it to handle).
-  ParseResult usage_error(std::string option, std::string message) const {
-    return {ParseStatus::usage_error, std::move(option), std::move(message)};
-  }
+  ParseResult usage_error(std::string option, std::string message) const;
 
   /// Every option and flag with the text of its value: the one given on the command line (the
   /// last, if given twice), else its default; flags as "true" or "false". In registration order.
-  std::vector<std::pair<std::string, std::string>> values() const {
-    std::vector<std::pair<std::string, std::string>> values;
-    for (const Option& option : options_list_) {
-      if (option.flag != nullptr) {
-        values.emplace_back(option.name, *option.flag ? "true" : "false");
-      } else {
-        values.emplace_back(option.name, option.given_text.value_or(option.default_text));
-      }
-    }
-    return values;
-  }
+  std::vector<std::pair<std::string, std::string>> values() const;
 
   /// The usage text: a line of synopsis, the summary, one line per option with its default.
-  std::string usage() const {
-    std::ostringstream text;
-    text << "usage: " << program_ << " [options]" << (positional_synopsis_.empty() ? "" : " " + positional_synopsis_) << "\n"
-         << summary_ << "\n\n";
-    auto write_line = [&](const std::string& synopsis, const std::string& help) {
-      constexpr std::size_t help_column = 25;
-      std::string left = "  " + synopsis;
-      left.resize(std::max(left.size() + 1, help_column), ' ');
-      text << left << help << "\n";
-    };
-    if (!positional_synopsis_.empty()) {
-      text << "arguments:\n";
-      write_line(positional_synopsis_, positional_help_);
-      text << "\n";
-    }
-    text << "options:\n";
-    for (const Option& option : options_list_) {
-      write_line(option.name + (option.placeholder.empty() ? "" : " " + option.placeholder),
-                 option.help + (option.default_text.empty() ? "" : " (default " + option.default_text + ")"));
-    }
-    write_line("--help", "print this and exit");
-    return text.str();
-  }
+  std::string usage() const;
 
   /// Acts on `result`: for help, prints the usage to `out` and returns 0; for a usage error,
   /// prints the message and the usage to `errors` and returns 2; to run, returns nothing.
   std::optional<int> handle(const ParseResult& result, std::ostream& out = std::cout,
-                            std::ostream& errors = std::cerr) const {
-    switch (result.status) {
-      case ParseStatus::run:
-        return std::nullopt;
-      case ParseStatus::help:
-        out << usage();
-        break;
-      case ParseStatus::usage_error:
-        errors << program_ << ": " << result.message << "\n\n" << usage();
-        break;
-    }
-    return result.exit_status();
-  }
+                            std::ostream& errors = std::cerr) const;
 
  protected:
   /// Registers `--name VALUE` read by `read`, which returns what is wrong with a value, if
   /// anything. Throws as add_option.
   void add(std::string name, std::string placeholder, std::string help, std::string default_text,
-           std::function<std::optional<std::string>(std::string_view)> read) {
-    Option option;
-    option.name = std::move(name);
-    option.placeholder = std::move(placeholder);
-    option.help = std::move(help);
-    option.default_text = std::move(default_text);
-    option.read = std::move(read);
-    register_option(std::move(option));
-  }
+           std::function<std::optional<std::string>(std::string_view)> read);
 
   /// `value` as the usage text shows it.
   template <typename Value>
@@ -262,11 +155,7 @@ class OptionParser {
   }
 
   /// "expected a value from MIN to MAX" for `range`.
-  static std::string range_text(const ValueRange& range) {
-    if (range.max == std::numeric_limits<double>::infinity()) return "expected at least " + value_text(range.min);
-    if (range.min == -std::numeric_limits<double>::infinity()) return "expected at most " + value_text(range.max);
-    return "expected a value from " + value_text(range.min) + " to " + value_text(range.max);
-  }
+  static std::string range_text(const ValueRange& range);
 
  private:
   /// One option: a value read by `read` (which returns what is wrong, if anything), or a flag.
@@ -281,22 +170,9 @@ class OptionParser {
   };
 
   /// Adds `option`; throws std::invalid_argument when its name is not `--something` or is taken.
-  void register_option(Option option) {
-    if (!option.name.starts_with("--") || option.name.size() < 3 || option.name.find('=') != std::string::npos) {
-      throw std::invalid_argument("OptionParser: option name \"" + option.name + "\" must look like --name");
-    }
-    if (option.name == "--help" || find(option.name) != nullptr) {
-      throw std::invalid_argument("OptionParser: option " + option.name + " is registered twice");
-    }
-    options_list_.push_back(std::move(option));
-  }
+  void register_option(Option option);
 
-  Option* find(const std::string& name) {
-    for (Option& option : options_list_) {
-      if (option.name == name) return &option;
-    }
-    return nullptr;
-  }
+  Option* find(const std::string& name);
 
   std::string program_;
   std::string summary_;
@@ -309,3 +185,7 @@ class OptionParser {
 };
 
 }  // namespace partrace::io
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/io/impl/option_parser.ipp>
+#endif

@@ -14,6 +14,7 @@
 /// interruption is ignored. It is kept only for a run of the same configuration: the output folder
 /// refuses a --resume with other options (the search's included).
 
+#include <partrace/compilation.hpp>
 #include <partrace/particle/trace.hpp>
 
 #include <atomic>
@@ -43,54 +44,21 @@ class SearchJournal {
  public:
   /// The journal at `path`: emptied, or with `resume` read back (missing is empty). Throws
   /// std::runtime_error when the file cannot be opened for writing.
-  SearchJournal(std::filesystem::path path, bool resume) : path_(std::move(path)) {
-    if (resume) {
-      std::ifstream input(path_);
-      std::string line;
-      while (std::getline(input, line)) {
-        if (input.eof()) break;  // the last line has no newline: cut short
-        const std::size_t tab = line.find('\t');
-        if (tab != std::string::npos) results_[line.substr(0, tab)] = line.substr(tab + 1);
-      }
-    }
-    output_.open(path_, resume ? std::ios::app : std::ios::trunc);
-    if (!output_) throw std::runtime_error("cannot write " + path_.string());
-  }
+  SearchJournal(std::filesystem::path path, bool resume);
 
   /// The key of evaluation `index` at `point`.
-  static std::string key(std::size_t index, std::span<const double> point) {
-    std::string text = std::to_string(index);
-    char bits[24];
-    for (double value : point) {
-      std::snprintf(bits, sizeof bits, " %016llx", static_cast<unsigned long long>(std::bit_cast<std::uint64_t>(value)));
-      text += bits;
-    }
-    return text;
-  }
+  static std::string key(std::size_t index, std::span<const double> point);
   /// A double as the text of its bits, and back.
   static std::string bits_of(double value) { return key(0, std::span<const double>(&value, 1)).substr(2); }
   static double from_bits(const std::string& text) { return std::bit_cast<double>(static_cast<std::uint64_t>(std::stoull(text, nullptr, 16))); }
 
   /// The recorded result of `key`, if any (thread-safe).
-  std::optional<std::string> find(const std::string& key) const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const auto found = results_.find(key);
-    if (found == results_.end()) return std::nullopt;
-    return found->second;
-  }
+  std::optional<std::string> find(const std::string& key) const;
   /// Records `result` for `key` and flushes it to the file (thread-safe). Throws
   /// std::runtime_error when the write fails.
-  void record(const std::string& key, const std::string& result) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    results_[key] = result;
-    output_ << key << '\t' << result << '\n' << std::flush;
-    if (!output_) throw std::runtime_error("cannot write " + path_.string());
-  }
+  void record(const std::string& key, const std::string& result);
   /// Results read back or recorded.
-  std::size_t size() const {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    return results_.size();
-  }
+  std::size_t size() const;
 
  private:
   std::filesystem::path path_;
@@ -154,3 +122,7 @@ class JournaledBoundaryProblem {
 };
 
 }  // namespace partrace::io
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/io/impl/search_journal.ipp>
+#endif

@@ -12,16 +12,14 @@
 /// Every step is deterministic, so the results depend only on the seed and the options. Given a
 /// journal (io/search_journal.hpp), every evaluation goes through it: a search interrupted through
 /// `cancel` (Ctrl-C in run_experiment) throws SearchInterrupted, and run again with the journal
-/// read back it continues where it stopped, to the same bits.
+/// read back it continues where it stopped, to the same bits. The searches run on erased problems
+/// (search/erased_problems.hpp), so their algorithms are compiled once for every model.
 
 #include <partrace/io/command_line.hpp>
 #include <partrace/io/search_journal.hpp>
 #include <partrace/io/search_output.hpp>
 #include <partrace/particle/ensemble.hpp>
-#include <partrace/search/cross_entropy.hpp>
-#include <partrace/search/limit_state.hpp>
-#include <partrace/search/particle_boundaries.hpp>
-#include <partrace/search/subset_simulation.hpp>
+#include <partrace/search/erased_problems.hpp>
 
 #include <atomic>
 #include <cstddef>
@@ -63,12 +61,16 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
         search::BoundaryOptions boundary;
         boundary.normal_iterations = 1;
         boundary.threads = static_cast<int>(options.threads);
-        const search::ParticleBoundaryProblem<P> problem(particle, ensemble.seed(), boundary_label);
-        result.boundaries = journal ? search::trace_boundaries(JournaledBoundaryProblem(problem, *journal, cancel), group_traces, boundary)
-                                    : search::trace_boundaries(problem, group_traces, boundary);
+        const search::ParticleBoundaryProblem<P> particle_problem(particle, ensemble.seed(), boundary_label);
+        const search::AnyTracingBoundaryProblem problem =
+            journal ? search::AnyTracingBoundaryProblem(JournaledBoundaryProblem(particle_problem, *journal, cancel))
+                    : search::AnyTracingBoundaryProblem(particle_problem);
+        result.boundaries = search::trace_boundaries(problem, group_traces, boundary);
         for (const NamedValue& value : particle.distributions().values(particle.nominal())) result.parameter_names.push_back(value.name);
       } else if constexpr (HasMargin<Model>) {
         const search::ParticleLimitState<P> limit_state(particle, ensemble.seed());
+        const search::AnyLimitState erased = journal ? search::AnyLimitState(JournaledLimitState(limit_state, *journal, cancel))
+                                                     : search::AnyLimitState(limit_state);
         const std::size_t steps_per_level = per_level - per_level / 10;
         const std::size_t levels = search.budget > per_level ? 1 + (search.budget - per_level) / steps_per_level : (search.budget > 0 ? 1 : 20);
         if (search.method == "subset") {
@@ -78,8 +80,7 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
           subset.seed = ensemble.seed();
           subset.first_index = first_index;
           subset.threads = static_cast<int>(options.threads);
-          result.failure_probability = journal ? search::subset_simulation(JournaledLimitState(limit_state, *journal, cancel), subset)
-                                               : search::subset_simulation(limit_state, subset);
+          result.failure_probability = search::subset_simulation(erased, subset);
         } else {
           search::CrossEntropyOptions entropy;
           entropy.samples_per_level = per_level;
@@ -88,8 +89,7 @@ std::vector<GroupSearch> run_searches(const Ensemble<P>& ensemble, const std::ve
           entropy.seed = ensemble.seed();
           entropy.first_index = first_index;
           entropy.threads = static_cast<int>(options.threads);
-          result.failure_probability = journal ? search::cross_entropy(JournaledLimitState(limit_state, *journal, cancel), entropy)
-                                               : search::cross_entropy(limit_state, entropy);
+          result.failure_probability = search::cross_entropy(erased, entropy);
         }
         for (const search::Sample& sample : result.failure_probability->failing) {
           result.failing.push_back({sample.index, sample.margin, particle.distributions().values(limit_state.params(sample.z))});

@@ -3,20 +3,14 @@
 /// Configuration-space operations: the neutral configuration and integration that keeps
 /// quaternions unit.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/quaternion.hpp>
 #include <partrace/multibody/model.hpp>
 
 namespace partrace {
 
 /// The neutral configuration: zero joint positions, identity orientations, origin positions.
-inline Eigen::VectorXd neutral_configuration(const Model& model) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
-  for (const Body& body : model.bodies) {
-    if (body.joint_type == JointType::free) q(body.q_index + 3) = 1.0;
-    if (body.joint_type == JointType::ball) q(body.q_index) = 1.0;
-  }
-  return q;
-}
+PARTRACE_DECL Eigen::VectorXd neutral_configuration(const Model& model);
 
 /// Writes into `q_out` the configuration reached from `q` by moving with velocity `v` for `dt`
 /// seconds. A free joint's origin moves along the straight line of its velocity, `p + v dt`,
@@ -109,3 +103,7 @@ void configuration_rate(const Model& model, const Eigen::MatrixBase<Config>& q, 
 }
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/multibody/impl/configuration.ipp>
+#endif

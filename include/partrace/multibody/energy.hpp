@@ -2,50 +2,26 @@
 /// \file
 /// Centre of mass, momentum and energy of the tree.
 
+#include <partrace/compilation.hpp>
 #include <partrace/multibody/data.hpp>
 
 namespace partrace {
 
 /// Kinetic energy (J), armature included; needs forward_kinematics.
-inline double kinetic_energy(const Model& model, const Data& data) {
-  double energy = 0.0;
-  for (int i = 0; i < model.body_count(); ++i) {
-    energy += 0.5 * data.velocity[i].dot(model.bodies[i].inertia * data.velocity[i]);
-  }
-  energy += 0.5 * data.v.dot(model.armature.cwiseProduct(data.v));
-  return energy;
-}
+PARTRACE_DECL double kinetic_energy(const Model& model, const Data& data);
 
 /// Gravitational potential energy (J) relative to the world origin (joint springs not included); needs poses.
-inline double potential_energy(const Model& model, const Data& data) {
-  double energy = 0.0;
-  for (int i = 0; i < model.body_count(); ++i) {
-    const SpatialInertia& inertia = model.bodies[i].inertia;
-    if (inertia.mass() > 0.0) energy -= inertia.mass() * model.gravity.dot(data.X_world[i].apply(inertia.com()));
-  }
-  return energy;
-}
+PARTRACE_DECL double potential_energy(const Model& model, const Data& data);
 
 /// Centre of mass of the whole tree in the world (m); needs poses.
-inline Vector3 centre_of_mass(const Model& model, const Data& data) {
-  Vector3 weighted = Vector3::Zero();
-  double mass = 0.0;
-  for (int i = 0; i < model.body_count(); ++i) {
-    const SpatialInertia& inertia = model.bodies[i].inertia;
-    if (inertia.mass() > 0.0) weighted += inertia.mass() * data.X_world[i].apply(inertia.com());
-    mass += inertia.mass();
-  }
-  return weighted / mass;
-}
+PARTRACE_DECL Vector3 centre_of_mass(const Model& model, const Data& data);
 
 /// Spatial momentum [angular about the world origin; linear] in world coordinates (kg m^2/s,
 /// kg m/s); needs forward_kinematics.
-inline Vector6 spatial_momentum(const Model& model, const Data& data) {
-  Vector6 momentum = Vector6::Zero();
-  for (int i = 0; i < model.body_count(); ++i) {
-    momentum += data.X_world[i].act_force(model.bodies[i].inertia * data.velocity[i]);
-  }
-  return momentum;
-}
+PARTRACE_DECL Vector6 spatial_momentum(const Model& model, const Data& data);
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/multibody/impl/energy.ipp>
+#endif

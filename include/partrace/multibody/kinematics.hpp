@@ -2,6 +2,7 @@
 /// \file
 /// Forward kinematics: body poses and twists from (q, v).
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/spatial.hpp>
 #include <partrace/multibody/data.hpp>
 
@@ -66,23 +67,16 @@ void update_poses(const Model& model, Data& data, const Eigen::MatrixBase<Config
 }
 
 /// World position (m) of a point fixed in body `body` at `point_in_body` (body frame); needs poses.
-inline Vector3 point_position(const Model& model, const Data& data, int body, const Vector3& point_in_body) {
-  detail::check_body(model, body, "point_position");
-  return data.X_world[body].apply(point_in_body);
-}
+PARTRACE_DECL Vector3 point_position(const Model& model, const Data& data, int body, const Vector3& point_in_body);
 
 /// World-frame velocity (m/s) of a point fixed in body `body`; needs forward_kinematics.
-inline Vector3 point_velocity(const Model& model, const Data& data, int body, const Vector3& point_in_body) {
-  detail::check_body(model, body, "point_velocity");
-  const Vector6& twist = data.velocity[body];
-  const Vector3 velocity_in_body = twist.tail<3>() + twist.head<3>().cross(point_in_body);
-  return data.X_world[body].rotation * velocity_in_body;
-}
+PARTRACE_DECL Vector3 point_velocity(const Model& model, const Data& data, int body, const Vector3& point_in_body);
 
 /// World-frame angular velocity (rad/s) of body `body`; needs forward_kinematics.
-inline Vector3 angular_velocity_world(const Model& model, const Data& data, int body) {
-  detail::check_body(model, body, "angular_velocity_world");
-  return data.X_world[body].rotation * data.velocity[body].head<3>();
-}
+PARTRACE_DECL Vector3 angular_velocity_world(const Model& model, const Data& data, int body);
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/multibody/impl/kinematics.ipp>
+#endif

@@ -2,6 +2,7 @@
 /// \file
 /// `Model`: the constant description of a kinematic tree, shared read-only by every particle.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/inertia.hpp>
 #include <partrace/multibody/joint.hpp>
 
@@ -52,35 +53,16 @@ class Model {
   int body_count() const { return static_cast<int>(bodies.size()); }
 
   /// Index of the body called `name`; throws std::out_of_range naming it if there is none.
-  int body_index(std::string_view name) const {
-    for (int i = 0; i < body_count(); ++i) {
-      if (bodies[i].name == name) return i;
-    }
-    throw std::out_of_range("Model: no body named '" + std::string(name) + "'");
-  }
+  int body_index(std::string_view name) const;
 
   /// Index of the body whose joint is called `name`; throws std::out_of_range if there is none.
-  int joint_body_index(std::string_view name) const {
-    for (int i = 0; i < body_count(); ++i) {
-      if (bodies[i].joint_name == name) return i;
-    }
-    throw std::out_of_range("Model: no joint named '" + std::string(name) + "'");
-  }
+  int joint_body_index(std::string_view name) const;
 
   /// True when body `ancestor` lies on the path from body `body` to the root (a body is its own ancestor).
-  bool is_ancestor(int ancestor, int body) const {
-    for (int b = body; b != world_index; b = bodies[b].parent) {
-      if (b == ancestor) return true;
-    }
-    return false;
-  }
+  bool is_ancestor(int ancestor, int body) const;
 
   /// Total mass in kg.
-  double total_mass() const {
-    double mass = 0.0;
-    for (const Body& body : bodies) mass += body.inertia.mass();
-    return mass;
-  }
+  double total_mass() const;
 };
 
 namespace detail {
@@ -95,12 +77,11 @@ void check_size(const Vector& vector, Eigen::Index expected, std::string_view ar
 }
 
 /// Throws std::out_of_range unless `body` is a body index of `model`.
-inline void check_body(const Model& model, int body, std::string_view function) {
-  if (body < 0 || body >= model.body_count()) {
-    throw std::out_of_range(std::string(function) + ": body index " + std::to_string(body) +
-                            " is not in [0, " + std::to_string(model.body_count()) + ")");
-  }
-}
+PARTRACE_DECL void check_body(const Model& model, int body, std::string_view function);
 
 }  // namespace detail
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/multibody/impl/model.ipp>
+#endif

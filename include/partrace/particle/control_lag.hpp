@@ -3,6 +3,7 @@
 /// Control lag: a command reaches the plant after a delay plus a jitter re-drawn every control
 /// iteration.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/random_stream.hpp>
 
 #include <Eigen/Core>
@@ -21,17 +22,7 @@ struct ControlLag {
   double jitter = 0.0;  ///< s, half-width of the uniform jitter added to the delay at every iteration
 
   /// Throws std::invalid_argument naming the field if a value is negative or not finite.
-  void validate() const {
-    auto check = [](const char* name, double value) {
-      if (!(std::isfinite(value) && value >= 0.0)) {
-        std::ostringstream message;
-        message << "ControlLag: " << name << " must be finite and >= 0, got " << value;
-        throw std::invalid_argument(message.str());
-      }
-    };
-    check("delay", delay);
-    check("jitter", jitter);
-  }
+  void validate() const;
 };
 
 /// Commands in flight between the controller and the plant: a fixed-capacity queue ordered by
@@ -63,13 +54,7 @@ class CommandPipeline {
   }
 
   /// Makes every command due by `now` (s) the active one.
-  void release(double now) {
-    while (count_ > 0 && times_[head_] <= now) {
-      active_ = commands_.col(head_);
-      head_ = (head_ + 1) % static_cast<int>(times_.size());
-      --count_;
-    }
-  }
+  void release(double now);
 
   /// When the next command in flight takes effect (infinity if none).
   double next_release() const { return count_ > 0 ? times_[head_] : std::numeric_limits<double>::infinity(); }
@@ -87,3 +72,7 @@ class CommandPipeline {
 };
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/particle/impl/control_lag.ipp>
+#endif

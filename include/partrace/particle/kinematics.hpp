@@ -5,6 +5,7 @@
 /// owns, at most once per state and only when a hook first reads them (nothing is allocated).
 /// Poses are X_WB (body in world), positions in m, velocities in m/s and rad/s, world frame.
 
+#include <partrace/compilation.hpp>
 #include <partrace/multibody/data.hpp>
 #include <partrace/multibody/kinematics.hpp>
 #include <partrace/sim/state.hpp>
@@ -30,13 +31,7 @@ class KinematicsWorkspace {
 
  private:
   friend class Kinematics;
-  const Data& data_for(const State& state) {
-    if (!current_) {
-      forward_kinematics(world_.model(), data_, state.q, state.v);
-      current_ = true;
-    }
-    return data_;
-  }
+  const Data& data_for(const State& state);
 
   const World& world_;
   Data data_;
@@ -56,19 +51,13 @@ class Kinematics {
 
   /// The pose of body `body` (an index of the World's Model) in the world; throws
   /// std::out_of_range for an index out of range.
-  const Transform& pose(int body) const {
-    detail::check_body(world_.model(), body, "Kinematics::pose");
-    return data().X_world[body];
-  }
+  const Transform& pose(int body) const;
   /// The pose of the body called `body` in the world; throws std::out_of_range for no such body.
   const Transform& pose(std::string_view body) const { return pose(world_.model().body_index(body)); }
 
   /// The pose of geom `geom` (an index of the World's CollisionModel) in the world; a static
   /// geom's own placement.
-  Transform geom_pose(int geom) const {
-    const geometry::Geom& placed = world_.collision().geoms().at(static_cast<std::size_t>(geom));  // throws std::out_of_range
-    return placed.body == world_index ? placed.X_BG : data().X_world[placed.body] * placed.X_BG;
-  }
+  Transform geom_pose(int geom) const;
   /// The pose of the geom called `geom` in the world; throws std::invalid_argument for no such geom.
   Transform geom_pose(std::string_view geom) const { return geom_pose(world_.collision().geom_index(geom)); }
 
@@ -92,9 +81,9 @@ class Kinematics {
   KinematicsWorkspace* workspace_;  // computes on the first read; a view's reads are const
 };
 
-inline Kinematics KinematicsWorkspace::of(const State& state) {
-  current_ = false;
-  return Kinematics(world_, state, *this);
-}
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/particle/impl/kinematics.ipp>
+#endif

@@ -2,6 +2,7 @@
 /// \file
 /// Sensors: what a controller reads of the true state, with noise re-drawn on every read.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/random_stream.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/world.hpp>
@@ -26,19 +27,7 @@ struct SensorNoise {
   double contact_force = 0.0;        ///< contact force sensing, N
 
   /// Throws std::invalid_argument naming the first negative or non-finite sigma.
-  void validate() const {
-    const std::pair<std::string_view, double> fields[] = {
-        {"joint_position", joint_position}, {"joint_velocity", joint_velocity}, {"orientation", orientation},
-        {"angular_velocity", angular_velocity}, {"linear_acceleration", linear_acceleration},
-        {"base_position", base_position}, {"contact_force", contact_force}};
-    for (const auto& [name, sigma] : fields) {
-      if (!(std::isfinite(sigma) && sigma >= 0.0)) {
-        std::ostringstream message;
-        message << "SensorNoise: " << name << " must be a finite sigma >= 0, got " << sigma;
-        throw std::invalid_argument(message.str());
-      }
-    }
-  }
+  void validate() const;
 };
 
 /// One read of every sensor. Joint channels cover the dofs of revolute and prismatic joints in
@@ -60,19 +49,7 @@ struct SensorReadings {
 /// Reads noisy sensors from the true state. Sized for one World when made.
 class SensorSuite {
  public:
-  explicit SensorSuite(const World& world, SensorNoise noise)
-      : noise_(noise), previous_velocity_(Vector3::Zero()) {
-    noise_.validate();
-    const Model& model = world.model();
-    for (int b = 0; b < model.body_count(); ++b) {
-      const Body& body = model.bodies[b];
-      if (body.joint_type == JointType::revolute || body.joint_type == JointType::prismatic) joint_dofs_.push_back(body.v_index);
-      if (body.joint_type == JointType::free && base_ < 0) base_ = b;
-    }
-    readings_.joint_position.resize(static_cast<Eigen::Index>(joint_dofs_.size()));
-    readings_.joint_velocity.resize(static_cast<Eigen::Index>(joint_dofs_.size()));
-    readings_.contact_force.assign(world.collision().geom_count(), 0.0);
-  }
+  explicit SensorSuite(const World& world, SensorNoise noise);
 
   /// The dofs the joint channels read, in order.
   const std::vector<int>& joint_dofs() const { return joint_dofs_; }
@@ -133,3 +110,7 @@ class SensorSuite {
 };
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/particle/impl/sensors.ipp>
+#endif

@@ -14,6 +14,7 @@
 /// every sample to write the values; a sample that adds other names, in another order or another
 /// number, is a programming error (std::logic_error naming the channel).
 
+#include <partrace/compilation.hpp>
 #include <cstddef>
 #include <span>
 #include <stdexcept>
@@ -26,53 +27,18 @@ namespace partrace {
 class TelemetryChannels {
  public:
   /// Channels that collect the names `add` is called with into `names` (the first call of record).
-  static TelemetryChannels declaring(std::vector<std::string>& names) {
-    TelemetryChannels channels;
-    channels.declared_names_ = &names;
-    return channels;
-  }
+  static TelemetryChannels declaring(std::vector<std::string>& names);
 
   /// Channels that write the values of the channels `names` into `values` (one per name), in order.
-  static TelemetryChannels writing(std::span<const std::string> names, std::span<double> values) {
-    if (names.size() != values.size()) {
-      throw std::logic_error("TelemetryChannels: " + std::to_string(values.size()) + " values for " + std::to_string(names.size()) +
-                             " channels");
-    }
-    TelemetryChannels channels;
-    channels.names_ = names;
-    channels.values_ = values;
-    return channels;
-  }
+  static TelemetryChannels writing(std::span<const std::string> names, std::span<double> values);
 
   /// Records channel `name`'s value at this sample (in the channel's unit, which its name or the
   /// model's documentation states). Throws std::logic_error when `name` is not the channel
   /// declared at this position. Never allocates while writing.
-  void add(std::string_view name, double value) {
-    if (declared_names_ != nullptr) {
-      for (const std::string& known : *declared_names_) {
-        if (known == name) throw std::logic_error("TelemetryChannels: channel '" + std::string(name) + "' is added twice");
-      }
-      declared_names_->emplace_back(name);
-      return;
-    }
-    if (written_ >= names_.size()) {
-      throw std::logic_error("TelemetryChannels: channel '" + std::string(name) + "' added after the " + std::to_string(names_.size()) +
-                             " channels the model declared");
-    }
-    if (names_[written_] != name) {
-      throw std::logic_error("TelemetryChannels: channel '" + std::string(name) + "' added where '" + names_[written_] +
-                             "' was declared (channel " + std::to_string(written_) + "): add them in the same order every time");
-    }
-    values_[written_++] = value;
-  }
+  void add(std::string_view name, double value);
 
   /// Throws std::logic_error when a writing sample added fewer channels than were declared.
-  void check_complete() const {
-    if (declared_names_ == nullptr && written_ != names_.size()) {
-      throw std::logic_error("TelemetryChannels: record added " + std::to_string(written_) + " of the " + std::to_string(names_.size()) +
-                             " channels it declared; the first missing one is '" + names_[written_] + "'");
-    }
-  }
+  void check_complete() const;
 
  private:
   TelemetryChannels() = default;
@@ -84,3 +50,7 @@ class TelemetryChannels {
 };
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/particle/impl/telemetry_channels.ipp>
+#endif

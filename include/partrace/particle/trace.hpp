@@ -4,6 +4,7 @@
 /// every contact event, its task metrics and how it ended. Traces are what the analysis reads
 /// and the report writers write.
 
+#include <partrace/compilation.hpp>
 #include <partrace/contact/contact_event.hpp>
 #include <partrace/sampling/named_value.hpp>
 
@@ -61,12 +62,7 @@ struct Telemetry {
   /// Value of channel `channel` at sample `sample`.
   double at(std::size_t sample, std::size_t channel) const { return values[sample * channel_count() + channel]; }
   /// Index of the channel called `name`, if there is one.
-  std::optional<std::size_t> channel(std::string_view name) const {
-    for (std::size_t i = 0; i < channel_names.size(); ++i) {
-      if (channel_names[i] == name) return i;
-    }
-    return std::nullopt;
-  }
+  std::optional<std::size_t> channel(std::string_view name) const;
 };
 
 /// One collision shape as the replay draws it: what it is, its size, the body it is on and its pose
@@ -130,12 +126,11 @@ struct Trace {
   std::optional<double> metric(std::string_view name) const { return find(metrics, name); }
 
  private:
-  static std::optional<double> find(const std::vector<NamedValue>& values, std::string_view name) {
-    for (const NamedValue& v : values) {
-      if (v.name == name) return v.value;
-    }
-    return std::nullopt;
-  }
+  static std::optional<double> find(const std::vector<NamedValue>& values, std::string_view name);
 };
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/particle/impl/trace.ipp>
+#endif

@@ -14,6 +14,7 @@
 /// fixed `RandomStream`, and each coordinate is an exact integer ratio divided once, so the
 /// points are the same bits everywhere.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/detail/invalid_argument.hpp>
 #include <partrace/sampling/random_stream.hpp>
 
@@ -130,11 +131,7 @@ class HaltonDesign {
   }
 
   /// Point `index`, in [0, 1)^dimensions().
-  std::vector<double> point(std::uint64_t index) const {
-    std::vector<double> coordinates(dimensions_);
-    for (std::size_t k = 0; k < dimensions_; ++k) coordinates[k] = coordinate(index, k);
-    return coordinates;
-  }
+  std::vector<double> point(std::uint64_t index) const;
 
  private:
   static constexpr detail::HaltonScrambling<max_dimensions> scrambling =
@@ -151,3 +148,7 @@ namespace partrace {
 using sampling::halton_design;
 using sampling::HaltonDesign;
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/impl/halton_design.ipp>
+#endif

@@ -4,6 +4,7 @@
 /// intervals ("strata") holds exactly one point: even coverage of each parameter on its own,
 /// with the pairing between dimensions random.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/detail/invalid_argument.hpp>
 #include <partrace/sampling/random_stream.hpp>
 
@@ -23,26 +24,7 @@ namespace partrace::sampling {
 class LatinHypercube {
  public:
   /// Draws the design from `stream`; throws unless points >= 1 and dimensions >= 1.
-  LatinHypercube(std::size_t points, std::size_t dimensions, RandomStream& stream)
-      : points_(points), dimensions_(dimensions) {
-    if (points == 0) detail::invalid_argument("latin_hypercube: points must be >= 1, got 0");
-    if (dimensions == 0) detail::invalid_argument("latin_hypercube: dimensions must be >= 1, got 0");
-    strata_.resize(points * dimensions);
-    coordinates_.resize(points * dimensions);
-    std::vector<std::size_t> permutation(points);
-    for (std::size_t k = 0; k < dimensions; ++k) {
-      for (std::size_t i = 0; i < points; ++i) permutation[i] = i;
-      for (std::size_t last = points - 1; last > 0; --last) {
-        std::swap(permutation[last], permutation[stream.uniform_index(last + 1)]);
-      }
-      for (std::size_t i = 0; i < points; ++i) {
-        const double jittered =
-            (static_cast<double>(permutation[i]) + stream.uniform01()) / static_cast<double>(points);
-        strata_[i * dimensions + k] = permutation[i];
-        coordinates_[i * dimensions + k] = std::min(jittered, largest_below_one);  // rounding may reach 1
-      }
-    }
-  }
+  LatinHypercube(std::size_t points, std::size_t dimensions, RandomStream& stream);
 
   /// Number of points.
   std::size_t size() const { return points_; }
@@ -57,23 +39,12 @@ class LatinHypercube {
   double coordinate(std::size_t index, std::size_t dimension) const { return coordinates_[offset(index, dimension)]; }
 
   /// Point `index`, in [0, 1)^dimensions(); throws on an index out of range.
-  std::vector<double> point(std::size_t index) const {
-    const std::size_t first = offset(index, 0);
-    return {coordinates_.begin() + static_cast<std::ptrdiff_t>(first),
-            coordinates_.begin() + static_cast<std::ptrdiff_t>(first + dimensions_)};
-  }
+  std::vector<double> point(std::size_t index) const;
 
  private:
   static constexpr double largest_below_one = 1.0 - 0x1.0p-53;
 
-  std::size_t offset(std::size_t index, std::size_t dimension) const {
-    if (index >= points_ || dimension >= dimensions_) {
-      detail::invalid_argument("latin_hypercube: point " + std::to_string(index) + ", dimension " +
-                               std::to_string(dimension) + " is outside the " + std::to_string(points_) + " x " +
-                               std::to_string(dimensions_) + " design");
-    }
-    return index * dimensions_ + dimension;
-  }
+  std::size_t offset(std::size_t index, std::size_t dimension) const;
 
   std::size_t points_;
   std::size_t dimensions_;
@@ -93,3 +64,7 @@ namespace partrace {
 using sampling::latin_hypercube;
 using sampling::LatinHypercube;
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/impl/latin_hypercube.ipp>
+#endif

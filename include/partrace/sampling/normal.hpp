@@ -13,6 +13,7 @@
 /// or nominal value (sigma = 0 draws too): changing a nominal value does not shift the draws of
 /// the fields after it.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/detail/deterministic_math.hpp>
 #include <partrace/sampling/detail/invalid_argument.hpp>
 #include <partrace/sampling/random_stream.hpp>
@@ -27,18 +28,7 @@ namespace detail {
 /// A standard normal conditioned on |z| <= k (k > 0; infinity for no cut). Exact bounds by
 /// rejection: for k >= 1 from normals (accepts at least 68 % of them), for k < 1 from uniforms on
 /// [-k, k] accepted with probability exp(-z^2 / 2) (at least 60 %).
-inline double truncated_standard_normal(RandomStream& stream, double k) {
-  if (k >= 1.0) {
-    for (;;) {
-      const double z = stream.normal();
-      if (z >= -k && z <= k) return z;
-    }
-  }
-  for (;;) {
-    const double z = k * (2.0 * stream.uniform01() - 1.0);
-    if (stream.uniform01() < exponential(-0.5 * z * z)) return z;
-  }
-}
+PARTRACE_DECL double truncated_standard_normal(RandomStream& stream, double k);
 
 /// `center + sigma * z` rounded once: a draw at z standard deviations from the center.
 inline double at_sigmas(double center, double sigma, double z) { return std::fma(sigma, z, center); }
@@ -46,10 +36,7 @@ inline double at_sigmas(double center, double sigma, double z) { return std::fma
 /// `center + side * k * sigma`, the bound of a cut at k sigmas (side = +1 or -1); infinite when k
 /// is. Computed as draws are (`at_sigmas`), and rounding is monotonic, so every draw with
 /// |z| <= k lies within the bounds exactly.
-inline double truncation_bound(double center, double sigma, double k, double side) {
-  if (k == std::numeric_limits<double>::infinity()) return side * k;
-  return at_sigmas(center, sigma, side * k);
-}
+PARTRACE_DECL double truncation_bound(double center, double sigma, double k, double side);
 
 }  // namespace detail
 
@@ -128,10 +115,7 @@ class NormalRelative {
   /// The largest possible draw for a given nominal.
   double upper(double nominal) const { return detail::truncation_bound(nominal, sigma(nominal), k_, 1.0); }
   /// A draw around `nominal`; throws if the nominal is not finite.
-  double sample(RandomStream& stream, double nominal) const {
-    detail::require_finite_nominal("normal_relative", nominal);
-    return detail::at_sigmas(nominal, sigma(nominal), detail::truncated_standard_normal(stream, k_));
-  }
+  double sample(RandomStream& stream, double nominal) const;
   /// A draw around a nominal of 0: always 0 (it still consumes its words).
   double sample(RandomStream& stream) const { return sample(stream, 0.0); }
 
@@ -151,10 +135,7 @@ class OffsetNormal {
   /// The standard deviation of the offset.
   constexpr double sigma() const { return sigma_; }
   /// A draw around `nominal`; throws if the nominal is not finite.
-  double sample(RandomStream& stream, double nominal) const {
-    detail::require_finite_nominal("offset_normal", nominal);
-    return detail::at_sigmas(nominal, sigma_, stream.normal());
-  }
+  double sample(RandomStream& stream, double nominal) const;
   /// A draw of the offset alone, N(0, sigma^2): zero-mean noise.
   double sample(RandomStream& stream) const { return sample(stream, 0.0); }
 
@@ -213,3 +194,7 @@ using sampling::normal_relative;
 using sampling::offset_normal;
 using sampling::truncated_normal;
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/impl/normal.ipp>
+#endif

@@ -10,6 +10,7 @@
 /// `detail/deterministic_math.hpp`), so the same key gives the same bits on every platform and
 /// with any compiler flags short of `-ffast-math`.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/detail/deterministic_math.hpp>
 #include <partrace/sampling/detail/invalid_argument.hpp>
 #include <partrace/sampling/detail/philox.hpp>
@@ -68,16 +69,7 @@ class RandomStream {
   /// drawn until one falls strictly inside the unit disc (on average 2.55 words per normal), and
   /// the first coordinate of the pair is transformed; the second is not kept, so the stream's
   /// state stays a single counter.
-  double normal() {
-    for (;;) {
-      const double x = 2.0 * uniform01() - 1.0;
-      const double y = 2.0 * uniform01() - 1.0;
-      const double radius_squared = std::fma(x, x, y * y);
-      if (radius_squared > 0.0 && radius_squared < 1.0) {
-        return x * std::sqrt(-2.0 * detail::natural_log(radius_squared) / radius_squared);
-      }
-    }
-  }
+  double normal();
 
   /// A uniform integer in [0, count), without modulo bias (rejects the few words below
   /// 2^64 mod count). Throws `std::invalid_argument` when count is 0.
@@ -123,3 +115,7 @@ using sampling::RandomStream;
 using sampling::StreamId;
 using sampling::user_stream;
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/impl/random_stream.ipp>
+#endif

@@ -9,6 +9,7 @@
 /// quasi-random and Latin-hypercube designs drive it (see design_fields.hpp). Every sample
 /// draws exactly one word from the stream, except `constant`, which draws none.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/detail/invalid_argument.hpp>
 #include <partrace/sampling/random_stream.hpp>
 
@@ -34,10 +35,7 @@ class Uniform {
   /// The upper bound.
   constexpr double high() const { return high_; }
   /// The value at probability `unit`, low + (high - low) unit; throws unless unit is in [0, 1].
-  double quantile(double unit, double /*nominal*/ = 0.0) const {
-    detail::require_probability("uniform", unit);
-    return std::fma(high_ - low_, unit, low_);
-  }
+  double quantile(double unit, double /*nominal*/ = 0.0) const;
   /// A draw in [low, high].
   double sample(RandomStream& stream) const { return stream.uniform(low_, high_); }
   /// A draw; the nominal is ignored.
@@ -59,11 +57,7 @@ class UniformRelative {
   constexpr double fraction() const { return fraction_; }
   /// The value at probability `unit` around `nominal`; throws unless unit is in [0, 1] and the
   /// nominal is finite.
-  double quantile(double unit, double nominal) const {
-    detail::require_probability("uniform_relative", unit);
-    detail::require_finite_nominal("uniform_relative", nominal);
-    return std::fma(fraction_ * std::abs(nominal), 2.0 * unit - 1.0, nominal);
-  }
+  double quantile(double unit, double nominal) const;
   /// A draw around `nominal`; throws if the nominal is not finite.
   double sample(RandomStream& stream, double nominal) const { return quantile(stream.uniform01(), nominal); }
   /// A draw around a nominal of 0: always 0 (it still consumes its word).
@@ -85,11 +79,7 @@ class OffsetUniform {
   constexpr double half_width() const { return half_width_; }
   /// The value at probability `unit` around `nominal`; throws unless unit is in [0, 1] and the
   /// nominal is finite.
-  double quantile(double unit, double nominal) const {
-    detail::require_probability("offset_uniform", unit);
-    detail::require_finite_nominal("offset_uniform", nominal);
-    return std::fma(half_width_, 2.0 * unit - 1.0, nominal);
-  }
+  double quantile(double unit, double nominal) const;
   /// A draw around `nominal`; throws if the nominal is not finite.
   double sample(RandomStream& stream, double nominal) const { return quantile(stream.uniform01(), nominal); }
   /// A draw of the offset alone, U[-half_width, half_width]: zero-mean noise.
@@ -140,3 +130,7 @@ using sampling::offset_uniform;
 using sampling::uniform;
 using sampling::uniform_relative;
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/impl/uniform.ipp>
+#endif

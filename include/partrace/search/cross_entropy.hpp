@@ -17,6 +17,7 @@
 /// Deterministic as subset simulation is: evaluation k gets index first_index + k and its point is
 /// drawn from the stream (seed, index, search_stream).
 
+#include <partrace/compilation.hpp>
 #include <partrace/search/subset_simulation.hpp>
 
 #include <algorithm>
@@ -42,28 +43,13 @@ struct CrossEntropyOptions {
   std::size_t failing_kept = 100;        ///< failing samples kept in the report, at most
 
   /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const {
-    if (!(elite_fraction > 0.0 && elite_fraction < 1.0)) {
-      throw std::invalid_argument("cross_entropy: elite_fraction must be in (0, 1), got " + std::to_string(elite_fraction));
-    }
-    if (static_cast<double>(samples_per_level) * elite_fraction < 1.0) {
-      throw std::invalid_argument("cross_entropy: samples_per_level * elite_fraction must be >= 1, got samples_per_level = " +
-                                  std::to_string(samples_per_level));
-    }
-    if (final_samples < 2) throw std::invalid_argument("cross_entropy: final_samples must be >= 2, got " + std::to_string(final_samples));
-    if (max_levels < 1) throw std::invalid_argument("cross_entropy: max_levels must be >= 1, got 0");
-    if (threads < 1) throw std::invalid_argument("cross_entropy: threads must be >= 1, got " + std::to_string(threads));
-  }
+  void validate() const;
 };
 
 namespace detail {
 
 /// log(phi(z) / phi(z - mean)) = |mean|^2 / 2 - mean . z.
-inline double log_likelihood_ratio(const std::vector<double>& z, const std::vector<double>& mean) {
-  double value = 0.0;
-  for (std::size_t i = 0; i < z.size(); ++i) value += mean[i] * (0.5 * mean[i] - z[i]);
-  return value;
-}
+PARTRACE_DECL double log_likelihood_ratio(const std::vector<double>& z, const std::vector<double>& mean);
 
 /// The importance-sampling estimate of P(margin < 0) from `batch` drawn from N(mean, I), and
 /// the variance of that estimate.
@@ -71,19 +57,7 @@ struct WeightedEstimate {
   double estimate = 0.0;
   double variance = 0.0;
 };
-inline WeightedEstimate weighted_failure_estimate(const std::vector<Sample>& batch, const std::vector<double>& mean) {
-  double sum = 0.0;
-  double sum_squares = 0.0;
-  for (const Sample& sample : batch) {
-    if (!(sample.margin < 0.0)) continue;
-    const double weight = std::exp(log_likelihood_ratio(sample.z, mean));
-    sum += weight;
-    sum_squares += weight * weight;
-  }
-  const double count = static_cast<double>(batch.size());
-  const double estimate = sum / count;
-  return {estimate, std::max(sum_squares / count - estimate * estimate, 0.0) / (count - 1.0)};
-}
+PARTRACE_DECL WeightedEstimate weighted_failure_estimate(const std::vector<Sample>& batch, const std::vector<double>& mean);
 
 }  // namespace detail
 
@@ -157,3 +131,7 @@ FailureProbability cross_entropy(const L& limit_state, const CrossEntropyOptions
 }
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/cross_entropy.ipp>
+#endif

@@ -14,6 +14,7 @@
 /// The labels are any function of a trace: `outcome_label`, or a contact-sequence label such as
 /// `touch_label("obstacle")` (search/particle_boundaries.hpp).
 
+#include <partrace/compilation.hpp>
 #include <partrace/search/boundary_search.hpp>
 #include <partrace/search/detail/parallel_map.hpp>
 #include <partrace/search/particle_boundaries.hpp>
@@ -38,19 +39,7 @@ struct DesignSegment {
   std::vector<double> to;    ///< the other end
 
   /// Throws std::invalid_argument unless both ends have the same, non-zero size and finite values.
-  void validate() const {
-    if (from.empty() || from.size() != to.size()) {
-      throw std::invalid_argument("DesignSegment: from and to must have the same non-zero size, got " + std::to_string(from.size()) + " and " +
-                                  std::to_string(to.size()));
-    }
-    for (std::size_t i = 0; i < from.size(); ++i) {
-      if (!std::isfinite(from[i])) throw std::invalid_argument("DesignSegment: from[" + std::to_string(i) + "] is not finite");
-      if (!std::isfinite(to[i])) throw std::invalid_argument("DesignSegment: to[" + std::to_string(i) + "] is not finite");
-    }
-    bool degenerate = true;
-    for (std::size_t i = 0; i < from.size(); ++i) degenerate = degenerate && from[i] == to[i];
-    if (degenerate) throw std::invalid_argument("DesignSegment: from and to are the same point");
-  }
+  void validate() const;
 };
 
 /// One particle with its design values as the coordinates: `label(design, index)` is the label of
@@ -157,3 +146,7 @@ DesignBoundaries design_boundaries(const P& particle, std::uint64_t seed, const 
 }
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/design_boundaries.ipp>
+#endif

@@ -4,6 +4,7 @@
 /// coefficient of variation, a 95 % interval, the simulations spent, the failing samples found
 /// (each replayable from its point and evaluation index) and the estimate's convergence.
 
+#include <partrace/compilation.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -55,22 +56,15 @@ inline constexpr double z_975 = 1.959963984540054;
 /// The 95 % interval of a positive estimate with coefficient of variation cv under a log-normal
 /// approximation, estimate exp(-+1.96 sqrt(ln(1 + cv^2))): the product of level probabilities is
 /// skewed, and the interval stays within (0, infinity).
-inline ProbabilityInterval log_normal_interval(double estimate, double cv) {
-  if (!(estimate > 0.0) || !std::isfinite(cv)) return {0.0, std::numeric_limits<double>::quiet_NaN()};
-  const double spread = z_975 * std::sqrt(std::log1p(cv * cv));
-  return {estimate * std::exp(-spread), std::min(1.0, estimate * std::exp(spread))};
-}
+PARTRACE_DECL ProbabilityInterval log_normal_interval(double estimate, double cv);
 
 /// Keeps the failing samples among `samples`, at most `capacity` in all, in evaluation order.
-inline void keep_failing(const std::vector<Sample>& samples, std::size_t capacity, std::vector<Sample>& failing) {
-  for (const Sample& sample : samples) {
-    if (failing.size() >= capacity) return;
-    if (!(sample.margin < 0.0)) continue;
-    const bool known = std::any_of(failing.begin(), failing.end(), [&](const Sample& kept) { return kept.index == sample.index; });
-    if (!known) failing.push_back(sample);
-  }
-}
+PARTRACE_DECL void keep_failing(const std::vector<Sample>& samples, std::size_t capacity, std::vector<Sample>& failing);
 
 }  // namespace detail
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/failure_probability.ipp>
+#endif

@@ -7,6 +7,7 @@
 /// lag jitter, and each boundary point reports the contact pairs whose `begin` events appear or
 /// disappear between its two sides ("RF/obstacle appears").
 
+#include <partrace/compilation.hpp>
 #include <partrace/particle/particle.hpp>
 #include <partrace/sampling/detail/field_parts.hpp>
 #include <partrace/search/boundary_search.hpp>
@@ -65,36 +66,11 @@ using TraceLabeller = std::function<std::string(const Trace&)>;
 /// A contact-sequence label: "touches SHAPE" when a contact of any shape with `shape` begins in the
 /// trace, "never touches SHAPE" otherwise; the boundary between the two is where striking the
 /// shape turns into clearing it.
-inline TraceLabeller touch_label(std::string shape) {
-  return [shape = std::move(shape)](const Trace& trace) {
-    for (const TraceEvent& event : trace.events) {
-      if (event.kind == contact::ContactEventKind::begin && (event.shape_a == shape || event.shape_b == shape)) return "touches " + shape;
-    }
-    return "never touches " + shape;
-  };
-}
+PARTRACE_DECL TraceLabeller touch_label(std::string shape);
 
 /// The shape pairs whose contacts begin in `outside` but never in `inside` ("X/Y appears") and the
 /// reverse ("X/Y disappears"), in name order.
-inline std::vector<std::string> differing_contacts(const Trace& inside, const Trace& outside) {
-  auto begun = [](const Trace& trace) {
-    std::set<std::string> pairs;
-    for (const TraceEvent& event : trace.events) {
-      if (event.kind == contact::ContactEventKind::begin) pairs.insert(event.pair());
-    }
-    return pairs;
-  };
-  const std::set<std::string> before = begun(inside);
-  const std::set<std::string> after = begun(outside);
-  std::vector<std::string> differences;
-  for (const std::string& pair : after) {
-    if (!before.contains(pair)) differences.push_back(pair + " appears");
-  }
-  for (const std::string& pair : before) {
-    if (!after.contains(pair)) differences.push_back(pair + " disappears");
-  }
-  return differences;
-}
+PARTRACE_DECL std::vector<std::string> differing_contacts(const Trace& inside, const Trace& outside);
 
 /// A particle type as a BoundaryProblem over its flattened true parameters.
 template <class P>
@@ -172,3 +148,7 @@ std::vector<BoundaryPoint> particle_boundaries(const P& particle, std::uint64_t 
 }
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/particle_boundaries.ipp>
+#endif

@@ -10,6 +10,7 @@
 /// only the traces of earlier rounds, so the result depends only on the seed, WIDTH and the budget,
 /// never on the thread count, and particles already finished (a resumed run) are not run again.
 
+#include <partrace/compilation.hpp>
 #include <partrace/analysis/statistics.hpp>
 #include <partrace/particle/ensemble.hpp>
 #include <partrace/search/detail/parallel_map.hpp>
@@ -32,20 +33,12 @@ struct StoppingRule {
   std::size_t budget = 0;       ///< particles per group at most; 0: 100 batches
 
   /// Throws std::invalid_argument unless 0 < interval_width < 1.
-  void validate() const {
-    if (!(interval_width > 0.0 && interval_width < 1.0)) {
-      throw std::invalid_argument("until-ci: the interval width must be in (0, 1), got " + std::to_string(interval_width));
-    }
-  }
+  void validate() const;
 };
 
 /// The width of the 95 % Wilson interval of the success rate of `traces` (numerical failures not
 /// counted); 1 with no trial.
-inline double success_interval_width(std::size_t successes, std::size_t failures) {
-  if (successes + failures == 0) return 1.0;
-  const analysis::ProportionInterval interval = analysis::wilson_interval(successes, successes + failures);
-  return interval.high - interval.low;
-}
+PARTRACE_DECL double success_interval_width(std::size_t successes, std::size_t failures);
 
 /// Runs the groups of `ensemble` under `rule` (see the file comment) with `execution`'s threads,
 /// sink and cancellation (its shard is not used: the rule needs every group's count), skipping the
@@ -111,3 +104,7 @@ std::vector<Trace> run_until_interval(const Ensemble<P>& ensemble, const Stoppin
 }
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/stopping_rule.ipp>
+#endif

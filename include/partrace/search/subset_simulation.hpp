@@ -26,6 +26,7 @@
 /// search_stream), so the result depends only on the limit state and the options, never on
 /// `threads`. Each step's candidates are evaluated as one parallel batch.
 
+#include <partrace/compilation.hpp>
 #include <partrace/sampling/random_stream.hpp>
 #include <partrace/search/detail/parallel_map.hpp>
 #include <partrace/search/failure_probability.hpp>
@@ -58,23 +59,7 @@ struct SubsetSimulationOptions {
   std::size_t failing_kept = 100;        ///< failing samples kept in the report, at most
 
   /// Throws std::invalid_argument naming the first field out of range.
-  void validate() const {
-    if (!(level_probability > 0.0 && level_probability < 1.0)) {
-      throw std::invalid_argument("subset_simulation: level_probability must be in (0, 1), got " + std::to_string(level_probability));
-    }
-    const double seeds = static_cast<double>(samples_per_level) * level_probability;
-    const auto chains = static_cast<std::size_t>(std::llround(seeds));
-    if (chains < 1 || std::abs(seeds - static_cast<double>(chains)) > 1e-9 || samples_per_level % chains != 0 || chains == samples_per_level) {
-      throw std::invalid_argument("subset_simulation: samples_per_level * level_probability must be a whole number of chains that divides "
-                                  "samples_per_level, got samples_per_level = " + std::to_string(samples_per_level) +
-                                  ", level_probability = " + std::to_string(level_probability));
-    }
-    if (!(std::isfinite(proposal_spread) && proposal_spread > 0.0)) {
-      throw std::invalid_argument("subset_simulation: proposal_spread must be positive, got " + std::to_string(proposal_spread));
-    }
-    if (max_levels < 1) throw std::invalid_argument("subset_simulation: max_levels must be >= 1, got 0");
-    if (threads < 1) throw std::invalid_argument("subset_simulation: threads must be >= 1, got " + std::to_string(threads));
-  }
+  void validate() const;
 };
 
 namespace detail {
@@ -88,34 +73,10 @@ std::size_t evaluate_margins(const L& limit_state, std::vector<Sample>& batch, i
 
 /// Au & Beck's squared coefficient of variation of a level's probability estimate, from the
 /// indicators of its samples laid out as `chains` chains of `chain_length`, chain by chain.
-inline double level_variance_factor(const std::vector<char>& indicator, std::size_t chains, std::size_t chain_length) {
-  const double n = static_cast<double>(indicator.size());
-  const double p = static_cast<double>(std::count(indicator.begin(), indicator.end(), char{1})) / n;
-  if (p <= 0.0) return std::numeric_limits<double>::infinity();
-  if (p >= 1.0) return 0.0;
-  double gamma = 0.0;
-  for (std::size_t lag = 1; lag < chain_length; ++lag) {
-    double joint = 0.0;
-    for (std::size_t c = 0; c < chains; ++c) {
-      for (std::size_t k = 0; k + lag < chain_length; ++k) joint += indicator[c * chain_length + k] * indicator[c * chain_length + k + lag];
-    }
-    const double pairs = n - static_cast<double>(lag * chains);
-    const double correlation = (joint / pairs - p * p) / (p * (1.0 - p));
-    gamma += 2.0 * (1.0 - static_cast<double>(lag * chains) / n) * correlation;
-  }
-  return (1.0 - p) / (n * p) * (1.0 + gamma);
-}
+PARTRACE_DECL double level_variance_factor(const std::vector<char>& indicator, std::size_t chains, std::size_t chain_length);
 
 /// The candidate of a modified Metropolis step from `current`, drawn from `stream`.
-inline std::vector<double> modified_metropolis_candidate(const std::vector<double>& current, double spread, RandomStream& stream) {
-  std::vector<double> candidate = current;
-  for (std::size_t i = 0; i < current.size(); ++i) {
-    const double proposal = std::fma(spread, stream.normal(), current[i]);
-    const double density_ratio = std::exp(-0.5 * (proposal * proposal - current[i] * current[i]));
-    if (stream.uniform01() < density_ratio) candidate[i] = proposal;
-  }
-  return candidate;
-}
+PARTRACE_DECL std::vector<double> modified_metropolis_candidate(const std::vector<double>& current, double spread, RandomStream& stream);
 
 }  // namespace detail
 
@@ -209,3 +170,7 @@ FailureProbability subset_simulation(const L& limit_state, const SubsetSimulatio
 }
 
 }  // namespace partrace::search
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/search/impl/subset_simulation.ipp>
+#endif

@@ -4,6 +4,7 @@
 /// and v by hand: a free joint's q is [position; quaternion w x y z] and its v is [angular
 /// velocity in the body frame; linear velocity of the origin in the parent frame], as in MuJoCo.
 
+#include <partrace/compilation.hpp>
 #include <partrace/math/roll_pitch_yaw.hpp>
 #include <partrace/math/transform.hpp>
 #include <partrace/multibody/model.hpp>
@@ -32,45 +33,23 @@ inline const Body& free_root_body(const Model& model, int body, const char* call
 }  // namespace detail
 
 /// The pose X_WB of the free body `body` in the world.
-inline Transform free_body_pose(const Model& model, const State& state, int body) {
-  const Body& b = detail::free_root_body(model, body, "free_body_pose");
-  const Quaternion orientation(state.q(b.q_index + 3), state.q(b.q_index + 4), state.q(b.q_index + 5), state.q(b.q_index + 6));
-  return b.joint_placement * Transform{orientation.normalized().toRotationMatrix(), state.q.segment<3>(b.q_index)};
-}
+PARTRACE_DECL Transform free_body_pose(const Model& model, const State& state, int body);
 
 /// Sets the pose of the free body `body` (a child of the world on a free joint) to `X_WB`: its
 /// frame's rotation and origin (m) in the world. Throws std::invalid_argument for another body.
-inline void set_free_body_pose(const Model& model, State& state, int body, const Transform& X_WB) {
-  const Body& b = detail::free_root_body(model, body, "set_free_body_pose");
-  const Transform X_JB = b.joint_placement.inverse() * X_WB;
-  const Quaternion orientation = Quaternion(X_JB.rotation).normalized();
-  state.q.segment<3>(b.q_index) = X_JB.translation;
-  state.q(b.q_index + 3) = orientation.w();
-  state.q.segment<3>(b.q_index + 4) = orientation.vec();
-}
+PARTRACE_DECL void set_free_body_pose(const Model& model, State& state, int body, const Transform& X_WB);
 
 /// Sets the velocity of the free body `body`: `angular_velocity` (rad/s) and the velocity of its
 /// origin `linear_velocity` (m/s), both in world coordinates. Set its pose first: the angular
 /// velocity is stored in the body frame.
-inline void set_free_body_velocity(const Model& model, State& state, int body, const Vector3& angular_velocity,
-                                   const Vector3& linear_velocity) {
-  const Body& b = detail::free_root_body(model, body, "set_free_body_velocity");
-  const Transform X_WB = free_body_pose(model, state, body);
-  state.v.segment<3>(b.v_index) = X_WB.rotation.transpose() * angular_velocity;
-  state.v.segment<3>(b.v_index + 3) = b.joint_placement.rotation.transpose() * linear_velocity;
-}
+PARTRACE_DECL void set_free_body_velocity(const Model& model, State& state, int body, const Vector3& angular_velocity,
+                                   const Vector3& linear_velocity);
 
 /// The velocity of the origin of the free body `body` in the world (m/s).
-inline Vector3 free_body_linear_velocity(const Model& model, const State& state, int body) {
-  const Body& b = detail::free_root_body(model, body, "free_body_linear_velocity");
-  return b.joint_placement.rotation * state.v.segment<3>(b.v_index + 3);
-}
+PARTRACE_DECL Vector3 free_body_linear_velocity(const Model& model, const State& state, int body);
 
 /// The angular velocity of the free body `body` in world coordinates (rad/s).
-inline Vector3 free_body_angular_velocity(const Model& model, const State& state, int body) {
-  const Body& b = detail::free_root_body(model, body, "free_body_angular_velocity");
-  return free_body_pose(model, state, body).rotation * state.v.segment<3>(b.v_index);
-}
+PARTRACE_DECL Vector3 free_body_angular_velocity(const Model& model, const State& state, int body);
 
 /// Roll, pitch and yaw (rad) of the free body `body` (see roll_pitch_yaw).
 inline Vector3 free_body_roll_pitch_yaw(const Model& model, const State& state, int body) {
@@ -78,3 +57,7 @@ inline Vector3 free_body_roll_pitch_yaw(const Model& model, const State& state, 
 }
 
 }  // namespace partrace
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sim/impl/free_body.ipp>
+#endif

@@ -4,6 +4,8 @@
 /// (std::to_chars), and strict parsers that reject trailing garbage.
 /// Internal to io/; include the io headers instead.
 
+#include <partrace/compilation.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -14,27 +16,13 @@
 namespace partrace::io::detail {
 
 /// The shortest text that parses back to exactly `value` ("nan", "inf" and "-inf" included).
-inline std::string exact_text(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+PARTRACE_DECL std::string exact_text(double value);
 
 /// Appends exact_text(value) to `out` without a temporary string.
-inline void append_exact(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
+PARTRACE_DECL void append_exact(std::string& out, double value);
 
 /// Parses all of `text` as a double (decimal or "nan"/"inf"), or nothing.
-inline std::optional<double> parse_double(std::string_view text) {
-  double value = 0.0;
-  const char* end = text.data() + text.size();
-  const auto result = std::from_chars(text.data(), end, value);
-  if (text.empty() || result.ec != std::errc{} || result.ptr != end) return std::nullopt;
-  return value;
-}
+PARTRACE_DECL std::optional<double> parse_double(std::string_view text);
 
 /// Parses all of `text` as an integer of type `Integer` (no sign for unsigned types, no spaces),
 /// or nothing when it is not one or does not fit.
@@ -48,3 +36,7 @@ std::optional<Integer> parse_integer(std::string_view text) {
 }
 
 }  // namespace partrace::io::detail
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/io/detail/impl/exact_numbers.ipp>
+#endif

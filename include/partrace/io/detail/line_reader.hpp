@@ -3,6 +3,8 @@
 /// Reads a text file line by line, knowing each line's number and whether it was finished with a
 /// line break (an unfinished last line is what an interrupted write leaves). Internal to io/.
 
+#include <partrace/compilation.hpp>
+
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -17,21 +19,10 @@ namespace partrace::io::detail {
 class LineReader {
  public:
   /// Opens `path`; throws std::runtime_error naming it when it is missing or unreadable.
-  explicit LineReader(std::filesystem::path path) : path_(std::move(path)) {
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path_, error)) throw std::runtime_error("missing file " + path_.string());
-    input_.open(path_, std::ios::binary);
-    if (!input_) throw std::runtime_error("cannot read " + path_.string());
-  }
+  explicit LineReader(std::filesystem::path path);
 
   /// Reads the next line into `line` (without its line break); false at the end of the file.
-  bool next(std::string& line) {
-    if (!std::getline(input_, line)) return false;
-    ++number_;
-    finished_ = !input_.eof();
-    if (finished_ && !line.empty() && line.back() == '\r') line.pop_back();
-    return true;
-  }
+  bool next(std::string& line);
 
   /// Whether the line last read ended with a line break (false: cut off by an interrupted write).
   bool finished() const { return finished_; }
@@ -46,3 +37,7 @@ class LineReader {
 };
 
 }  // namespace partrace::io::detail
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/io/detail/impl/line_reader.ipp>
+#endif

@@ -4,6 +4,7 @@
 /// constant expression; a failing check calls a function that is not `constexpr`, so a bad literal
 /// stops the compilation there and a bad run-time value throws `std::invalid_argument`.
 
+#include <partrace/compilation.hpp>
 #include <charconv>
 #include <stdexcept>
 #include <string>
@@ -16,11 +17,7 @@ namespace partrace::sampling::detail {
 constexpr bool is_finite(double value) { return value - value == 0.0; }
 
 /// `value` in its shortest round-trip decimal form ("-0.1", "inf", "nan").
-inline std::string format_number(double value) {
-  char buffer[32];
-  const std::to_chars_result result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return result.ec == std::errc{} ? std::string(buffer, result.ptr) : std::string("?");
-}
+PARTRACE_DECL std::string format_number(double value);
 
 /// Throws `std::invalid_argument("<where>: <requirement>, got <value>")`. Reaching this call in a
 /// constant expression is what makes an invalid literal fail to compile.
@@ -59,3 +56,7 @@ constexpr void require_probability(std::string_view where, double unit) {
 }
 
 }  // namespace partrace::sampling::detail
+
+#ifndef PARTRACE_SEPARATE_COMPILATION
+#include <partrace/sampling/detail/impl/invalid_argument.ipp>
+#endif
