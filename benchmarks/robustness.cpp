@@ -6,12 +6,17 @@
 //   {"fuzz": "scenes", "kind": "drop"|"throw", "time_steps": "<=2ms"|"5ms", "scenes", "ok",
 //    "failure_reported", "penetration_over_1cm", "energy_gain_over_10pct", "non_finite",
 //    "deepest_penetration_m", "largest_energy_gain", "failures": {status: count}}
+//   {"fuzz": "scene", "index", "kind", "time_step_s", "bodies", "status", "deepest_penetration_m",
+//    "energy_gain", "detail"}   (with --print-failures: each scene that fails, sinks or gains)
 //   {"fuzz": "done", "wall_s"}
 //
 // A claimed LCP solution is judged independently (lcp_solution_error <= 1e-6, in long double);
 // a scene's energy is kinetic plus gravitational, with no work done on it (no actuation).
 //
-//   build/release/benchmarks/robustness [--lcp-problems N] [--scenes N] [--scene-duration S] [--seed S]
+//   build/release/benchmarks/robustness [--lcp-problems N] [--scenes N] [--first-scene I] [--scene-duration S]
+//                                       [--seed S] [--print-failures]
+//
+// `--first-scene 4206 --scenes 1 --lcp-problems 0 --print-failures` reruns one scene alone.
 //
 // The issue's full size is --lcp-problems 1000000 --scenes 10000.
 
@@ -30,9 +35,11 @@ namespace {
 using namespace partrace;
 
 constexpr const char* usage =
-    "usage: robustness [--lcp-problems N] [--scenes N] [--scene-duration SECONDS] [--seed S] [--help]\n"
+    "usage: robustness [--lcp-problems N] [--scenes N] [--first-scene I] [--scene-duration SECONDS] [--seed S] [--print-failures] [--help]\n"
     "  --lcp-problems N        fuzzed LCPs in all, spread over the six classes (default 1000000, the issue's full size)\n"
     "  --scenes N              fuzzed drops and throws (default 2000; the issue's full size 10000)\n"
+    "  --first-scene I         index of the first scene (default 0): scenes I .. I+N-1 run\n"
+    "  --print-failures        print one line per scene that fails, sinks over 1 cm or gains over 10 % energy\n"
     "  --scene-duration S      simulated seconds per scene (default 1)\n"
     "  --seed S                seed of the fuzzers (default 18)\n";
 
@@ -62,11 +69,28 @@ void print_scenes(const char* kind, const char* time_steps, const test::SceneFuz
       counts.non_finite, counts.deepest_penetration, counts.largest_energy_gain, json_counts(counts.failures).c_str());
 }
 
+// One scene's line, for --print-failures (the detail's quotes and backslashes escaped).
+void print_scene(long index, const test::SceneFuzzResult& result) {
+  std::string detail;
+  for (const char c : result.failure_detail) {
+    if (c == '"' || c == '\\') detail += '\\';
+    detail += c;
+  }
+  std::printf(
+      "{\"fuzz\": \"scene\", \"index\": %ld, \"kind\": \"%s\", \"time_step_s\": %g, \"bodies\": %d, \"status\": \"%s\", "
+      "\"deepest_penetration_m\": %.3g, \"energy_gain\": %.3g, \"detail\": \"%s\"}\n",
+      index, result.thrown ? "throw" : "drop", result.time_step, result.bodies, std::string(to_string(result.status)).c_str(),
+      result.deepest_penetration, result.energy_gain, detail.c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   long lcp_problems = 1000000;
   long scenes = 2000;
+  long first_scene = 0;
+  bool print_failures = false;
   double scene_duration = 1.0;
   std::uint64_t seed = 18;
   for (int i = 1; i < argc; ++i) {
@@ -74,6 +98,10 @@ int main(int argc, char** argv) {
     if (option == "--help") {
       std::printf("%s", usage);
       return 0;
+    }
+    if (option == "--print-failures") {
+      print_failures = true;
+      continue;
     }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "robustness: %.*s needs a value\n%s", static_cast<int>(option.size()), option.data(), usage);
@@ -89,6 +117,10 @@ int main(int argc, char** argv) {
       const auto parsed = parse_number<long>(value);
       good = parsed && *parsed >= 0;
       if (good) scenes = *parsed;
+    } else if (option == "--first-scene") {
+      const auto parsed = parse_number<long>(value);
+      good = parsed && *parsed >= 0;
+      if (good) first_scene = *parsed;
     } else if (option == "--scene-duration") {
       const auto parsed = parse_number<double>(value);
       good = parsed && *parsed > 0.0 && *parsed <= 1000.0;
@@ -122,9 +154,12 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     test::SceneFuzzCounts counts[2][2];  // [thrown][time step above 2 ms]
-    for (long index = 0; index < scenes; ++index) {
+    for (long index = first_scene; index < first_scene + scenes; ++index) {
       const test::SceneFuzzResult result = test::fuzz_scene(seed, static_cast<std::uint64_t>(index), scene_duration);
       counts[result.thrown ? 1 : 0][result.time_step > 2e-3 ? 1 : 0].add(result);
+      const bool bad = result.status != StepStatus::ok || result.deepest_penetration > test::fuzz_penetration_limit ||
+                       result.energy_gain > test::fuzz_energy_gain_limit;
+      if (print_failures && bad) print_scene(index, result);
     }
     print_scenes("drop", "<=2ms", counts[0][0]);
     print_scenes("drop", "5ms", counts[0][1]);
