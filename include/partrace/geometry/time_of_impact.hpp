@@ -97,6 +97,29 @@ class TimeOfImpact {
     return result;
   }
 
+  /// Where geoms `a` and `b` are after `time` (s) of the tree moving with constant velocity `v`
+  /// from `q`: their world poses and signed distance (with witness points, world, m).
+  struct Placement {
+    Transform pose_a;
+    Transform pose_b;
+    DistanceResult distance;
+  };
+
+  /// The Placement of geoms `a` and `b` at `time` (s) along `v` from `q`.
+  template <typename Config, typename Velocity>
+  Placement placement_at(const Model& model, const CollisionModel& collision, int a, int b, const Eigen::MatrixBase<Config>& q,
+                         const Eigen::MatrixBase<Velocity>& v, double time) {
+    integrate_configuration(model, q, v, time, q_);
+    update_poses(model, data_, q_);
+    const Geom& geom_a = collision.geoms()[a];
+    const Geom& geom_b = collision.geoms()[b];
+    Placement placement;
+    placement.pose_a = geom_a.body == world_index ? geom_a.X_BG : data_.X_world[geom_a.body] * geom_a.X_BG;
+    placement.pose_b = geom_b.body == world_index ? geom_b.X_BG : data_.X_world[geom_b.body] * geom_b.X_BG;
+    placement.distance = signed_distance(geom_a.shape, placement.pose_a, geom_b.shape, placement.pose_b);
+    return placement;
+  }
+
  private:
   Data data_;
   Eigen::VectorXd q_;

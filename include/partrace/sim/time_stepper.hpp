@@ -61,9 +61,11 @@ struct StepperStatistics {
   long solver_failures = 0;      ///< solves that no solver answered
   long solver_iterations = 0;    ///< pivots and sweeps of every solver tried, summed
   long inelastic_resolves = 0;   ///< impacts solved again without restitution, whose bounce would have added energy
+  long elastic_kept = 0;         ///< of those, the ones no solver answered, where the elastic answer stood
   long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
   long midpoint_split = 0;       ///< free velocities whose mid-velocity iteration needed sub-intervals (fast spin)
   long midpoint_unconverged = 0; ///< free velocities whose mid-velocity iteration did not converge (explicit bias used)
+  long predicted_contacts = 0;   ///< contact points added where a touching pair turned into itself (TimeStepper::add_predicted_contacts)
   long events = 0;               ///< contact events emitted
   int most_contacts = 0;         ///< largest number of contact points in one mini-step
 };
@@ -114,7 +116,8 @@ class TimeStepper {
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
         midpoint_piece_start_(Eigen::VectorXd::Zero(world.model().nv)),
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
-        row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
+        row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())),
+        elastic_impulse_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
     touched_pairs_.reserve(world.collision().candidate_pairs().size());
     step_normal_impulse_.assign(static_cast<std::size_t>(world.collision().geom_count()), 0.0);
   }
@@ -198,6 +201,11 @@ class TimeStepper {
       ++statistics_.time_of_impact_cuts;
     }
     if (cut || violates_speculative_contacts(h)) {
+      problem_.set_active_contacts(problem_.contact_count());
+      if (StepStatus s = solve(x, h); s != StepStatus::ok) return s;
+    }
+    for (int round = 0; round < max_prediction_rounds && add_predicted_contacts(h, x); ++round) {
+      problem_.assemble(world_.model(), data_);
       problem_.set_active_contacts(problem_.contact_count());
       if (StepStatus s = solve(x, h); s != StepStatus::ok) return s;
     }
@@ -303,13 +311,23 @@ class TimeStepper {
     count_iterations(report);
     // Restitution must not add energy: where Newton's rule at several simultaneous contacts (a
     // light body squeezed between a heavy one and the ground, a spinning edge) would, the impact
-    // is taken as inelastic instead.
+    // is taken as inelastic instead. Should no solver answer the inelastic problem, the elastic
+    // answer, which passed its own check, stands: a step is not failed for want of a better one.
     if (report.solved && problem_.restitution_contacts() > 0 && problem_.impulse_work() > 0.0) {
+      auto elastic_impulse = elastic_impulse_.head(problem_.row_count());
+      elastic_impulse = problem_.impulse();
       problem_.set_free_velocity(velocity_next_, h, false);
-      report = solver_.solve(problem_);
+      const contact::ContactSolveReport inelastic = solver_.solve(problem_);
       ++statistics_.contact_solves;
       ++statistics_.inelastic_resolves;
-      count_iterations(report);
+      count_iterations(inelastic);
+      if (inelastic.solved) {
+        report = inelastic;
+      } else {
+        ++statistics_.elastic_kept;
+        problem_.set_free_velocity(velocity_next_, h);
+        problem_.impulse() = elastic_impulse;
+      }
     }
     if (report.fell_back) ++statistics_.solver_fallbacks;
     if (!report.solved) {
@@ -380,6 +398,55 @@ class TimeStepper {
       if (result.impact) earliest = std::min(earliest, result.time);
     }
     return earliest;
+  }
+
+  // A touching pair is held apart only at its contact points, so turning bodies can bring other
+  // features of the pair into each other within the mini-step (a tumbling cylinder's far rim into
+  // the box it lies on: one contact point, separating, while the pair sinks a centimetre). For
+  // each touching pair that can move by more than the margin within h (its speed bound times h),
+  // its distance along v+ at the end of the mini-step is checked; where it falls more than
+  // deepening_allowance below where it started (or below contact), the witness points found
+  // there are carried back, each with its body, to the start of the mini-step and added as a
+  // predicted contact point of the pair, normal turned back halfway between the two bodies'
+  // rotations. Returns true when it added one (the problem must then be assembled and solved
+  // again). Pure translation needs no check: the signed distance of convex shapes is convex along
+  // a translation, so it never falls below its linearisation at the contact points.
+  bool add_predicted_contacts(double h, const State& x) {
+    const Model& model = world_.model();
+    const geometry::CollisionModel& collision = world_.collision();
+    const contact::ContactSettings& settings = world_.settings();
+    const auto& geoms = collision.geoms();
+    const auto& pairs = collision.candidate_pairs();
+    bool added = false;
+    for (const int index : touched_pairs_) {
+      const double distance = pair_distance_[index];
+      const geometry::GeomPair& pair = pairs[index];
+      if (distance > settings.touch_distance || !((geom_speed_[pair.a] + geom_speed_[pair.b]) * h > settings.margin)) continue;
+      const geometry::TimeOfImpact::Placement end = time_of_impact_.placement_at(model, collision, pair.a, pair.b, x.q, velocity_next_, h);
+      if (end.distance.distance >= std::min(distance, 0.0) - deepening_allowance * settings.margin) continue;
+      const Transform& start_a = geom_poses_[pair.a];
+      const Transform& start_b = geom_poses_[pair.b];
+      const Vector3 on_a = start_a.apply(end.pose_a.inverse().apply(end.distance.point_on_a));
+      const Vector3 on_b = start_b.apply(end.pose_b.inverse().apply(end.distance.point_on_b));
+      const Vector3 turned = start_a.rotation * (end.pose_a.rotation.transpose() * end.distance.normal) +
+                             start_b.rotation * (end.pose_b.rotation.transpose() * end.distance.normal);
+      if (!(turned.squaredNorm() > 0.0)) continue;
+      contact::ContactConstraint constraint;
+      constraint.pair = index;
+      constraint.body_a = geoms[pair.a].body;
+      constraint.body_b = geoms[pair.b].body;
+      constraint.position = 0.5 * (on_a + on_b);
+      constraint.normal = turned.normalized();
+      contact::tangent_basis(constraint.normal, constraint.t1, constraint.t2);
+      constraint.distance = constraint.normal.dot(on_b - on_a);
+      const geometry::Material& material = world_.pair_material(index);
+      constraint.friction = material.friction;
+      constraint.restitution = material.restitution;
+      if (!problem_.add_contact(constraint)) return added;  // no room: the pair goes on with the points it has
+      ++statistics_.predicted_contacts;
+      added = true;
+    }
+    return added;
   }
 
   template <typename System>
@@ -465,6 +532,11 @@ class TimeStepper {
   // Most sub-intervals the mid-velocity update of one mini-step is split into: enough for
   // h |omega| up to about 100 (50,000 rad/s at 2 ms).
   static constexpr int midpoint_max_pieces = 256;
+  // Deepening of a touching pair within a mini-step (relative to ContactSettings::margin) above
+  // which add_predicted_contacts gives it another contact point.
+  static constexpr double deepening_allowance = 0.5;
+  // Rounds of add_predicted_contacts in one mini-step.
+  static constexpr int max_prediction_rounds = 2;
 
   const World& world_;
   Data data_;
@@ -489,6 +561,7 @@ class TimeStepper {
   Eigen::VectorXd midpoint_piece_start_;  // (nv) velocity at a mid-velocity sub-interval's start; free_velocity
   Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record
   Eigen::VectorXd row_velocity_;          // (rows) constraint-row velocities after the impulses; record_modes
+  Eigen::VectorXd elastic_impulse_;       // (rows) the elastic answer while an impact is solved again inelastically; solve
   StepperStatistics statistics_;
   std::string failure_detail_;
 };
