@@ -236,6 +236,7 @@ class PgsContactSolver {
     int max_sweeps = 500;       ///< sweep budget per solve
     double tolerance = 1e-5;    ///< residual accepted, relative to the impulse scale (a velocity error of 1e-5 of what the impulses stop)
     bool warm_start = true;     ///< start from the remembered impulses (else from zero)
+    int cold_restart_sweeps = 0;  ///< when the warm-started sweeps fail, this many more from zero impulses (0: none)
   };
 
   explicit PgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, Options{}) {}
@@ -248,6 +249,9 @@ class PgsContactSolver {
         mode_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
         guess_(Eigen::VectorXd::Zero(problem.row_capacity())) {
     if (options_.max_sweeps < 1) throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
+    if (options_.cold_restart_sweeps < 0) {
+      throw std::invalid_argument("PgsContactSolver: cold_restart_sweeps = " + std::to_string(options_.cold_restart_sweeps) + "; need >= 0");
+    }
     if (!(options_.tolerance > 0.0)) throw std::invalid_argument("PgsContactSolver: tolerance = " + detail::format_number(options_.tolerance) + "; need > 0");
   }
 
@@ -277,13 +281,40 @@ class PgsContactSolver {
       const int tangent = problem.tangent_row(c);
       inverse_blocks_[c] = G.block<2, 2>(tangent, tangent).inverse();
     }
+    double residual = std::numeric_limits<double>::infinity();
+    if (options_.warm_start && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, 0);
+    int sweeps = 0;
+    if (run_sweeps(problem, b, stopping_impulse, options_.max_sweeps, sweeps, residual)) return report(true, residual, sweeps);
+    if (options_.warm_start && options_.cold_restart_sweeps > 0) {
+      x.setZero();
+      int cold_sweeps = 0;
+      const bool solved = run_sweeps(problem, b, stopping_impulse, options_.cold_restart_sweeps, cold_sweeps, residual);
+      return report(solved, residual, sweeps + cold_sweeps);
+    }
+    return report(false, residual, sweeps);
+  }
+
+ private:
+  static ContactSolveReport report(bool solved, double residual, int sweeps) {
+    ContactSolveReport result{solved, residual, sweeps, false};
+    result.add({"pgs", solved ? LcpStatus::solved : LcpStatus::max_iterations, residual, sweeps, solved});
+    return result;
+  }
+
+  // Up to `budget` sweeps from the current impulses, with the active-set solve tried after sweeps
+  // 8, 16, 32, ...; true when the answer passed, with `residual` its residual. `sweeps` says how
+  // many ran.
+  template <typename Offset>
+  bool run_sweeps(ContactProblem& problem, const Offset& b, double stopping_impulse, int budget, int& sweeps, double& residual) {
+    const int nl = problem.limit_count();
+    const int nc = problem.active_contact_count();
+    const auto G = problem.active_delassus();
+    auto x = problem.impulse().head(problem.active_row_count());
     // G is symmetric, so a row's product with x is read down its (contiguous) column.
     const auto row_velocity = [&](int row) { return G.col(row).dot(x) + b(row); };
     const auto accepted = [&] { return options_.tolerance * std::max(stopping_impulse, x.cwiseAbs().maxCoeff()); };
-    int sweep = 0;
-    double residual = std::numeric_limits<double>::infinity();
-    if (options_.warm_start && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, 0);
-    for (; sweep < options_.max_sweeps; ++sweep) {
+    residual = std::numeric_limits<double>::infinity();
+    for (sweeps = 0; sweeps < budget;) {
       double largest_change = 0.0;
       for (int row = 0; row < nl; ++row) {
         const double updated = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
@@ -302,21 +333,14 @@ class PgsContactSolver {
         largest_change = std::max(largest_change, (friction - x.segment<2>(tangent)).cwiseAbs().maxCoeff());
         x.segment<2>(tangent) = friction;
       }
-      const int sweeps = sweep + 1;
-      if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, sweeps);
+      ++sweeps;
+      if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual)) return true;
       if (largest_change > accepted()) continue;
       residual = natural_map_residual(problem, x, b);
-      if (residual <= accepted()) return report(true, residual, sweeps);
+      if (residual <= accepted()) return true;
     }
     if (!std::isfinite(residual)) residual = natural_map_residual(problem, x, b);
-    return report(false, residual, sweep);
-  }
-
- private:
-  static ContactSolveReport report(bool solved, double residual, int sweeps) {
-    ContactSolveReport result{solved, residual, sweeps, false};
-    result.add({"pgs", solved ? LcpStatus::solved : LcpStatus::max_iterations, residual, sweeps, solved});
-    return result;
+    return false;
   }
 
   // The active-set solve with the modes read off the current impulses, then with every loaded
@@ -522,10 +546,15 @@ class FallbackContactSolver {
 /// Projected Gauss-Seidel that accepts a residual up to 1e-4 of the impulse scale (a velocity
 /// error of 0.01 % of what the impulses stop): the last resort of FastContactSolver, for the few
 /// problems (a box's redundant corners under a changing push) on which the sweeps stall just above
-/// their own tolerance and Lemke's best answer just above its own.
+/// their own tolerance and Lemke's best answer just above its own. 500 sweeps from the warm start,
+/// then up to 5000 from zero impulses: a box's four coplanar corners leave its Delassus operator
+/// six directions that only the regularisation holds (condition numbers near 1e7), where the
+/// sweeps from a stale warm start stall and from zero converge in hundreds to a few thousand
+/// sweeps (the drops of seed 18's scene fuzz 2938, 2999 and 8716, whose Lemke paths end on a ray).
 class TolerantPgsContactSolver : public PgsContactSolver {
  public:
-  explicit TolerantPgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, {.max_sweeps = 500, .tolerance = 1e-4}) {}
+  explicit TolerantPgsContactSolver(const ContactProblem& problem)
+      : PgsContactSolver(problem, {.max_sweeps = 500, .tolerance = 1e-4, .cold_restart_sweeps = 5000}) {}
 };
 
 /// Projected Gauss-Seidel with 64 sweeps (its active-set solve tried after 8, 16, 32 and 64):
