@@ -217,6 +217,65 @@ TEST_CASE("scene fuzz: the scenes of seed 18 that once failed, gained energy or 
   }
 }
 
+TEST_CASE("scene fuzz: drops of seed 18 that sank over 1 cm or found no contact solver now end ok and within 1 cm") {
+  // Found by benchmarks/robustness --scenes 10000 --print-failures:
+  // - sank 1.5, 2.8 and 1.3 cm: a light body under a falling heavy one is spun to 100-250 rad/s and
+  //   turns into its neighbour at a feature the pair's single contact point does not hold (the
+  //   far rim of a cylinder, a box's other corner), while that point separates; now the pair's
+  //   distance at the end of the mini-step gives it a predicted contact point there;
+  // - no contact solver: a box resting on four coplanar corners plus one more contact, whose
+  //   Delassus operator has six directions held only by the regularisation: Lemke's path ends on
+  //   a ray (residual 3e-6 to 3e-5) and warm-started sweeps stall; sweeps from zero converge.
+  const struct {
+    std::uint64_t index;
+    const char* was;
+  } scenes[] = {{4206, "sank 1.5 cm"}, {7706, "sank 2.8 cm"}, {8551, "sank 1.3 cm"},
+                {2938, "solver failure"}, {2999, "solver failure"}, {8254, "solver failure"}, {8716, "solver failure"}};
+  for (const auto& scene : scenes) {
+    const test::SceneFuzzResult result = test::fuzz_scene(18, scene.index, 1.0);
+    CAPTURE(scene.index);
+    CAPTURE(scene.was);
+    CAPTURE(result.failure_detail);
+    REQUIRE(!result.thrown);
+    REQUIRE(result.time_step <= 2e-3);
+    CHECK(result.status == StepStatus::ok);
+    CHECK(result.deepest_penetration <= test::fuzz_penetration_limit);
+    CHECK(result.energy_gain <= test::fuzz_energy_gain_limit);
+  }
+}
+
+// The default solver, except that it refuses the inelastic re-solve of every impact whose elastic
+// answer would add energy (the solve that follows a solved one with restitution targets and
+// positive impulse work), as a solver that fails on it would.
+struct RefusesInelasticResolves {
+  explicit RefusesInelasticResolves(const contact::ContactProblem& problem) : solver(problem) {}
+  contact::ContactSolveReport solve(contact::ContactProblem& problem) {
+    if (resolve_pending) {
+      resolve_pending = false;
+      ++refused;
+      return {};
+    }
+    const contact::ContactSolveReport report = solver.solve(problem);
+    resolve_pending = report.solved && problem.restitution_contacts() > 0 && problem.impulse_work() > 0.0;
+    return report;
+  }
+  contact::DefaultContactSolver solver;
+  bool resolve_pending = false;
+  inline static long refused = 0;
+};
+
+TEST_CASE("an impact whose inelastic re-solve finds no answer keeps its elastic answer instead of failing the step") {
+  // Scene 1066 of seed 18, a drop whose Newton bounces at simultaneous contacts would add energy
+  // (70 % before they were solved again inelastically).
+  RefusesInelasticResolves::refused = 0;
+  const test::SceneFuzzResult result = test::fuzz_scene<RefusesInelasticResolves>(18, 1066, 1.0);
+  CAPTURE(result.failure_detail);
+  REQUIRE(RefusesInelasticResolves::refused > 0);
+  CHECK(result.status == StepStatus::ok);
+  // The same scene with the default solver re-solves those impacts and ends ok too.
+  CHECK(test::fuzz_scene(18, 1066, 1.0).status == StepStatus::ok);
+}
+
 TEST_CASE("free rotation spun far past h |omega| = 1 keeps its energy: the mid-velocity update splits into sub-intervals") {
   const World world = spinning_body_world();
   const Model& model = world.model();
