@@ -233,8 +233,9 @@ TEST_CASE("scene fuzz: drops of seed 18 that sank over 1 cm or found no contact 
                 {2938, "solver failure"}, {2999, "solver failure"}, {8254, "solver failure"}, {8716, "solver failure"}};
   for (const auto& scene : scenes) {
     const test::SceneFuzzResult result = test::fuzz_scene(18, scene.index, 1.0);
+    const std::string was = scene.was;
     CAPTURE(scene.index);
-    CAPTURE(scene.was);
+    CAPTURE(was);
     CAPTURE(result.failure_detail);
     REQUIRE(!result.thrown);
     REQUIRE(result.time_step <= 2e-3);

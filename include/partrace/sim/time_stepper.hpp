@@ -6,7 +6,7 @@
 ///
 /// One step of dt is a sequence of mini-steps; each runs the same named stages:
 ///
-///     kinematics -> actuation -> collision -> constraints -> solve -> time of impact -> events -> integrate
+///     kinematics -> actuation -> collision -> constraints -> solve -> time of impact -> predicted contacts -> events -> integrate
 ///
 /// - kinematics: poses, twists, mass matrix and its factors, bias and passive forces;
 /// - actuation: the system's generalised forces tau at (state, time);
@@ -21,6 +21,9 @@
 ///   touch before the mini-step ends, the mini-step is cut to that time and solved again, so a
 ///   step never crosses a first contact (tolerance: ContactSettings::touch_distance, in metres;
 ///   in time, that distance over the approach speed);
+/// - predicted contacts: a touching pair whose bodies turn fast enough to bring another feature
+///   into contact within the mini-step (its distance along v+ at the end falls below where it
+///   started) gets a contact point where it would meet, and the mini-step is solved again;
 /// - events: contact begin / end and stick / slip transitions, stamped with the mini-step's
 ///   start time;
 /// - integrate: q advances along v+ on the configuration manifold.
