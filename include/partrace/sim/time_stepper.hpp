@@ -410,8 +410,7 @@ class TimeStepper {
   // its distance along v+ at the end of the mini-step is checked; where it falls more than
   // deepening_allowance below where it started (or below contact), the witness points found
   // there are carried back, each with its body, to the start of the mini-step and added as a
-  // predicted contact point of the pair, normal turned back halfway between the two bodies'
-  // rotations. Returns true when it added one (the problem must then be assembled and solved
+  // predicted contact point of the pair. Returns true when it added one (the problem must then be assembled and solved
   // again). Pure translation needs no check: the signed distance of convex shapes is convex along
   // a translation, so it never falls below its linearisation at the contact points.
   bool add_predicted_contacts(double h, const State& x) {
@@ -431,8 +430,15 @@ class TimeStepper {
       const Transform& start_b = geom_poses_[pair.b];
       const Vector3 on_a = start_a.apply(end.pose_a.inverse().apply(end.distance.point_on_a));
       const Vector3 on_b = start_b.apply(end.pose_b.inverse().apply(end.distance.point_on_b));
-      const Vector3 turned = start_a.rotation * (end.pose_a.rotation.transpose() * end.distance.normal) +
-                             start_b.rotation * (end.pose_b.rotation.transpose() * end.distance.normal);
+      // The normal turned back with each body; a static geom's stays as it is. Where the two
+      // disagree by more than predicted_normal_spread (a body turning by radians within h, as a
+      // cylinder spun up to rolling by an impact), the prediction means nothing and is not added.
+      const Vector3 with_a = start_a.rotation * (end.pose_a.rotation.transpose() * end.distance.normal);
+      const Vector3 with_b = start_b.rotation * (end.pose_b.rotation.transpose() * end.distance.normal);
+      const bool static_a = geoms[pair.a].body == world_index;
+      const bool static_b = geoms[pair.b].body == world_index;
+      if (!static_a && !static_b && with_a.dot(with_b) < std::cos(predicted_normal_spread)) continue;
+      const Vector3 turned = static_a ? with_a : (static_b ? with_b : Vector3(with_a + with_b));
       if (!(turned.squaredNorm() > 0.0)) continue;
       contact::ContactConstraint constraint;
       constraint.pair = index;
@@ -441,7 +447,8 @@ class TimeStepper {
       constraint.position = 0.5 * (on_a + on_b);
       constraint.normal = turned.normalized();
       contact::tangent_basis(constraint.normal, constraint.t1, constraint.t2);
-      constraint.distance = constraint.normal.dot(on_b - on_a);
+      // No point of the pair is deeper now than its signed distance says.
+      constraint.distance = std::max(constraint.normal.dot(on_b - on_a), std::min(distance, 0.0));
       const geometry::Material& material = world_.pair_material(index);
       constraint.friction = material.friction;
       constraint.restitution = material.restitution;
@@ -538,6 +545,8 @@ class TimeStepper {
   // Deepening of a touching pair within a mini-step (relative to ContactSettings::margin) above
   // which add_predicted_contacts gives it another contact point.
   static constexpr double deepening_allowance = 0.5;
+  // Largest angle (rad) between a predicted contact's normal turned back with either body.
+  static constexpr double predicted_normal_spread = 0.5;
   // Rounds of add_predicted_contacts in one mini-step.
   static constexpr int max_prediction_rounds = 2;
 
