@@ -25,6 +25,7 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -138,6 +139,10 @@ int main(int argc, char** argv) {
                    static_cast<int>(option.size()), option.data(), usage);
       return 2;
     }
+  }
+  if (scenes > std::numeric_limits<long>::max() - first_scene) {
+    std::fprintf(stderr, "robustness: --first-scene %ld with --scenes %ld runs past the last scene index\n%s", first_scene, scenes, usage);
+    return 2;
   }
   try {
     const auto start = std::chrono::steady_clock::now();
