@@ -132,6 +132,9 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       guess_(Eigen::VectorXd::Zero(problem.row_capacity())) {
   if (options_.max_sweeps < 1)
     throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
+  if (options_.cold_restart_sweeps < 0) {
+    throw std::invalid_argument("PgsContactSolver: cold_restart_sweeps = " + std::to_string(options_.cold_restart_sweeps) + "; need >= 0");
+  }
   if (!(options_.tolerance > 0.0))
     throw std::invalid_argument("PgsContactSolver: tolerance = " + detail::format_number(options_.tolerance) + "; need > 0");
 }
@@ -161,41 +164,17 @@ PARTRACE_DECL ContactSolveReport PgsContactSolver::solve(ContactProblem& problem
     const int tangent = problem.tangent_row(c);
     inverse_blocks_[c] = G.block<2, 2>(tangent, tangent).inverse();
   }
-  // G is symmetric, so a row's product with x is read down its (contiguous) column.
-  const auto row_velocity = [&](int row) { return G.col(row).dot(x) + b(row); };
-  const auto accepted = [&] { return options_.tolerance * std::max(stopping_impulse, x.cwiseAbs().maxCoeff()); };
-  int sweep = 0;
   double residual = std::numeric_limits<double>::infinity();
   if (options_.warm_start && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, 0);
-  for (; sweep < options_.max_sweeps; ++sweep) {
-    double largest_change = 0.0;
-    for (int row = 0; row < nl; ++row) {
-      const double updated = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
-      largest_change = std::max(largest_change, std::abs(updated - x(row)));
-      x(row) = updated;
-    }
-    for (int c = 0; c < nc; ++c) {
-      const int row = problem.normal_row(c);
-      const int tangent = problem.tangent_row(c);
-      const double normal = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
-      largest_change = std::max(largest_change, std::abs(normal - x(row)));
-      x(row) = normal;
-      const Eigen::Vector2d tangent_velocity(row_velocity(tangent), row_velocity(tangent + 1));
-      const Eigen::Vector2d unconstrained = x.segment<2>(tangent) - inverse_blocks_[c] * tangent_velocity;
-      const Eigen::Vector2d friction =
-          friction_subproblem(G.block<2, 2>(tangent, tangent), unconstrained, problem.contacts()[c].friction * normal);
-      largest_change = std::max(largest_change, (friction - x.segment<2>(tangent)).cwiseAbs().maxCoeff());
-      x.segment<2>(tangent) = friction;
-    }
-    const int sweeps = sweep + 1;
-    if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual))
-      return report(true, residual, sweeps);
-    if (largest_change > accepted()) continue;
-    residual = natural_map_residual(problem, x, b);
-    if (residual <= accepted()) return report(true, residual, sweeps);
+  int sweeps = 0;
+  if (run_sweeps(problem, b, stopping_impulse, options_.max_sweeps, sweeps, residual)) return report(true, residual, sweeps);
+  if (options_.warm_start && options_.cold_restart_sweeps > 0) {
+    x.setZero();
+    int cold_sweeps = 0;
+    const bool solved = run_sweeps(problem, b, stopping_impulse, options_.cold_restart_sweeps, cold_sweeps, residual);
+    return report(solved, residual, sweeps + cold_sweeps);
   }
-  if (!std::isfinite(residual)) residual = natural_map_residual(problem, x, b);
-  return report(false, residual, sweep);
+  return report(false, residual, sweeps);
 }
 
 PARTRACE_DECL ContactSolveReport PgsContactSolver::report(bool solved, double residual, int sweeps) {
