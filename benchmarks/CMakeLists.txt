@@ -6,7 +6,14 @@ foreach(source ${partrace_benchmark_sources})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
 
-# rtf runs every scene in MuJoCo too (benchmarks/mujoco/*.xml) when it is installed.
+# rtf loads its MJCF scenes (benchmarks/mujoco/*.xml, and MuJoCo's humanoid samples from the
+# libmujoco-samples package) into partrace when the MJCF layer is built, and runs every scene in
+# MuJoCo too when it is installed.
+target_compile_definitions(rtf PRIVATE PARTRACE_BENCHMARK_MJCF="${CMAKE_CURRENT_SOURCE_DIR}/mujoco")
+if(TARGET partrace::mjcf)
+  target_link_libraries(rtf PRIVATE partrace::mjcf)
+  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MJCF PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
+endif()
 find_package(mujoco QUIET)
 if(mujoco_FOUND)
   # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r among its include directories, which
@@ -20,5 +27,5 @@ if(mujoco_FOUND)
   endforeach()
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_include_dirs}")
   target_link_libraries(rtf PRIVATE mujoco::mujoco)
-  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MUJOCO PARTRACE_MUJOCO_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/mujoco")
+  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MUJOCO)
 endif()

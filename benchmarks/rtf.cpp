@@ -1,27 +1,35 @@
-// Real-time factor (simulated time per wall-clock second, one thread) of partrace on six scenes,
+// Real-time factor (simulated time per wall-clock second, one thread) of partrace on eight scenes,
 // each followed in the same process by the same scene in MuJoCo when built with it
-// (PARTRACE_WITH_MUJOCO; the MJCF files are in benchmarks/mujoco/). Prints one JSON object per line:
+// (PARTRACE_WITH_MUJOCO). Prints one JSON object per line:
 //
-//   {"scene", "dt", "steps", "time_unit", "repetitions", "rtf", "us_per_step", "us_per_step_spread",
-//    "contacts_per_step", "check", "mujoco_rtf", "mujoco_us_per_step", "mujoco_us_per_step_spread",
-//    "mujoco_contacts_per_step", "mujoco_check", "ratio"}
+//   {"scene", "file", "partrace_model", "dt", "steps", "duration", "time_unit", "repetitions", "rtf",
+//    "us_per_step", "us_per_step_spread", "contacts_per_step", "check", "mujoco_rtf",
+//    "mujoco_us_per_step", "mujoco_us_per_step_spread", "mujoco_contacts_per_step", "mujoco_check",
+//    "ratio"}
 //
-// Each scene runs `--repetitions` times (default 3) in each engine, alternating; the figures are
-// those of the run with the median wall time, the spread is [fastest, slowest] in us per step,
-// and ratio = rtf / mujoco_rtf of the medians. Without MuJoCo its fields are null. "check" says whether the
-// scene behaved in that engine: the sphere rolled, the stack stood, the walker walked, the
-// quadruped stood or walked without falling, the arm lifted the ball.
+// "file" is the MJCF file MuJoCo loaded; "partrace_model" says whether partrace loaded the same
+// file ("the same file", through the MJCF layer) or runs a robot built in C++ that the file
+// mirrors. Each scene runs `--repetitions` times (default 3) in each engine, alternating; the
+// figures are those of the run with the median wall time, the spread is [fastest, slowest] in us
+// per step, and ratio = rtf / mujoco_rtf of the medians. Without MuJoCo its fields are null.
+// "check" says whether the scene behaved in that engine: the sphere rolled, the stack stood, the
+// walker walked, the quadruped stood or walked without falling, the arm lifted the ball, the
+// humanoids fell and lie on the floor.
 //
-// The scenes: rolling_sphere and box_stack as in tests/fixtures/contact_scenes.hpp; the passive
-// walker from its fixed point, nondimensional (its dt, rtf and durations are in units of
-// sqrt(l / g); time_unit says which); the nominal Links quadruped standing (quadruped_standing)
-// and walking its 0.6 s gait around the one-foot circle of examples/quadruped_gait.cpp
-// (quadruped_walking), 5 s each; the nominal 11-DoF arm executing Path A and holding the ball for
-// 1 s (arm_path_a). The robots run their partrace controllers closed-loop in both engines, as the
-// particle layer runs them but without noise or lag: every control period the SensorSuite reads
-// the true state (MuJoCo's, carried over by benchmarks/mujoco_mirror.hpp, which first checks that
-// the MJCF model is partrace's), the controller sets the command, and at every step the robot's
-// actuator model turns it into joint torques. Only the stepping and control loop is timed.
+// Scenes from MJCF files both engines load (partrace through include/partrace/mjcf, so only when
+// tinyxml2 is found: PARTRACE_WITH_MJCF), at rest from the file's pose with zero control at the
+// file's step: rolling_sphere and box_stack (benchmarks/mujoco/), MuJoCo's own humanoid.xml
+// (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms), 4 s each, from the libmujoco-samples
+// package. Robots built in C++ and mirrored by an MJCF file: the passive walker from its fixed
+// point, nondimensional (its dt, rtf and durations are in units of sqrt(l / g); time_unit says
+// which); the nominal Links quadruped standing (quadruped_standing) and walking its 0.6 s gait
+// around the one-foot circle of examples/quadruped_gait.cpp (quadruped_walking), 5 s each; the
+// nominal 11-DoF arm executing Path A and holding the ball for 1 s (arm_path_a). The robots run
+// their partrace controllers closed-loop in both engines, as the particle layer runs them but
+// without noise or lag: every control period the SensorSuite reads the true state (MuJoCo's,
+// carried over by benchmarks/mujoco_mirror.hpp, which first checks that the MJCF model is
+// partrace's), the controller sets the command, and at every step the robot's actuator model
+// turns it into joint torques. Only the stepping and control loop is timed.
 //
 //   build/release/benchmarks/rtf [--scene NAME] [--repetitions N]
 
@@ -36,6 +44,11 @@
 #include <partrace/robots/quadruped/links_model.hpp>
 #include <partrace/robots/walker/walker.hpp>
 
+#ifdef PARTRACE_WITH_MJCF
+#include <partrace/mjcf/parser.hpp>
+#include <partrace/mjcf/world_builder.hpp>
+#endif
+
 #ifdef PARTRACE_WITH_MUJOCO
 #include "mujoco_mirror.hpp"
 
@@ -46,6 +59,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -76,6 +90,8 @@ struct SceneReport {
   Measurement partrace;         ///< the run with the median wall time (after median_of)
   std::optional<Measurement> mujoco;
   int repetitions = 1;          ///< runs of the scene in each engine
+  std::string file;             ///< the MJCF file MuJoCo loaded
+  std::string partrace_model;   ///< "the same file" (partrace loaded it too) or the C++ robot the file mirrors
 };
 
 constexpr double ramp_tilt = 0.2;       ///< rolling_sphere: ramp slope (rad)
@@ -113,43 +129,76 @@ std::string walker_check(double lowest_hip) {
 /// Steps of `dt` in `duration`.
 long step_count(double duration, double dt) { return std::lround(duration / dt); }
 
-// Partrace runs: each builds its scene as tests/fixtures/contact_scenes.hpp does and steps it on
-// one thread with the default TimeStepper.
+/// benchmarks/mujoco/<name>.xml: the MJCF file of a scene.
+std::string benchmark_file(const std::string& name) { return std::string(PARTRACE_BENCHMARK_MJCF) + "/" + name + ".xml"; }
 
-Measurement partrace_rolling_sphere(double dt, double duration) {
-  test::SceneBuilder scene;
-  scene.free_body("ball", solid_sphere(1000.0, ball_radius), geometry::Sphere{ball_radius}, test::material(0.8));
-  scene.fixed_shape("ramp", test::ground_pose(ramp_tilt), geometry::HalfSpace{}, test::material(0.8));
-  const World world = scene.build();
-  TimeStepper<> stepper(world);
-  State x = State::neutral(world.model());
-  test::place_free_body(world.model(), x, 0, rotation_y(ramp_tilt) * Vector3(0.0, 0.0, ball_radius));
-  Unactuated passive;
-  test::SceneResult timing;
-  double speed_at_start = 0.0;
-  test::run_scene(stepper, passive, x, dt, step_count(duration, dt), timing, [&](const State& state, double t) {
-    if (std::abs(t - speed_start_time) < 0.5 * dt) speed_at_start = test::free_body_velocity(world.model(), state, 0).dot(downhill());
-  });
-  const double speed_at_end = test::free_body_velocity(world.model(), x, 0).dot(downhill());
-  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, dt)), timing.contacts_per_step,
-          rolling_check(speed_at_start, speed_at_end, duration)};
-}
+/// A scene that cannot run on this machine (a file it needs is not installed); `--scene all`
+/// skips it with a note.
+struct SceneUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-Measurement partrace_box_stack(double dt, double duration) {
-  test::SceneBuilder scene;
-  const Vector3 size(0.1, 0.1, 0.1);
-  for (int i = 0; i < 4; ++i) scene.free_body("box" + std::to_string(i), solid_box(500.0, size), geometry::Box::from_size(size), test::material(0.6));
-  scene.fixed_shape("ground", test::ground_pose(), geometry::HalfSpace{}, test::material(0.6));
-  const World world = scene.build();
-  TimeStepper<> stepper(world);
-  State x = State::neutral(world.model());
-  for (int i = 0; i < 4; ++i) test::place_free_body(world.model(), x, i, Vector3(0.002 * i, -0.001 * i, 0.05 + 0.1 * i + 1e-4 * i));
-  Unactuated passive;
-  test::SceneResult timing;
-  test::run_scene(stepper, passive, x, dt, step_count(duration, dt), timing, [](const State&, double) {});
-  const Vector3 top = x.q.segment<3>(world.model().bodies[3].q_index);
-  return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, dt)), timing.contacts_per_step, stack_check(top)};
-}
+// The scenes both engines load from one MJCF file start at rest from the file's qpos0, have no
+// control and step at the file's timestep. Their watches read MuJoCo's qpos and qvel (partrace's
+// q, and its v in MuJoCo's layout), so both engines are judged by the same code.
+
+/// rolling_sphere: the ball's downhill acceleration, from its free joint's linear velocity
+/// (qvel 0..2, world).
+struct RollingWatch {
+  double dt = 0.0;              ///< s
+  double speed_at_start = 0.0;  ///< downhill speed at speed_start_time (m/s)
+  double speed_now = 0.0;       ///< at the last observation (m/s)
+  double last_time = 0.0;       ///< s
+
+  void observe(const Eigen::Ref<const Eigen::VectorXd>&, const Eigen::Ref<const Eigen::VectorXd>& qvel, double time) {
+    speed_now = Vector3(qvel.head<3>()).dot(downhill());
+    if (std::abs(time - speed_start_time) < 0.5 * dt) speed_at_start = speed_now;
+    last_time = time;
+  }
+  std::string verdict() const { return rolling_check(speed_at_start, speed_now, last_time); }
+};
+
+/// box_stack: where the top box (the last free joint) ended.
+struct StackWatch {
+  int top_qpos = 0;  ///< qpos index of the top box's free joint
+  Vector3 top = Vector3::Zero();
+
+  void observe(const Eigen::Ref<const Eigen::VectorXd>& qpos, const Eigen::Ref<const Eigen::VectorXd>&, double) { top = qpos.segment<3>(top_qpos); }
+  std::string verdict() const { return stack_check(top); }
+};
+
+/// humanoid and humanoids_22: the torsos' heights (each a free joint's z) at the end, each on the
+/// floor when below lying_height.
+struct FallWatch {
+  static constexpr double lying_height = 0.4;  ///< m: a torso lower than this lies (it starts at 1.5 m, stands at about 1.3 m)
+  std::vector<int> torso_qpos;                  ///< qpos index of each torso's free joint
+  std::vector<double> height;                   ///< each torso's last height (m)
+  double last_time = 0.0;                       ///< s
+
+  void observe(const Eigen::Ref<const Eigen::VectorXd>& qpos, const Eigen::Ref<const Eigen::VectorXd>&, double time) {
+    for (std::size_t k = 0; k < torso_qpos.size(); ++k) height[k] = qpos(torso_qpos[k] + 2);
+    last_time = time;
+  }
+  /// "torso height H m after T s (on the floor|not on the floor)", or for several torsos "N
+  /// torsos between L and H m high after T s (all on the floor|K not on the floor)".
+  std::string verdict() const {
+    const auto [lowest, highest] = std::minmax_element(height.begin(), height.end());
+    const long standing = std::count_if(height.begin(), height.end(), [](double z) { return z >= lying_height; });
+    char text[160];
+    if (height.size() == 1) {
+      std::snprintf(text, sizeof text, "torso height %.4f m after %.2f s (%s)", height[0], last_time, standing == 0 ? "on the floor" : "not on the floor");
+    } else if (standing == 0) {
+      std::snprintf(text, sizeof text, "%zu torsos between %.4f and %.4f m high after %.2f s (all on the floor)", height.size(), *lowest, *highest, last_time);
+    } else {
+      std::snprintf(text, sizeof text, "%zu torsos between %.4f and %.4f m high after %.2f s (%ld not on the floor)", height.size(), *lowest, *highest, last_time,
+                    standing);
+    }
+    return text;
+  }
+};
+
+// Partrace runs of the robots built in C++ (the walker here, the closed-loop robots below) step
+// them on one thread with the default TimeStepper.
 
 Measurement partrace_walker(const robots::walker::Params& params, const State& start, double duration) {
   const World world = robots::walker::build_world(params);
@@ -312,13 +361,12 @@ struct ArmWatch {
 
 #ifdef PARTRACE_WITH_MUJOCO
 
-// MuJoCo runs: each loads benchmarks/mujoco/<scene>.xml (its time step must be `dt`), lets
-// `setup` set the initial state, then times `steps` calls of mj_step, calling `before_step(model,
+// MuJoCo runs: each loads an MJCF file (its time step must be `dt`), lets `setup` set the
+// initial state, then times `steps` calls of mj_step, calling `before_step(model,
 // data, step)` before each (step counted from 0) and `observe(model, data, time)` after each as
 // the partrace runs do.
 template <typename Setup, typename BeforeStep, typename Observe>
-Measurement run_mujoco(const std::string& scene, double dt, long steps, Setup&& setup, BeforeStep&& before_step, Observe&& observe) {
-  const std::string path = std::string(PARTRACE_MUJOCO_SCENES) + "/" + scene + ".xml";
+Measurement run_mujoco(const std::string& path, double dt, long steps, Setup&& setup, BeforeStep&& before_step, Observe&& observe) {
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
   if (model == nullptr) throw std::runtime_error("rtf: MuJoCo could not load " + path + ": " + error);
@@ -353,30 +401,6 @@ int mujoco_body(const mjModel* model, const char* name) {
   return id;
 }
 
-std::optional<Measurement> mujoco_rolling_sphere(double dt, double duration) {
-  double speed_at_start = 0.0;
-  double speed_now = 0.0;
-  auto downhill_speed = [](const mjData* data) { return Vector3(data->qvel[0], data->qvel[1], data->qvel[2]).dot(downhill()); };
-  Measurement measured = run_mujoco("rolling_sphere", dt, step_count(duration, dt), [](const mjModel*, mjData*) {}, no_action,
-                                    [&](const mjModel*, const mjData* data, double t) {
-                                      speed_now = downhill_speed(data);
-                                      if (std::abs(t - speed_start_time) < 0.5 * dt) speed_at_start = speed_now;
-                                    });
-  measured.check = rolling_check(speed_at_start, speed_now, duration);
-  return measured;
-}
-
-std::optional<Measurement> mujoco_box_stack(double dt, double duration) {
-  Vector3 top = Vector3::Zero();
-  Measurement measured = run_mujoco("box_stack", dt, step_count(duration, dt), [](const mjModel*, mjData*) {}, no_action,
-                                    [&](const mjModel*, const mjData* data, double) {
-                                      // qpos of the fourth free joint: the top box's position.
-                                      top = Vector3(data->qpos[21], data->qpos[22], data->qpos[23]);
-                                    });
-  measured.check = stack_check(top);
-  return measured;
-}
-
 /// The walker from partrace's `start` state. partrace's v is [angular velocity, leg frame; disk
 /// centre velocity, world; hip rate], MuJoCo's free joint takes the linear part first; q agrees.
 std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, const State& start, double duration) {
@@ -384,7 +408,7 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
   int left_leg = -1;
   int right_leg = -1;
   Measurement measured = run_mujoco(
-      "walker", robots::walker::time_step, step_count(duration, robots::walker::time_step),
+      benchmark_file("walker"), robots::walker::time_step, step_count(duration, robots::walker::time_step),
       [&](const mjModel* model, mjData* data) {
         left_leg = mujoco_body(model, "left_leg");
         right_leg = mujoco_body(model, "right_leg");
@@ -408,7 +432,7 @@ std::optional<Measurement> mujoco_walker(const robots::walker::Params& params, c
   return measured;
 }
 
-/// `Robot` under `Controller` in MuJoCo, benchmarks/mujoco/<scene>.xml, as partrace_closed_loop
+/// `Robot` under `Controller` in MuJoCo, benchmark_file(scene), as partrace_closed_loop
 /// runs it in partrace: the same controller, sensors and actuator model on MuJoCo's state, which
 /// MujocoMirror carries into a partrace State (after checking the MJCF against the partrace World)
 /// and whose motors take the torques.
@@ -420,7 +444,7 @@ std::optional<Measurement> mujoco_closed_loop(const std::string& scene, const ty
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(world.model().nv);
   std::optional<benchmarks::MujocoMirror> mirror;
   Measurement measured = run_mujoco(
-      scene, dt, steps,
+      benchmark_file(scene), dt, steps,
       [&](const mjModel* model, mjData* data) {
         mirror.emplace(world, x, model, data);
         watch.observe(world, x, 0.0);
@@ -442,15 +466,122 @@ std::optional<Measurement> mujoco_closed_loop(const std::string& scene, const ty
   return measured;
 }
 
+/// A scene MuJoCo loads from `path`, the file partrace loaded, run as partrace_from_file runs it.
+template <class Watch>
+std::optional<Measurement> mujoco_from_file(const std::string& path, double dt, double duration, Watch watch) {
+  const auto observe = [&watch](const mjModel* model, const mjData* data, double time) {
+    watch.observe(Eigen::Map<const Eigen::VectorXd>(data->qpos, model->nq), Eigen::Map<const Eigen::VectorXd>(data->qvel, model->nv), time);
+  };
+  Measurement measured = run_mujoco(path, dt, step_count(duration, dt), [&](const mjModel* model, mjData* data) { observe(model, data, 0.0); },
+                                    no_action, observe);
+  measured.check = watch.verdict();
+  return measured;
+}
+
 #else
 
 // Without MuJoCo there is nothing to compare with.
-std::optional<Measurement> mujoco_rolling_sphere(double, double) { return std::nullopt; }
-std::optional<Measurement> mujoco_box_stack(double, double) { return std::nullopt; }
+template <class Watch>
+std::optional<Measurement> mujoco_from_file(const std::string&, double, double, Watch) {
+  return std::nullopt;
+}
 std::optional<Measurement> mujoco_walker(const robots::walker::Params&, const State&, double) { return std::nullopt; }
 template <class Robot, class Controller, class Watch>
 std::optional<Measurement> mujoco_closed_loop(const std::string&, const typename Robot::Params&, double, long, Watch) {
   return std::nullopt;
+}
+
+#endif
+
+#ifdef PARTRACE_WITH_MJCF
+
+/// A scene partrace loads from an MJCF file (mjcf::load_model, mjcf::build_world with a contact
+/// capacity of `max_contacts` points), stepped `duration` seconds at the file's timestep from the
+/// file's qpos0 at rest with zero control.
+template <class Watch>
+Measurement partrace_from_file(const mjcf::ModelDescription& description, double duration, int max_contacts, Watch watch) {
+  contact::ContactSettings settings;
+  settings.max_contacts = max_contacts;
+  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  Eigen::VectorXd qvel = Eigen::VectorXd::Zero(description.nv());  // x.v in MuJoCo's layout, for the watch
+  Unactuated passive;
+  const double dt = description.timestep;
+  const long steps = step_count(duration, dt);
+  watch.observe(x.q, qvel, 0.0);
+  long contacts = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (long i = 0; i < steps; ++i) {
+    const double time = static_cast<double>(i) * dt;
+    if (stepper.step(passive, x, time, dt) != StepStatus::ok) {
+      throw std::runtime_error("rtf: partrace failed on " + description.file + " at t = " + std::to_string(time) + " s: " + stepper.failure_detail());
+    }
+    contacts += stepper.contact_problem().contact_count();
+    mjcf::mujoco_velocity(description, x.v, qvel);
+    watch.observe(x.q, qvel, static_cast<double>(i + 1) * dt);
+  }
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {elapsed, static_cast<double>(contacts) / static_cast<double>(steps), watch.verdict()};
+}
+
+/// `scene` in both engines from the MJCF file at `path`, for `duration` seconds of the file's
+/// step; `make_watch(description)` gives each engine its watch. Throws SceneUnavailable if the
+/// file does not exist.
+template <class MakeWatch>
+SceneReport from_file(const std::string& scene, const std::string& path, double duration, int max_contacts, MakeWatch make_watch) {
+  if (!std::filesystem::exists(path)) throw SceneUnavailable("rtf: the scene " + scene + " needs " + path);
+  const mjcf::ModelDescription description = mjcf::load_model(path);
+  const double dt = description.timestep;
+  SceneReport report{scene, dt, step_count(duration, dt), "s", partrace_from_file(description, duration, max_contacts, make_watch(description)),
+                     mujoco_from_file(path, dt, duration, make_watch(description))};
+  report.file = path;
+  report.partrace_model = "the same file";
+  return report;
+}
+
+/// MuJoCo's sample model `relative` (libmujoco-samples, found through the package at configure
+/// time), or SceneUnavailable.
+std::string mujoco_sample(const std::string& relative) {
+  const std::string folder = PARTRACE_MUJOCO_MODEL_DIR;
+  if (folder.empty()) throw SceneUnavailable("rtf: this scene needs MuJoCo's sample models (Debian package libmujoco-samples)");
+  return folder + "/" + relative;
+}
+
+/// The torsos of `description`: every free joint on a body whose name ends in "torso".
+FallWatch torsos_of(const mjcf::ModelDescription& description) {
+  FallWatch watch;
+  for (const mjcf::JointDescription& joint : description.joints) {
+    const std::string& body = description.bodies[joint.body].name;
+    if (joint.kind == mjcf::JointKind::free && body.size() >= 5 && body.compare(body.size() - 5, 5, "torso") == 0) watch.torso_qpos.push_back(joint.qpos_index);
+  }
+  if (watch.torso_qpos.empty()) throw std::runtime_error("rtf: " + description.file + " has no free-floating torso");
+  watch.height.assign(watch.torso_qpos.size(), 0.0);
+  return watch;
+}
+
+SceneReport rolling_sphere() {
+  return from_file("rolling_sphere", benchmark_file("rolling_sphere"), 2.0, contact::ContactSettings{}.max_contacts,
+                   [](const mjcf::ModelDescription& description) { return RollingWatch{description.timestep}; });
+}
+
+SceneReport box_stack() {
+  return from_file("box_stack", benchmark_file("box_stack"), 5.0, contact::ContactSettings{}.max_contacts, [](const mjcf::ModelDescription& description) {
+    return StackWatch{description.joints[description.joints.size() - 1].qpos_index};
+  });
+}
+
+/// MuJoCo's humanoid.xml dropped from its file pose at its 5 ms step: it lands on its feet at
+/// 0.21 s, falls forward and lies on the floor from about 1.5 s.
+SceneReport humanoid() {
+  return from_file("humanoid", mujoco_sample("humanoid/humanoid.xml"), 4.0, contact::ContactSettings{}.max_contacts, torsos_of);
+}
+
+/// MuJoCo's 22_humanoids.xml: two rows of eleven humanoids facing each other, dropped as humanoid
+/// is; they fall onto each other's heads and arms between the rows. One contact problem holds
+/// every contact (up to about 400 points).
+SceneReport humanoids_22() {
+  return from_file("humanoids_22", mujoco_sample("humanoid/22_humanoids.xml"), 4.0, 2048, torsos_of);
 }
 
 #endif
@@ -486,15 +617,19 @@ void print(const SceneReport& report) {
   };
   const std::string mujoco_spread = report.mujoco ? spread(*report.mujoco) : "null";
   std::printf(
-      "{\"scene\": \"%s\", \"dt\": %g, \"steps\": %ld, \"time_unit\": \"%s\", \"repetitions\": %d, \"rtf\": %.1f, \"us_per_step\": %.2f, "
+      "{\"scene\": \"%s\", \"file\": \"%s\", \"partrace_model\": \"%s\", \"dt\": %g, \"steps\": %ld, \"duration\": %g, \"time_unit\": \"%s\", \"repetitions\": %d, \"rtf\": %.1f, \"us_per_step\": %.2f, "
       "\"us_per_step_spread\": %s, \"contacts_per_step\": %.2f, \"check\": \"%s\", \"mujoco_rtf\": %s, \"mujoco_us_per_step\": %s, "
       "\"mujoco_us_per_step_spread\": %s, \"mujoco_contacts_per_step\": %s, \"mujoco_check\": %s, \"ratio\": %s}\n",
-      report.scene.c_str(), report.dt, report.steps, report.time_unit.c_str(), report.repetitions, rtf, per_step(report.partrace.wall_seconds),
+      report.scene.c_str(), report.file.c_str(), report.partrace_model.c_str(), report.dt, report.steps, simulated, report.time_unit.c_str(), report.repetitions, rtf, per_step(report.partrace.wall_seconds),
       spread(report.partrace).c_str(), report.partrace.contacts_per_step, report.partrace.check.c_str(), number_or_null(mujoco_rtf, "%.1f").c_str(),
       number_or_null(mujoco_us_per_step, "%.2f").c_str(), mujoco_spread.c_str(), number_or_null(mujoco_contacts, "%.2f").c_str(),
       mujoco_check.c_str(), number_or_null(ratio, "%.3f").c_str());
   std::fflush(stdout);
 }
+
+/// partrace_model of the robots: built in C++ (include/partrace/robots), the MJCF file a mirror
+/// that benchmarks/mujoco_mirror.hpp checks against the partrace World.
+constexpr const char* robots_in_cpp = "C++ (robots/), mirrored by the file";
 
 /// The particle layer's default physics step (s), the robots' step in both engines.
 const double robot_step = ParticleOptions{}.time_step;
@@ -511,6 +646,8 @@ SceneReport quadruped_standing() {
                        partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
                        mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
                                                                  QuadrupedWatch{standing_params})};
+  standing.file = benchmark_file("quadruped");
+  standing.partrace_model = robots_in_cpp;
   return standing;
 }
 
@@ -529,6 +666,8 @@ SceneReport quadruped_walking() {
                       partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
                       mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,
                                                                 QuadrupedWatch{walking_params})};
+  walking.file = benchmark_file("quadruped");
+  walking.partrace_model = robots_in_cpp;
   return walking;
 }
 
@@ -541,6 +680,8 @@ SceneReport arm_path_a() {
   const long arm_steps = step_count(robots::arm::plan_duration(robots::arm::robot_model(arm_params), arm_params) + hold, robot_step);
   SceneReport arm{"arm_path_a", robot_step, arm_steps, "s", partrace_closed_loop<Arm, PickController>(arm_params, robot_step, arm_steps, ArmWatch{arm_params}),
                   mujoco_closed_loop<Arm, PickController>("arm", arm_params, robot_step, arm_steps, ArmWatch{arm_params})};
+  arm.file = benchmark_file("arm");
+  arm.partrace_model = robots_in_cpp;
   return arm;
 }
 
@@ -551,22 +692,11 @@ SceneReport walker() {
   const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
   if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
   const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
-  return {"walker", robots::walker::time_step, step_count(walker_duration, robots::walker::time_step), "sqrt(l/g)",
-          partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
-}
-
-constexpr double contact_step = 1e-3;  ///< rolling_sphere and box_stack: step (s)
-
-SceneReport rolling_sphere() {
-  const double duration = 2.0;  // s
-  return {"rolling_sphere", contact_step, step_count(duration, contact_step), "s", partrace_rolling_sphere(contact_step, duration),
-          mujoco_rolling_sphere(contact_step, duration)};
-}
-
-SceneReport box_stack() {
-  const double duration = 5.0;  // s
-  return {"box_stack", contact_step, step_count(duration, contact_step), "s", partrace_box_stack(contact_step, duration),
-          mujoco_box_stack(contact_step, duration)};
+  SceneReport report{"walker", robots::walker::time_step, step_count(walker_duration, robots::walker::time_step), "sqrt(l/g)",
+                     partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
+  report.file = benchmark_file("walker");
+  report.partrace_model = robots_in_cpp;
+  return report;
 }
 
 /// A scene by name.
@@ -575,8 +705,20 @@ struct Scene {
   SceneReport (*run)();
 };
 
-constexpr Scene scenes[] = {{"rolling_sphere", rolling_sphere}, {"box_stack", box_stack},     {"walker", walker},
-                            {"quadruped_standing", quadruped_standing}, {"quadruped_walking", quadruped_walking}, {"arm_path_a", arm_path_a}};
+constexpr Scene scenes[] = {
+#ifdef PARTRACE_WITH_MJCF
+    {"rolling_sphere", rolling_sphere},
+    {"box_stack", box_stack},
+#endif
+    {"walker", walker},
+    {"quadruped_standing", quadruped_standing},
+    {"quadruped_walking", quadruped_walking},
+    {"arm_path_a", arm_path_a},
+#ifdef PARTRACE_WITH_MJCF
+    {"humanoid", humanoid},
+    {"humanoids_22", humanoids_22},
+#endif
+};
 
 /// Runs `scene` `repetitions` times and keeps, for each engine, the run with the median wall time
 /// along with the fastest and slowest wall times.
@@ -608,8 +750,9 @@ int main(int argc, char** argv) {
   io::OptionParser parser("rtf", "Real-time factors of partrace and MuJoCo on the same scenes, one JSON line per scene.");
   std::string scene_name = "all";
   int repetitions = 3;
-  parser.add_option("--scene", "NAME", "one scene (rolling_sphere, box_stack, walker, quadruped_standing, quadruped_walking, arm_path_a) or all",
-                    &scene_name);
+  std::string scene_names;
+  for (const Scene& scene : scenes) scene_names += std::string(scene_names.empty() ? "" : ", ") + std::string(scene.name);
+  parser.add_option("--scene", "NAME", "one scene (" + scene_names + ") or all", &scene_name);
   parser.add_option("--repetitions", "N", "runs of each scene in each engine; the median is reported with the spread", &repetitions,
                     {.min = 1, .max = 1000});
   const io::ParseResult parsed = parser.parse(argc, argv);
@@ -620,7 +763,13 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Scene& scene : scenes) {
-      if (scene_name == "all" || scene.name == scene_name) print(median_of(scene, repetitions));
+      if (scene_name != "all" && scene.name != scene_name) continue;
+      try {
+        print(median_of(scene, repetitions));
+      } catch (const SceneUnavailable& missing) {
+        if (scene_name != "all") throw;
+        std::fprintf(stderr, "%s; skipped\n", missing.what());
+      }
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rtf: %s\n", error.what());

@@ -78,7 +78,8 @@ TEST_CASE("mjcf: every refused feature and malformed file gets an error naming f
       {"composite", "<mujoco><worldbody>\n<body>\n<composite type='grid' count='2 2 1'/>\n</body></worldbody></mujoco>", "composite: is not supported", 3},
       {"ball joint range", "<mujoco><worldbody><body>\n<joint name='hip' type='ball' range='0 30' limited='true'/><geom size='1'/></body></worldbody></mujoco>", "joint 'hip': a ball joint's range is a cone limit", 2},
       {"ball joint spring", "<mujoco><worldbody><body><joint name='hip' type='ball' stiffness='3'/><geom size='1'/></body></worldbody></mujoco>", "a ball joint's spring is not supported", 1},
-      {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "frictionloss=\"0.1\" is not supported", 1},
+      {"frictionloss", "<mujoco><worldbody><body><joint name='k' frictionloss='0.1'/><geom size='1'/></body></worldbody></mujoco>", "joint 'k': attribute frictionloss=\"0.1\" is not supported: partrace does not model dry (Coulomb) joint friction", 1},
+      {"frictionloss from a class", "<mujoco><default><default class='geared'><joint frictionloss='2'/></default></default>\n<worldbody><body>\n<joint name='k' class='geared'/><geom size='1'/></body></worldbody></mujoco>", "joint 'k': attribute frictionloss=\"2\" is not supported: partrace does not model dry", 3},
       {"joint ref", "<mujoco><worldbody><body><joint name='k' ref='5'/><geom size='1'/></body></worldbody></mujoco>", "ref=\"5\" is not supported", 1},
       {"missing mesh file", "<mujoco>\n<asset>\n<mesh name='m' file='absent.stl'/>\n</asset></mujoco>", "mesh 'm': ", 3},
       {"mesh file type", "<mujoco><asset><mesh name='m' file='m.ply'/></asset></mujoco>", "partrace reads OBJ and STL meshes only", 1},
@@ -861,6 +862,36 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
     CHECK(passive.first_touch[b] >= 0.0);
     CHECK(std::abs(passive.first_touch[b] - mujoco_touch[b]) <= allowed->second * dt + 1e-12);
     MESSAGE("humanoid at 5 ms, first floor contact of " << name << ": partrace " << passive.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
+  }
+  // Why the head lands 3.7 steps earlier: MuJoCo's own step and its soft contact. MuJoCo's head
+  // time is not converged at 5 ms: with the file's contact it is 1.5000 s at 5 ms, 1.4950 at
+  // 2.5 ms, 1.4920 at 1 ms, 1.4915 at 0.5 ms; partrace's is 1.4817 at 5 ms and 1.4819 at 2.5 ms.
+  // MuJoCo's rigid limit: its contacts and joint limits at their stiffest (solref time constant of
+  // two steps, the least MuJoCo accepts; solimp 0.99 0.99 0.001) at a 0.5 ms step, where its head
+  // time has settled (1.4880 s at 1 ms, 1.4850 at 0.5 ms, 1.4833 and 1.4861 at 0.25 and 0.1 ms). Against
+  // it every body's first floor contact lies within two of partrace's 5 ms steps: measured feet
+  // 0.5 steps, hands 0.8, head 0.7.
+  MujocoModel rigid(*path);
+  const double fine_step = 5e-4;  // s
+  rigid.model->opt.timestep = fine_step;
+  for (int g = 0; g < rigid.model->ngeom; ++g) {
+    rigid.model->geom_solref[mjNREF * g] = 2.0 * fine_step;
+    for (int k = 0; k < 3; ++k) rigid.model->geom_solimp[mjNIMP * g + k] = k < 2 ? 0.99 : 0.001;
+  }
+  for (int j = 0; j < rigid.model->njnt; ++j) {
+    rigid.model->jnt_solref[mjNREF * j] = 2.0 * fine_step;
+    for (int k = 0; k < 2; ++k) rigid.model->jnt_solimp[mjNIMP * j + k] = 0.99;
+  }
+  std::vector<double> rigid_touch(description.bodies.size(), -1.0);
+  for (long step = 0; step < std::lround(duration / fine_step); ++step) mujoco_step_recording_floor_contacts(rigid, floor, rigid_touch);
+  for (std::size_t b = 1; b < description.bodies.size(); ++b) {
+    const std::string& name = description.bodies[b].name;
+    INFO("body " << name << ": first floor contact partrace " << passive.first_touch[b] << " s, MuJoCo's rigid limit " << rigid_touch[b] << " s");
+    CHECK((passive.first_touch[b] < 0.0) == (rigid_touch[b] < 0.0));
+    if (passive.first_touch[b] < 0.0) continue;
+    CHECK(std::abs(passive.first_touch[b] - rigid_touch[b]) <= 2.0 * dt);
+    MESSAGE("humanoid, first floor contact of " << name << ": partrace at 5 ms " << passive.first_touch[b] << " s, MuJoCo's rigid limit "
+                                                 << rigid_touch[b] << " s (" << (passive.first_touch[b] - rigid_touch[b]) / dt << " steps)");
   }
   MESSAGE("humanoid torso height after " << duration << " s: partrace " << x.q(2) << " m, MuJoCo " << mujoco.data->qpos[2] << " m; deepest penetration "
                                           << deepest << " m; " << stepper.statistics().solver_fallbacks << " fallbacks");

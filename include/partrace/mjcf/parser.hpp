@@ -424,7 +424,7 @@ class Loader {
     joint.spring_reference = hinge ? angle(reference) : reference;
     if (joint.damping < 0.0 || joint.stiffness < 0.0 || joint.armature < 0.0) a.fail("damping, stiffness and armature must not be negative");
     if (joint.kind == JointKind::ball && joint.stiffness != 0.0) a.fail("a ball joint's spring is not supported; give damping and armature only");
-    a.require_value("frictionloss", 0.0, "partrace's joints have viscous damping only");
+    a.require_value("frictionloss", 0.0, "partrace does not model dry (Coulomb) joint friction; its joints have viscous damping only (give damping, or frictionloss=\"0\")");
     a.require_value("ref", 0.0, "partrace measures joints from the body's file pose");
     a.require_value("springdamper", 0.0, "give stiffness and damping instead");
     a.finish();

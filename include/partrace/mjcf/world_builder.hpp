@@ -209,26 +209,43 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
   return {std::move(world), std::move(links), std::move(joint_link), std::move(geoms)};
 }
 
-/// partrace's v from MuJoCo's qvel: a free joint's [linear, world; angular, body] becomes
-/// [angular, body; linear, world]; hinge, slide and ball velocities (a ball's: angular, body) are the same.
-inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, const Eigen::VectorXd& qvel) {
-  Eigen::VectorXd v = qvel;
+namespace detail {
+
+// `to` is `from` with each free joint's two velocity halves swapped: MuJoCo's [linear, world;
+// angular, body] against partrace's [angular, body; linear, world]; hinge, slide and ball
+// velocities (a ball's: angular, body) are the same in both. Both sized nv; they may not alias.
+inline void swap_free_joint_halves(const ModelDescription& description, const Eigen::Ref<const Eigen::VectorXd>& from, Eigen::Ref<Eigen::VectorXd> to) {
+  to = from;
   int index = 0;
   for (const JointDescription& joint : description.joints) {
     if (joint.kind == JointKind::free) {
-      v.segment<3>(index) = qvel.segment<3>(index + 3);
-      v.segment<3>(index + 3) = qvel.segment<3>(index);
+      to.segment<3>(index) = from.segment<3>(index + 3);
+      to.segment<3>(index + 3) = from.segment<3>(index);
       index += 6;
     } else {
       index += joint.kind == JointKind::ball ? 3 : 1;
     }
   }
+}
+
+}  // namespace detail
+
+/// partrace's v from MuJoCo's qvel (see detail::swap_free_joint_halves).
+inline Eigen::VectorXd partrace_velocity(const ModelDescription& description, const Eigen::VectorXd& qvel) {
+  Eigen::VectorXd v(qvel.size());
+  detail::swap_free_joint_halves(description, qvel, v);
   return v;
 }
 
 /// MuJoCo's qvel (or qacc, qfrc) from partrace's v: the inverse of `partrace_velocity`.
 inline Eigen::VectorXd mujoco_velocity(const ModelDescription& description, const Eigen::VectorXd& v) {
   return partrace_velocity(description, v);  // swapping the halves is its own inverse
+}
+
+/// MuJoCo's qvel from partrace's v, written into `qvel` (sized nv) without allocating, as in a
+/// step loop.
+inline void mujoco_velocity(const ModelDescription& description, const Eigen::VectorXd& v, Eigen::Ref<Eigen::VectorXd> qvel) {
+  detail::swap_free_joint_halves(description, v, qvel);
 }
 
 }  // namespace partrace::mjcf
