@@ -101,7 +101,7 @@ Trace trace_with(std::size_t index, int group, Outcome outcome) {
   Trace trace;
   trace.index = index;
   trace.group = group;
-  trace.group_name = "g" + std::to_string(group);
+  trace.group_name = std::string("g").append(std::to_string(group));  // not "g" + ...: GCC 12 warns falsely (-Wrestrict)
   trace.outcome = outcome;
   return trace;
 }

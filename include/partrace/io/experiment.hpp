@@ -181,6 +181,8 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
 #endif
     return erased;
   };
+  // The caller's own add_options, not a copy: options it registers may point into its captures.
+  const auto register_options = [&](CommandLine& command_line) { add_options(command_line); };
   RankControl ranks;
 #ifdef PARTRACE_WITH_MPI
   bool started_mpi = false;
@@ -193,11 +195,11 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     return RankLayout{layout.rank, layout.size};
   };
   ranks.abort = [](int status) { MPI_Abort(MPI_COMM_WORLD, status); };
-  const int status = run_experiment_driver(argc, argv, experiment, add_options, erase, ranks);
+  const int status = run_experiment_driver(argc, argv, experiment, register_options, erase, ranks);
   if (started_mpi) MPI_Finalize();
   return status;
 #else
-  return run_experiment_driver(argc, argv, experiment, add_options, erase, ranks);
+  return run_experiment_driver(argc, argv, experiment, register_options, erase, ranks);
 #endif
 }
 
