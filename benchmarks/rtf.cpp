@@ -636,41 +636,35 @@ constexpr const char* robots_in_cpp = "C++ (robots/), mirrored by the file";
 /// The particle layer's default physics step (s), the robots' step in both engines.
 const double robot_step = ParticleOptions{}.time_step;
 
-/// quadruped_standing.
-SceneReport quadruped_standing() {
+/// A quadruped scene: the Links robot with `params` for 5 s, closed-loop in both engines.
+SceneReport quadruped_scene(const char* name, const robots::quadruped::Params& params) {
   using robots::quadruped::GaitController;
   using robots::quadruped::Links;
   const double quadruped_duration = 5.0;  // s
   const long quadruped_steps = step_count(quadruped_duration, robot_step);
+  SceneReport scene{name, robot_step, quadruped_steps, "s",
+                    partrace_closed_loop<Links, GaitController>(params, robot_step, quadruped_steps, QuadrupedWatch{params}),
+                    mujoco_closed_loop<Links, GaitController>("quadruped", params, robot_step, quadruped_steps, QuadrupedWatch{params})};
+  scene.file = benchmark_file("quadruped");
+  scene.partrace_model = robots_in_cpp;
+  return scene;
+}
+
+/// quadruped_standing.
+SceneReport quadruped_standing() {
   robots::quadruped::Params standing_params;
   standing_params.task.gait = robots::quadruped::Gait::stand;
-  SceneReport standing{"quadruped_standing", robot_step, quadruped_steps, "s",
-                       partrace_closed_loop<Links, GaitController>(standing_params, robot_step, quadruped_steps, QuadrupedWatch{standing_params}),
-                       mujoco_closed_loop<Links, GaitController>("quadruped", standing_params, robot_step, quadruped_steps,
-                                                                 QuadrupedWatch{standing_params})};
-  standing.file = benchmark_file("quadruped");
-  standing.partrace_model = robots_in_cpp;
-  return standing;
+  return quadruped_scene("quadruped_standing", standing_params);
 }
 
 /// quadruped_walking: examples/quadruped_gait.cpp's shortest gait period, the one-foot circle at
 /// 0.05 m/s.
 SceneReport quadruped_walking() {
-  using robots::quadruped::GaitController;
-  using robots::quadruped::Links;
-  const double quadruped_duration = 5.0;  // s
-  const long quadruped_steps = step_count(quadruped_duration, robot_step);
   robots::quadruped::Params walking_params;
   walking_params.task.gait_period = 0.6;                 // s
   walking_params.task.forward_speed = 0.05;              // m/s
   walking_params.task.yaw_rate = 0.05 / (0.5 * 0.3048);  // rad/s
-  SceneReport walking{"quadruped_walking", robot_step, quadruped_steps, "s",
-                      partrace_closed_loop<Links, GaitController>(walking_params, robot_step, quadruped_steps, QuadrupedWatch{walking_params}),
-                      mujoco_closed_loop<Links, GaitController>("quadruped", walking_params, robot_step, quadruped_steps,
-                                                                QuadrupedWatch{walking_params})};
-  walking.file = benchmark_file("quadruped");
-  walking.partrace_model = robots_in_cpp;
-  return walking;
+  return quadruped_scene("quadruped_walking", walking_params);
 }
 
 /// arm_path_a.

@@ -93,13 +93,7 @@ LinksInitialStateParticle curb_particle(double step_height, const io::CommonOpti
   particle.sensor_noise = {.joint_position = 1e-3, .joint_velocity = 1e-2, .orientation = 1e-3, .angular_velocity = 1e-2};
   particle.control_lag = {0.002, 0.0005};  // s: 2 ms +- 0.5 ms
   Params nominal;
-  nominal.task.curb = true;
-  nominal.task.gait_period = 0.6;       // s
-  nominal.task.yaw_rate = -0.75;        // rad/s
-  nominal.task.forward_speed = -0.06;   // m/s
-  nominal.task.level_swing_feet = true;
-  nominal.task.sway = 0.003;            // m
-  nominal.task.step_height = step_height;
+  nominal.task = curb_crossing_task(step_height);
   return LinksInitialStateParticle(links_initial_state_uncertainty, nominal, particle);
 }
 

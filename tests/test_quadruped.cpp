@@ -41,12 +41,7 @@ bool strikes_obstacle(const Trace& trace) {
 // The curb experiment's nominal robot (examples/quadruped_curb.cpp) with the step height `step_height` (m).
 Params curb_params(double step_height) {
   Params params;
-  params.task.curb = true;
-  params.task.yaw_rate = -0.75;
-  params.task.forward_speed = -0.06;
-  params.task.level_swing_feet = true;
-  params.task.sway = 0.003;
-  params.task.step_height = step_height;
+  params.task = robots::quadruped::curb_crossing_task(step_height);
   return params;
 }
 

@@ -363,12 +363,7 @@ robots::quadruped::LinksInitialStateParticle curb_particle(double step_height) {
   options.time_step = 5e-4;
   options.control_lag = {0.002, 0.0005};
   robots::quadruped::Params nominal;
-  nominal.task.curb = true;
-  nominal.task.yaw_rate = -0.75;
-  nominal.task.forward_speed = -0.06;
-  nominal.task.level_swing_feet = true;
-  nominal.task.sway = 0.003;
-  nominal.task.step_height = step_height;
+  nominal.task = robots::quadruped::curb_crossing_task(step_height);
   return {robots::quadruped::links_initial_state_uncertainty, nominal, options};
 }
 

@@ -98,6 +98,21 @@ struct Task {
   void validate() const;
 };
 
+/// The curb experiment's task (examples/quadruped_curb.cpp) with swing lift `step_height` (m): the
+/// curb, and a walk of period 0.6 s turning at -0.75 rad/s while backing at 0.06 m/s (a pivot 0.08 m
+/// to its left), with level swing feet and 3 mm of sway.
+inline Task curb_crossing_task(double step_height) {
+  Task task;
+  task.curb = true;
+  task.gait_period = 0.6;       // s
+  task.yaw_rate = -0.75;        // rad/s
+  task.forward_speed = -0.06;   // m/s
+  task.level_swing_feet = true;
+  task.sway = 0.003;            // m
+  task.step_height = step_height;
+  return task;
+}
+
 /// Everything that defines one Links particle. SI units throughout: the model and the initial
 /// state, which the uncertainty perturbs, and the task (`Task`), which it does not.
 struct Params {
