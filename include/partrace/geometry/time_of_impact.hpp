@@ -22,13 +22,18 @@ namespace partrace::geometry {
 /// |v_i|. Exact for a single free body; for chains the lever arms are taken at the start of the
 /// step, which is conservative to first order in the step. Static geoms do not move (0);
 /// an unbounded shape on a moving body gives infinity.
+///
+/// With `relative_to` an ancestor of the geom's body, the bound is on its speed in that body's
+/// frame: only the joints below it count. Two geoms on one tree change their distance only
+/// through the joints below their common ancestor (a common rigid motion keeps every distance),
+/// so their pair's bound is the sum of both taken relative to it (pair_speed_bound).
 template <typename Velocity>
 double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, const Transform& X_WG,
-                        const Eigen::MatrixBase<Velocity>& v) {
+                        const Eigen::MatrixBase<Velocity>& v, int relative_to = world_index) {
   if (geom.body == world_index) return 0.0;
   const double radius = bounding_radius(geom.shape);
   double bound = 0.0;
-  for (int j = geom.body; j != world_index; j = model.bodies[j].parent) {
+  for (int j = geom.body; j != relative_to; j = model.bodies[j].parent) {
     const Body& body = model.bodies[j];
     const double lever = (X_WG.translation - data.X_world[j].translation).norm() + radius;
     switch (body.joint_type) {
@@ -46,8 +51,20 @@ double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, 
   return bound;
 }
 
-/// Workspace for conservative advancement on one Model (a private pose buffer, so the caller's
-/// Data is left untouched). Sized when made; `advance` never allocates.
+/// An upper bound (m/s) on how fast the distance between geoms `a` (world pose `X_a`) and `b`
+/// (`X_b`) changes while the tree moves with `v`: their speed bounds `speed_a` and `speed_b`
+/// (geom_speed_bound) summed, or, when the two lie on one tree, both taken relative to their
+/// common ancestor (see geom_speed_bound).
+template <typename Velocity>
+double pair_speed_bound(const Model& model, const Data& data, const Geom& a, const Transform& X_a, double speed_a, const Geom& b,
+                        const Transform& X_b, double speed_b, const Eigen::MatrixBase<Velocity>& v) {
+  const int shared = model.common_ancestor(a.body, b.body);
+  if (shared == world_index) return speed_a + speed_b;
+  return geom_speed_bound(model, data, a, X_a, v, shared) + geom_speed_bound(model, data, b, X_b, v, shared);
+}
+
+/// Workspace for conservative advancement on one Model (private buffers, so the caller's Data is
+/// left untouched). Sized when made; `advance` never allocates.
 class TimeOfImpact {
  public:
   /// Result of one search: the time (s) at which the pair first comes within the tolerance, or
@@ -58,8 +75,7 @@ class TimeOfImpact {
     int iterations = 0;
   };
 
-  explicit TimeOfImpact(const Model& model)
-      : data_(model), q_(Eigen::VectorXd::Zero(model.nq)) {}
+  explicit TimeOfImpact(const Model& model) : q_(Eigen::VectorXd::Zero(model.nq)) { chain_.reserve(model.bodies.size()); }
 
   /// The first time in [0, horizon] (s) at which geoms `a` and `b`, starting `distance` apart
   /// (m, > tolerance) with combined speed bound `speed_bound` (m/s), come within `tolerance` (m)
@@ -86,10 +102,8 @@ class TimeOfImpact {
         result.time = horizon;
         return result;
       }
-      integrate_configuration(model, q, v, time, q_);
-      update_poses(model, data_, q_);
-      const Transform pose_a = geom_a.body == world_index ? geom_a.X_BG : data_.X_world[geom_a.body] * geom_a.X_BG;
-      const Transform pose_b = geom_b.body == world_index ? geom_b.X_BG : data_.X_world[geom_b.body] * geom_b.X_BG;
+      const Transform pose_a = geom_pose_at(model, geom_a, q, v, time);
+      const Transform pose_b = geom_pose_at(model, geom_b, q, v, time);
       gap = signed_distance(geom_a.shape, pose_a, geom_b.shape, pose_b).distance;
     }
     result.time = time;
@@ -109,20 +123,38 @@ class TimeOfImpact {
   template <typename Config, typename Velocity>
   Placement placement_at(const Model& model, const CollisionModel& collision, int a, int b, const Eigen::MatrixBase<Config>& q,
                          const Eigen::MatrixBase<Velocity>& v, double time) {
-    integrate_configuration(model, q, v, time, q_);
-    update_poses(model, data_, q_);
     const Geom& geom_a = collision.geoms()[a];
     const Geom& geom_b = collision.geoms()[b];
     Placement placement;
-    placement.pose_a = geom_a.body == world_index ? geom_a.X_BG : data_.X_world[geom_a.body] * geom_a.X_BG;
-    placement.pose_b = geom_b.body == world_index ? geom_b.X_BG : data_.X_world[geom_b.body] * geom_b.X_BG;
+    placement.pose_a = geom_pose_at(model, geom_a, q, v, time);
+    placement.pose_b = geom_pose_at(model, geom_b, q, v, time);
     placement.distance = signed_distance(geom_a.shape, placement.pose_a, geom_b.shape, placement.pose_b);
     return placement;
   }
 
  private:
-  Data data_;
-  Eigen::VectorXd q_;
+  // The world pose of `geom` after `time` (s) along `v` from `q`. Only the joints on the path from
+  // its body to the root are integrated and composed, root first, in the order and with the
+  // operations of integrate_configuration and update_poses, so the pose has the same bits as
+  // theirs.
+  template <typename Config, typename Velocity>
+  Transform geom_pose_at(const Model& model, const Geom& geom, const Eigen::MatrixBase<Config>& q, const Eigen::MatrixBase<Velocity>& v,
+                         double time) {
+    if (geom.body == world_index) return geom.X_BG;
+    chain_.clear();
+    for (int j = geom.body; j != world_index; j = model.bodies[j].parent) chain_.push_back(j);
+    Transform X_world;
+    for (auto j = chain_.rbegin(); j != chain_.rend(); ++j) {
+      const Body& body = model.bodies[*j];
+      integrate_joint(body, q, v, time, q_);
+      const Transform X_parent = body.joint_placement * partrace::detail::joint_motion(body.joint_type, body.joint_axis, q_.data() + body.q_index);
+      X_world = body.parent == world_index ? X_parent : X_world * X_parent;
+    }
+    return X_world * geom.X_BG;
+  }
+
+  Eigen::VectorXd q_;       // (nq) the joints of one chain after `time`; geom_pose_at
+  std::vector<int> chain_;  // bodies from a geom's body to the root; geom_pose_at
 };
 
 }  // namespace partrace::geometry

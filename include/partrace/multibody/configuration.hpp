@@ -12,6 +12,44 @@ namespace partrace {
 /// The neutral configuration: zero joint positions, identity orientations, origin positions.
 PARTRACE_DECL Eigen::VectorXd neutral_configuration(const Model& model);
 
+/// Writes into `q_out` the coordinates of `body`'s joint after moving from `q` with velocity `v`
+/// for `dt` seconds, as integrate_configuration does for every joint (the others are left as
+/// they are). `q_out` may alias `q`.
+template <typename ConfigIn, typename Velocity, typename ConfigOut>
+void integrate_joint(const Body& body, const Eigen::MatrixBase<ConfigIn>& q, const Eigen::MatrixBase<Velocity>& v, double dt,
+                     Eigen::MatrixBase<ConfigOut>& q_out) {
+  switch (body.joint_type) {
+    case JointType::fixed: break;
+    case JointType::revolute:
+    case JointType::prismatic: q_out(body.q_index) = q(body.q_index) + dt * v(body.v_index); break;
+    case JointType::free: {
+      const int iq = body.q_index;
+      const Quaternion orientation = Quaternion(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6)).normalized();
+      const Vector3 omega = v.template segment<3>(body.v_index);
+      const Vector3 linear_velocity = v.template segment<3>(body.v_index + 3);
+      const Vector3 position = Vector3(q(iq), q(iq + 1), q(iq + 2)) + linear_velocity * dt;
+      Quaternion next = orientation * quaternion_exp(omega * dt);
+      next.normalize();
+      q_out.template segment<3>(iq) = position;
+      q_out(iq + 3) = next.w();
+      q_out(iq + 4) = next.x();
+      q_out(iq + 5) = next.y();
+      q_out(iq + 6) = next.z();
+      break;
+    }
+    case JointType::ball: {
+      const int iq = body.q_index;
+      Quaternion next = Quaternion(q(iq), q(iq + 1), q(iq + 2), q(iq + 3)).normalized() * quaternion_exp(v.template segment<3>(body.v_index) * dt);
+      next.normalize();
+      q_out(iq) = next.w();
+      q_out(iq + 1) = next.x();
+      q_out(iq + 2) = next.y();
+      q_out(iq + 3) = next.z();
+      break;
+    }
+  }
+}
+
 /// Writes into `q_out` the configuration reached from `q` by moving with velocity `v` for `dt`
 /// seconds. A free joint's origin moves along the straight line of its velocity, `p + v dt`,
 /// while it turns by `exp(omega_body dt)`; its quaternion is renormalised. A ball joint turns the
@@ -25,38 +63,7 @@ void integrate_configuration(const Model& model, const Eigen::MatrixBase<ConfigI
   detail::check_size(q, model.nq, "q", "integrate_configuration");
   detail::check_size(v, model.nv, "v", "integrate_configuration");
   detail::check_size(q_out, model.nq, "q_out", "integrate_configuration");
-  for (const Body& body : model.bodies) {
-    switch (body.joint_type) {
-      case JointType::fixed: break;
-      case JointType::revolute:
-      case JointType::prismatic: q_out(body.q_index) = q(body.q_index) + dt * v(body.v_index); break;
-      case JointType::free: {
-        const int iq = body.q_index;
-        const Quaternion orientation = Quaternion(q(iq + 3), q(iq + 4), q(iq + 5), q(iq + 6)).normalized();
-        const Vector3 omega = v.template segment<3>(body.v_index);
-        const Vector3 linear_velocity = v.template segment<3>(body.v_index + 3);
-        const Vector3 position = Vector3(q(iq), q(iq + 1), q(iq + 2)) + linear_velocity * dt;
-        Quaternion next = orientation * quaternion_exp(omega * dt);
-        next.normalize();
-        q_out.template segment<3>(iq) = position;
-        q_out(iq + 3) = next.w();
-        q_out(iq + 4) = next.x();
-        q_out(iq + 5) = next.y();
-        q_out(iq + 6) = next.z();
-        break;
-      }
-      case JointType::ball: {
-        const int iq = body.q_index;
-        Quaternion next = Quaternion(q(iq), q(iq + 1), q(iq + 2), q(iq + 3)).normalized() * quaternion_exp(v.template segment<3>(body.v_index) * dt);
-        next.normalize();
-        q_out(iq) = next.w();
-        q_out(iq + 1) = next.x();
-        q_out(iq + 2) = next.y();
-        q_out(iq + 3) = next.z();
-        break;
-      }
-    }
-  }
+  for (const Body& body : model.bodies) integrate_joint(body, q, v, dt, q_out);
 }
 
 /// Writes into `q_rate` the time derivative of the configuration for velocity `v`: joint rates

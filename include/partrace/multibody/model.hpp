@@ -61,6 +61,10 @@ class Model {
   /// True when body `ancestor` lies on the path from body `body` to the root (a body is its own ancestor).
   bool is_ancestor(int ancestor, int body) const;
 
+  /// The deepest body that is an ancestor of both `a` and `b` (either may be world_index), or
+  /// world_index when they lie on different trees.
+  int common_ancestor(int a, int b) const;
+
   /// Total mass in kg.
   double total_mass() const;
 };

@@ -388,7 +388,7 @@ class TimeStepper {
     double earliest = h;
     if (fastest == 0.0) return earliest;
     for (const geometry::GeomPair& pair : broad_phase_.update(collision, geom_poses_, settings.margin + 2.0 * fastest * h)) {
-      const double bound = geom_speed_[pair.a] + geom_speed_[pair.b];
+      const double bound = pair_speed(pair, velocity_next_);
       if (!std::isfinite(bound) || bound == 0.0) continue;
       const int index = world_.pair_index(pair.a, pair.b);
       double distance = pair_distance_[index];
@@ -401,6 +401,14 @@ class TimeStepper {
       if (result.impact) earliest = std::min(earliest, result.time);
     }
     return earliest;
+  }
+
+  // The bound on how fast the distance of `pair` changes along `v` (geometry::pair_speed_bound),
+  // from the geoms' speed bounds of the last earliest_impact.
+  double pair_speed(const geometry::GeomPair& pair, const Eigen::VectorXd& v) const {
+    const auto& geoms = world_.collision().geoms();
+    return geometry::pair_speed_bound(world_.model(), data_, geoms[pair.a], geom_poses_[pair.a], geom_speed_[pair.a], geoms[pair.b],
+                                      geom_poses_[pair.b], geom_speed_[pair.b], v);
   }
 
   // A touching pair is held apart only at its contact points, so turning bodies can bring other
@@ -423,7 +431,7 @@ class TimeStepper {
     for (const int index : touched_pairs_) {
       const double distance = pair_distance_[index];
       const geometry::GeomPair& pair = pairs[index];
-      if (distance > settings.touch_distance || !((geom_speed_[pair.a] + geom_speed_[pair.b]) * h > settings.margin)) continue;
+      if (distance > settings.touch_distance || !(pair_speed(pair, velocity_next_) * h > settings.margin)) continue;
       const geometry::TimeOfImpact::Placement end = time_of_impact_.placement_at(model, collision, pair.a, pair.b, x.q, velocity_next_, h);
       if (end.distance.distance >= std::min(distance, 0.0) - deepening_allowance * settings.margin) continue;
       const Transform& start_a = geom_poses_[pair.a];

@@ -27,6 +27,18 @@ PARTRACE_DECL bool Model::is_ancestor(int ancestor, int body) const {
   return false;
 }
 
+PARTRACE_DECL int Model::common_ancestor(int a, int b) const {
+  // A parent's index is below its children's, and world_index below every body's.
+  while (a != b) {
+    if (a > b) {
+      a = bodies[a].parent;
+    } else {
+      b = bodies[b].parent;
+    }
+  }
+  return a;
+}
+
 PARTRACE_DECL double Model::total_mass() const {
   double mass = 0.0;
   for (const Body& body : bodies) mass += body.inertia.mass();
