@@ -35,6 +35,14 @@
 /// tangents; limits are matched by dof and side. An iterative solver starts there, so a resting
 /// or slowly changing contact set converges in a few sweeps.
 ///
+/// Contact islands: rows couple only through the dofs they share, and each kinematic tree (a body
+/// hanging from the world, with its descendants) has dofs of its own, so the trees that contacts
+/// and limits join together form islands whose rows do not couple at all: G is block diagonal
+/// over them. `assemble` finds the islands (a contact between two trees joins them; the static
+/// world joins nothing), and with more than one it forms G's blocks within islands only, over
+/// each island's dofs, leaving the rest zero. `island_workspace`, `load_island` and
+/// `store_island` let a solver take each island as a problem of its own (IslandContactSolver).
+///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
 /// and activates the speculative ones only when it needs them.
@@ -148,9 +156,28 @@ class ContactProblem {
   /// (rows) the impulse per row.
   auto impulse() const { return impulse_.head(row_count()); }
 
-  /// Fills the Jacobian, M^-1 J^T and the Delassus operator. Needs the poses, velocities and the
-  /// mass-matrix factorisation in `data`.
+  /// Fills the Jacobian, M^-1 J^T and the Delassus operator, and finds the islands. Needs the
+  /// poses, velocities and the mass-matrix factorisation in `data`.
   void assemble(const Model& model, const Data& data);
+
+  /// Islands found by the last assemble (0 without rows; see the file comment).
+  int island_count() const { return static_cast<int>(island_contact_offsets_.size()) - 1; }
+
+  /// A problem with `whole`'s settings and capacities that holds one island of it at a time, for
+  /// a solver: it has the solvers' data (Delassus operator, regularisation, row velocities,
+  /// targets, impulses, contacts, limits, remembered impulses) but no Jacobian, and it cannot be
+  /// assembled. Its buffers are sized when it is made (not at all when `whole`'s model has one
+  /// tree, whose problems are a single island).
+  static ContactProblem island_workspace(const ContactProblem& whole);
+
+  /// Makes this workspace island `island` of `whole`: its limits and active contacts, in their
+  /// order in `whole`, all active, with their blocks of every row quantity and `whole`'s
+  /// remembered impulses (so `warm_start` finds the same ones). False when the island has no
+  /// active row. Never allocates.
+  bool load_island(const ContactProblem& whole, int island);
+
+  /// Writes this workspace's impulses into the rows of `whole` that the last load_island took.
+  void store_island(ContactProblem& whole) const;
 
   /// Sets the right-hand side for a mini-step of `h` seconds whose unconstrained velocity is
   /// `free_velocity` (v*): J v* and the targets from gap closing, penetration removal and, unless
@@ -205,7 +232,20 @@ class ContactProblem {
   }
 
  private:
+  struct IslandWorkspaceTag {};
+  ContactProblem(const ContactProblem& whole, IslandWorkspaceTag);
+
   static int checked_contact_capacity(int capacity);
+
+  // Numbers each kinematic tree (a root body with its descendants) that has dofs, and records
+  // the dof span of each; bodies of dofless trees get -1.
+  void index_trees(const Model& model);
+
+  // Fills the island lists from the contacts and limits (see the file comment).
+  void find_islands();
+
+  // G within the islands only, over each island's dof span (assemble with several islands).
+  void island_delassus();
 
   static int limited_dof_count(const Model& model);
 
@@ -236,6 +276,22 @@ class ContactProblem {
 
   ContactSettings settings_;
   int nv_;
+  std::vector<int> body_tree_;            // (bodies) tree index, -1 for a body of a dofless tree
+  std::vector<int> dof_tree_;             // (dofs) tree index
+  std::vector<int> tree_first_dof_;       // (trees) first dof of the tree's span
+  std::vector<int> tree_end_dof_;         // (trees) one past its last dof
+  std::vector<int> tree_parent_;          // (trees) union-find parent; find_islands
+  std::vector<int> tree_island_;          // (trees) island index of a union-find root, or -1; find_islands
+  std::vector<int> contact_island_;       // (contacts) island of each contact; find_islands
+  std::vector<int> limit_island_;         // (limits) island of each limit; find_islands
+  std::vector<int> island_contact_offsets_;  // (islands + 1) into island_contacts_
+  std::vector<int> island_contacts_;      // (contacts) contact indices, island by island
+  std::vector<int> island_limit_offsets_;    // (islands + 1) into island_limits_
+  std::vector<int> island_limits_;        // (limits) limit indices, island by island
+  std::vector<int> island_first_dof_;     // (islands) dof span of each island
+  std::vector<int> island_end_dof_;
+  std::vector<int> island_rows_;          // (rows) one island's rows; island_delassus
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> island_scaled_rows_;  // (rows x nv) those rows of S; island_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;
   int contact_capacity_;

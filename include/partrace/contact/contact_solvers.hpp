@@ -19,6 +19,7 @@
 #include <partrace/contact/contact_problem.hpp>
 #include <partrace/contact/lemke.hpp>
 
+#include <algorithm>
 #include <array>
 #include <concepts>
 #include <limits>
@@ -393,13 +394,55 @@ class QuickPgsContactSolver : public PgsContactSolver {
   explicit QuickPgsContactSolver(const ContactProblem& problem) : PgsContactSolver(problem, {.max_sweeps = 64}) {}
 };
 
+/// Solves each contact island of a problem (ContactProblem::island_count: the kinematic trees that
+/// contacts join, whose rows do not couple) on its own with `Inner`, in an island workspace;
+/// a problem of one island goes to `Inner` as it is. Each island's answer is accepted by Inner's
+/// own check, relative to that island's impulse scale. The report is solved when every island
+/// was; its residual is the largest, its iterations and each attempt's iterations are summed over
+/// the islands, and the attempts' statuses are those of the first island that failed (else of
+/// the island that needed most attempts).
+template <ContactSolver Inner>
+class IslandContactSolver {
+ public:
+  explicit IslandContactSolver(const ContactProblem& problem) : island_(ContactProblem::island_workspace(problem)), inner_(problem) {}
+
+  /// Solves `problem` island by island.
+  ContactSolveReport solve(ContactProblem& problem) {
+    if (problem.island_count() <= 1) return inner_.solve(problem);
+    ContactSolveReport combined{true, 0.0, 0, false};
+    std::array<int, 3> iterations{};
+    bool failure_kept = false;
+    for (int island = 0; island < problem.island_count(); ++island) {
+      if (!island_.load_island(problem, island)) continue;
+      const ContactSolveReport report = inner_.solve(island_);
+      island_.store_island(problem);
+      combined.residual = std::max(combined.residual, report.residual);
+      combined.iterations += report.iterations;
+      combined.fell_back = combined.fell_back || report.fell_back;
+      for (int k = 0; k < report.attempt_count; ++k) iterations[k] += report.attempts[k].iterations;
+      if (!failure_kept && (!report.solved || report.attempt_count > combined.attempt_count)) {
+        combined.attempts = report.attempts;
+        combined.attempt_count = report.attempt_count;
+        failure_kept = !report.solved;
+      }
+      combined.solved = combined.solved && report.solved;
+    }
+    for (int k = 0; k < combined.attempt_count; ++k) combined.attempts[k].iterations = iterations[k];
+    return combined;
+  }
+
+ private:
+  ContactProblem island_;
+  Inner inner_;
+};
+
 /// The reference: Lemke's method, with projected Gauss-Seidel when Lemke fails its check.
 using ReferenceContactSolver = FallbackContactSolver<LemkeContactSolver, PgsContactSolver>;
 /// The fast choice: warm-started projected Gauss-Seidel with its active-set solve (64 sweeps); Lemke's method
 /// when that does not converge; and, when neither meets its tolerance, TolerantPgsContactSolver.
 using FastContactSolver = FallbackContactSolver<QuickPgsContactSolver, FallbackContactSolver<LemkeContactSolver, TolerantPgsContactSolver>>;
-/// What a TimeStepper and a Particle use unless told otherwise.
-using DefaultContactSolver = FastContactSolver;
+/// What a TimeStepper and a Particle use unless told otherwise: FastContactSolver, island by island.
+using DefaultContactSolver = IslandContactSolver<FastContactSolver>;
 
 }  // namespace partrace::contact
 

@@ -25,6 +25,184 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
   impulse_ = Eigen::VectorXd::Zero(rows);
   regularization_ = Eigen::VectorXd::Zero(rows);
   velocity_before_ = Eigen::VectorXd::Zero(rows);
+  index_trees(model);
+  const std::size_t trees = tree_first_dof_.size();
+  tree_parent_.resize(trees);
+  tree_island_.resize(trees);
+  contact_island_.resize(static_cast<std::size_t>(contact_capacity_));
+  limit_island_.resize(static_cast<std::size_t>(limit_capacity_));
+  island_contact_offsets_.reserve(trees + 2);
+  island_contact_offsets_.push_back(0);
+  island_limit_offsets_.reserve(trees + 2);
+  island_limit_offsets_.push_back(0);
+  island_contacts_.resize(static_cast<std::size_t>(contact_capacity_));
+  island_limits_.resize(static_cast<std::size_t>(limit_capacity_));
+  island_first_dof_.reserve(trees + 1);
+  island_end_dof_.reserve(trees + 1);
+  if (trees > 1) {
+    island_rows_.resize(static_cast<std::size_t>(rows));
+    island_scaled_rows_ = decltype(island_scaled_rows_)::Zero(rows, nv_);
+  }
+}
+
+PARTRACE_DECL ContactProblem::ContactProblem(const ContactProblem& whole, IslandWorkspaceTag)
+    : settings_(whole.settings_),
+      nv_(0),
+      contact_capacity_(whole.contact_capacity_),
+      limit_capacity_(whole.limit_capacity_) {
+  if (whole.tree_first_dof_.size() <= 1) return;  // one tree: a single island, never loaded
+  contacts_.reserve(contact_capacity_);
+  limits_.reserve(limit_capacity_);
+  remembered_contacts_.reserve(contact_capacity_);
+  remembered_limits_.reserve(limit_capacity_);
+  const int rows = row_capacity();
+  delassus_ = Eigen::MatrixXd::Zero(rows, rows);
+  free_row_velocity_ = Eigen::VectorXd::Zero(rows);
+  target_ = Eigen::VectorXd::Zero(rows);
+  impulse_ = Eigen::VectorXd::Zero(rows);
+  regularization_ = Eigen::VectorXd::Zero(rows);
+  velocity_before_ = Eigen::VectorXd::Zero(rows);
+  island_rows_.resize(static_cast<std::size_t>(rows));
+}
+
+PARTRACE_DECL ContactProblem ContactProblem::island_workspace(const ContactProblem& whole) { return {whole, IslandWorkspaceTag{}}; }
+
+PARTRACE_DECL void ContactProblem::index_trees(const Model& model) {
+  const int bodies = model.body_count();
+  std::vector<int> root(static_cast<std::size_t>(bodies));
+  std::vector<int> first(static_cast<std::size_t>(bodies), model.nv);
+  std::vector<int> end(static_cast<std::size_t>(bodies), 0);
+  for (int b = 0; b < bodies; ++b) {
+    const Body& body = model.bodies[b];
+    root[b] = body.parent == world_index ? b : root[body.parent];
+    if (body.nv == 0) continue;
+    first[root[b]] = std::min(first[root[b]], body.v_index);
+    end[root[b]] = std::max(end[root[b]], body.v_index + body.nv);
+  }
+  std::vector<int> tree_of_root(static_cast<std::size_t>(bodies), -1);
+  for (int b = 0; b < bodies; ++b) {
+    if (model.bodies[b].parent != world_index || end[b] == 0) continue;
+    tree_of_root[b] = static_cast<int>(tree_first_dof_.size());
+    tree_first_dof_.push_back(first[b]);
+    tree_end_dof_.push_back(end[b]);
+  }
+  body_tree_.resize(static_cast<std::size_t>(bodies));
+  for (int b = 0; b < bodies; ++b) body_tree_[b] = tree_of_root[root[b]];
+  dof_tree_.resize(static_cast<std::size_t>(model.nv));
+  for (int dof = 0; dof < model.nv; ++dof) dof_tree_[dof] = body_tree_[model.dof_body[dof]];
+}
+
+PARTRACE_DECL void ContactProblem::find_islands() {
+  const int trees = static_cast<int>(tree_first_dof_.size());
+  for (int t = 0; t < trees; ++t) {
+    tree_parent_[t] = t;
+    tree_island_[t] = -1;
+  }
+  const auto find = [&](int t) {
+    while (tree_parent_[t] != t) t = tree_parent_[t] = tree_parent_[tree_parent_[t]];
+    return t;
+  };
+  const auto tree_of = [&](int body) { return body == world_index ? -1 : body_tree_[body]; };
+  for (const ContactConstraint& contact : contacts_) {
+    const int a = tree_of(contact.body_a);
+    const int b = tree_of(contact.body_b);
+    if (a < 0 || b < 0) continue;
+    const int root_a = find(a);
+    const int root_b = find(b);
+    if (root_a != root_b) tree_parent_[std::max(root_a, root_b)] = std::min(root_a, root_b);
+  }
+  // Islands are numbered in the order their first row appears. A row on no tree (a contact
+  // between static bodies: its Jacobian row is zero) couples with nothing and joins island 0.
+  int islands = 0;
+  const auto island_of = [&](int tree) {
+    if (tree < 0) return islands == 0 ? islands++ : 0;
+    int& island = tree_island_[find(tree)];
+    if (island < 0) island = islands++;
+    return island;
+  };
+  for (int l = 0; l < limit_count(); ++l) limit_island_[l] = island_of(dof_tree_[limits_[l].dof]);
+  for (int c = 0; c < contact_count(); ++c) {
+    const int a = tree_of(contacts_[c].body_a);
+    contact_island_[c] = island_of(a >= 0 ? a : tree_of(contacts_[c].body_b));
+  }
+  // Counting sort of the limits and contacts by island, keeping their order within each.
+  const auto sort_by_island = [islands](const std::vector<int>& island_of_item, int items, std::vector<int>& offsets, std::vector<int>& sorted) {
+    offsets.assign(static_cast<std::size_t>(islands) + 1, 0);
+    for (int i = 0; i < items; ++i) ++offsets[island_of_item[i] + 1];
+    for (int k = 0; k < islands; ++k) offsets[k + 1] += offsets[k];
+    for (int i = 0; i < items; ++i) sorted[offsets[island_of_item[i]]++] = i;
+    for (int k = islands; k > 0; --k) offsets[k] = offsets[k - 1];
+    offsets[0] = 0;
+  };
+  sort_by_island(limit_island_, limit_count(), island_limit_offsets_, island_limits_);
+  sort_by_island(contact_island_, contact_count(), island_contact_offsets_, island_contacts_);
+  island_first_dof_.assign(static_cast<std::size_t>(islands), nv_);
+  island_end_dof_.assign(static_cast<std::size_t>(islands), 0);
+  for (int t = 0; t < trees; ++t) {
+    const int island = tree_island_[find(t)];
+    if (island < 0) continue;
+    island_first_dof_[island] = std::min(island_first_dof_[island], tree_first_dof_[t]);
+    island_end_dof_[island] = std::max(island_end_dof_[island], tree_end_dof_[t]);
+  }
+}
+
+PARTRACE_DECL void ContactProblem::island_delassus() {
+  auto G = delassus_.topLeftCorner(row_count(), row_count());
+  G.setZero();
+  for (int island = 0; island < island_count(); ++island) {
+    const int first_dof = island_first_dof_[island];
+    const int span = island_end_dof_[island] - first_dof;
+    if (span <= 0) continue;  // only rows on no tree: G is zero there
+    int rows = 0;
+    for (int k = island_limit_offsets_[island]; k < island_limit_offsets_[island + 1]; ++k) island_rows_[rows++] = island_limits_[k];
+    for (int k = island_contact_offsets_[island]; k < island_contact_offsets_[island + 1]; ++k) {
+      for (int r = 0; r < rows_per_contact; ++r) island_rows_[rows++] = normal_row(island_contacts_[k]) + r;
+    }
+    for (int i = 0; i < rows; ++i) island_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(island_rows_[i]).segment(first_dof, span);
+    for (int i = 0; i < rows; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        const double entry = island_scaled_rows_.row(i).head(span).dot(island_scaled_rows_.row(j).head(span));
+        G(island_rows_[i], island_rows_[j]) = entry;
+        G(island_rows_[j], island_rows_[i]) = entry;
+      }
+    }
+  }
+}
+
+PARTRACE_DECL bool ContactProblem::load_island(const ContactProblem& whole, int island) {
+  if (delassus_.rows() < row_capacity()) throw std::logic_error("ContactProblem::load_island: not an island workspace of a model with several trees");
+  contacts_.clear();
+  limits_.clear();
+  int rows = 0;
+  for (int k = whole.island_limit_offsets_[island]; k < whole.island_limit_offsets_[island + 1]; ++k) {
+    const int l = whole.island_limits_[k];
+    limits_.push_back(whole.limits_[l]);
+    island_rows_[rows++] = l;
+  }
+  for (int k = whole.island_contact_offsets_[island]; k < whole.island_contact_offsets_[island + 1]; ++k) {
+    const int c = whole.island_contacts_[k];
+    if (c >= whole.active_contacts_) continue;
+    contacts_.push_back(whole.contacts_[c]);
+    for (int r = 0; r < rows_per_contact; ++r) island_rows_[rows++] = whole.normal_row(c) + r;
+  }
+  active_contacts_ = contact_count();
+  if (rows == 0) return false;
+  remembered_contacts_ = whole.remembered_contacts_;
+  remembered_limits_ = whole.remembered_limits_;
+  for (int j = 0; j < rows; ++j) {
+    const int from = island_rows_[j];
+    for (int i = 0; i < rows; ++i) delassus_(i, j) = whole.delassus_(island_rows_[i], from);
+    regularization_(j) = whole.regularization_(from);
+    free_row_velocity_(j) = whole.free_row_velocity_(from);
+    target_(j) = whole.target_(from);
+    velocity_before_(j) = whole.velocity_before_(from);
+    impulse_(j) = whole.impulse_(from);
+  }
+  return true;
+}
+
+PARTRACE_DECL void ContactProblem::store_island(ContactProblem& whole) const {
+  for (int j = 0; j < row_count(); ++j) whole.impulse_(island_rows_[j]) = impulse_(j);
 }
 
 PARTRACE_DECL void ContactProblem::clear() {
@@ -62,10 +240,15 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   auto S = scaled_jacobian_.topRows(rows);
   S = J;
   scale_by_inverse_mass_factor(model, data, S);
+  find_islands();
   auto G = delassus_.topLeftCorner(rows, rows);
-  G.setZero();
-  G.selfadjointView<Eigen::Lower>().rankUpdate(S);
-  G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  if (island_count() > 1) {
+    island_delassus();
+  } else {
+    G.setZero();
+    G.selfadjointView<Eigen::Lower>().rankUpdate(S);
+    G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  }
   auto R = regularization_.head(rows);
   for (int l = 0; l < limit_count(); ++l) R(l) = settings_.regularization * G(l, l);
   for (int c = 0; c < contact_count(); ++c) {
