@@ -17,6 +17,11 @@ if(PARTRACE_BUILD_TESTS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/interrupt_resume.sh $<TARGET_FILE:custom_particle> $<TARGET_FILE:partrace_merge>
             $<TARGET_FILE:partrace_report> ${CMAKE_CURRENT_BINARY_DIR}/interrupt_resume)
   set_tests_properties(custom_particle_interrupt_resume_and_merge PROPERTIES TIMEOUT 300)
+  # The same for a --search: Ctrl-C keeps its evaluations in search_journal.tsv, --resume finishes it.
+  add_test(NAME custom_particle_search_interrupt_resume
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/search_interrupt_resume.sh $<TARGET_FILE:custom_particle>
+            ${CMAKE_CURRENT_BINARY_DIR}/search_interrupt_resume)
+  set_tests_properties(custom_particle_search_interrupt_resume PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
   # report.html opened in headless Chromium (skipped, exit 77, when no browser is installed).
   set(partrace_browser_test_mjcf none)
   if(TARGET mjcf_particles)

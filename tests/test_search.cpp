@@ -157,6 +157,50 @@ TEST_CASE("search: cross-entropy importance sampling's 95 % intervals cover the 
   CHECK(linear.cv < 0.1);
 }
 
+TEST_CASE("search: Clopper-Pearson's upper 95 % end solves P(Binomial(n, u) <= k) = 0.025, 1 - 0.025^(1/n) for k = 0") {
+  CHECK(detail::clopper_pearson_upper(0, 100) == doctest::Approx(1.0 - std::pow(0.025, 0.01)).epsilon(1e-14));
+  // 1 of 10: (1 - u)^10 + 10 u (1 - u)^9 = 0.025 at u = 0.4450 (the tabulated exact interval is 0.0025-0.4450).
+  const double u = detail::clopper_pearson_upper(1, 10);
+  CHECK(std::pow(1.0 - u, 10) + 10.0 * u * std::pow(1.0 - u, 9) == doctest::Approx(0.025).epsilon(1e-10));
+  CHECK(u == doctest::Approx(0.4450).epsilon(1e-3));
+  CHECK(detail::clopper_pearson_upper(10, 10) == 1.0);
+  CHECK_THROWS_AS(detail::clopper_pearson_upper(3, 2), std::invalid_argument);
+}
+
+TEST_CASE("search: with no failure found, P(Z > 8) = 6e-16 gets a finite 95 % upper bound p0^L (1 - 0.025^(1/N)) that covers it") {
+  const double truth = 0.5 * std::erfc(8.0 / std::numbers::sqrt2);
+  const auto far_tail = function_limit_state(1, [](std::span<const double> z) { return 8.0 - z[0]; });
+  constexpr std::size_t samples = 100;
+  const double zero_of_n = 1.0 - std::pow(0.025, 1.0 / static_cast<double>(samples));
+  SubsetSimulationOptions subset;
+  subset.samples_per_level = samples;
+  subset.max_levels = 3;  // levels 0.1 and 0.01, then 100 chain samples above z = 2.3: none beyond 8
+  CrossEntropyOptions entropy;
+  entropy.samples_per_level = samples;
+  entropy.final_samples = samples;
+  entropy.max_levels = 1;  // the mean moves to about 1.75 once: no final sample beyond 8
+  int covered = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    subset.seed = seed;
+    const FailureProbability levels = subset_simulation(far_tail, subset);
+    REQUIRE(levels.estimate == 0.0);
+    REQUIRE(levels.thresholds.size() == 2);
+    CHECK(levels.ci95.low == 0.0);
+    CHECK(levels.ci95.high == doctest::Approx(0.1 * 0.1 * zero_of_n).epsilon(1e-12));
+    entropy.seed = seed;
+    const FailureProbability shifted = cross_entropy(far_tail, entropy);
+    REQUIRE(shifted.estimate == 0.0);
+    CHECK(shifted.ci95.high == doctest::Approx(zero_of_n).epsilon(1e-12));
+    covered += std::isfinite(levels.ci95.high) && truth <= levels.ci95.high && std::isfinite(shifted.ci95.high) && truth <= shifted.ci95.high;
+  }
+  CHECK(covered == 30);
+  // Plain Monte Carlo, a single level: 0 of N bounds P by 1 - 0.025^(1/N).
+  subset.max_levels = 1;
+  const FailureProbability plain = subset_simulation(far_tail, subset);
+  CHECK(plain.simulations == samples);
+  CHECK(plain.ci95.high == doctest::Approx(zero_of_n).epsilon(1e-12));
+}
+
 TEST_CASE("search: estimates are bit-identical on 1 and 2 threads") {
   SubsetSimulationOptions subset;
   CrossEntropyOptions entropy;

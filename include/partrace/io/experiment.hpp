@@ -93,6 +93,9 @@ struct ExperimentEnsemble {
   /// This rank's share over MPI, with rank 0 gathering every trace (io/mpi_ensemble.hpp); empty
   /// without PARTRACE_WITH_MPI.
   std::function<std::vector<Trace>(const Execution&)> run_distributed;
+  /// run_until_interval with each round split over the MPI ranks and gathered on every rank
+  /// (io/mpi_ensemble.hpp); empty without PARTRACE_WITH_MPI.
+  std::function<std::vector<Trace>(const search::StoppingRule&, const Execution&)> run_until_interval_distributed;
   /// The --search step (io::run_searches) on the run's traces.
   std::function<std::vector<GroupSearch>(const std::vector<Trace>&, const SearchOptions&, const CommonOptions&, const search::TraceLabeller&,
                                          SearchJournal*, const std::atomic<bool>*)>
@@ -150,8 +153,9 @@ PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment&
 /// configuration with every experiment option's value and the shard, and `--resume` continues
 /// only a run with the same ones. Built with PARTRACE_WITH_MPI and started by mpirun with several
 /// ranks, each rank runs its share and rank 0 gathers the traces and writes the folder (it
-/// appends the other ranks' traces when they arrive at the end; --shard, --resume and --until-ci
-/// are then refused); a rank that fails aborts the whole job with its message.
+/// appends the other ranks' traces when they arrive at the end; with --until-ci every round is
+/// split over the ranks and gathered before the next is planned; --shard and --resume are then
+/// refused); a rank that fails aborts the whole job with its message.
 /// `add_options(CommandLine&)` registers the experiment's own options;
 /// `make_ensemble(const CommonOptions&)` returns the Ensemble to run, and throws for a
 /// configuration it cannot run. `--until-ci WIDTH` grows the groups in batches
@@ -178,6 +182,9 @@ int run_experiment(int argc, char** argv, const Experiment& experiment, AddOptio
     };
 #ifdef PARTRACE_WITH_MPI
     erased.run_distributed = [&](const Execution& execution) { return run_distributed(*ensemble, execution, MpiLayout::world()); };
+    erased.run_until_interval_distributed = [&](const search::StoppingRule& rule, const Execution& execution) {
+      return run_until_interval_distributed(*ensemble, rule, execution, MpiLayout::world());
+    };
 #endif
     return erased;
   };

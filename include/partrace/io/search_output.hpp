@@ -8,7 +8,7 @@
 /// Schema of the additions to a group of summary.json (see summary.hpp for the rest):
 /// ```
 /// "failure_probability": null | {"method": "subset"|"cross-entropy", "estimate": num, "cv": num|null,
-///     "ci95": [low, high|null], "simulations": uint, "numerical_failures": uint, "thresholds": [num],
+///     "ci95": [low, high], "simulations": uint, "numerical_failures": uint, "thresholds": [num],
 ///     "convergence": [{"simulations": uint, "estimate": num}],
 ///     "failing": [{"index": uint, "margin": num|null, "params": {name: num}}]},
 /// "boundaries": [{"point": {name: num}, "normal": {name: num}, "inside": str, "outside": str,

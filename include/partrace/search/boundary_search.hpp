@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace partrace::search {
@@ -161,27 +162,20 @@ PARTRACE_DECL std::vector<std::pair<std::size_t, std::size_t>> nearest_different
 
 }  // namespace detail
 
-/// The boundary points between differently labelled `points` of `problem` (see the file
-/// comment). `scales` (one positive length per coordinate) define the scaled coordinates. A pair
-/// whose second point takes the first one's label under the first one's noise streams differs
-/// by noise alone and is skipped. Throws std::invalid_argument for bad options, scales or points.
+namespace detail {
+
+/// `points` in the scaled coordinates x_i / scales_i; throws std::invalid_argument (naming
+/// `caller`) for scales or points that do not fit a problem of `dimensions` coordinates.
+PARTRACE_DECL std::vector<std::vector<double>> scaled_points(const std::vector<LabelledPoint>& points, const std::vector<double>& scales,
+                                                             std::size_t dimensions, const std::string& caller);
+
+/// Bisects each of `pairs` of `points` (scaled: `scaled`) in parallel, as find_boundaries does;
+/// the result k is pair k's point, nothing when its ends differ by noise alone.
 template <BoundaryProblem B>
-std::vector<BoundaryPoint> find_boundaries(const B& problem, const std::vector<LabelledPoint>& points, const std::vector<double>& scales,
-                                           const BoundaryOptions& options) {
-  options.validate();
+std::vector<std::optional<BoundaryPoint>> bisect_pairs(const B& problem, const std::vector<LabelledPoint>& points, const std::vector<std::vector<double>>& scaled,
+                                        const std::vector<std::pair<std::size_t, std::size_t>>& pairs, const std::vector<double>& scales,
+                                        const BoundaryOptions& options) {
   const std::size_t d = problem.dimensions();
-  if (scales.size() != d) throw std::invalid_argument("find_boundaries: scales has size " + std::to_string(scales.size()) + ", the problem has " + std::to_string(d) + " coordinates");
-  for (std::size_t i = 0; i < d; ++i) {
-    if (!(std::isfinite(scales[i]) && scales[i] > 0.0)) throw std::invalid_argument("find_boundaries: scales[" + std::to_string(i) + "] must be positive, got " + std::to_string(scales[i]));
-  }
-  std::vector<std::vector<double>> scaled;
-  for (const LabelledPoint& point : points) {
-    if (point.x.size() != d) throw std::invalid_argument("find_boundaries: a point has " + std::to_string(point.x.size()) + " coordinates, the problem " + std::to_string(d));
-    std::vector<double> y(d);
-    for (std::size_t i = 0; i < d; ++i) y[i] = point.x[i] / scales[i];
-    scaled.push_back(std::move(y));
-  }
-  const auto pairs = detail::nearest_different_pairs(scaled, points, options.max_pairs);
   std::vector<std::optional<BoundaryPoint>> found(pairs.size());
   detail::parallel_for(pairs.size(), options.threads, [&](std::size_t k) {
     const auto [first, second] = pairs[k];
@@ -229,11 +223,47 @@ std::vector<BoundaryPoint> find_boundaries(const B& problem, const std::vector<L
     boundary.evaluations = bisector.evaluations;
     found[k] = std::move(boundary);
   });
+  return found;
+}
+
+}  // namespace detail
+
+/// The boundary points between differently labelled `points` of `problem` (see the file
+/// comment). `scales` (one positive length per coordinate) define the scaled coordinates. A pair
+/// whose second point takes the first one's label under the first one's noise streams differs
+/// by noise alone and is skipped. Throws std::invalid_argument for bad options, scales or points.
+template <BoundaryProblem B>
+std::vector<BoundaryPoint> find_boundaries(const B& problem, const std::vector<LabelledPoint>& points, const std::vector<double>& scales,
+                                           const BoundaryOptions& options) {
+  options.validate();
+  const std::vector<std::vector<double>> scaled = detail::scaled_points(points, scales, problem.dimensions(), "find_boundaries");
   std::vector<BoundaryPoint> boundaries;
-  for (std::optional<BoundaryPoint>& boundary : found) {
+  for (std::optional<BoundaryPoint>& boundary :
+       detail::bisect_pairs(problem, points, scaled, detail::nearest_different_pairs(scaled, points, options.max_pairs), scales, options)) {
     if (boundary) boundaries.push_back(std::move(*boundary));
   }
   return boundaries;
+}
+
+/// The boundary points between the given `pairs` (indices into `points`, first and second) rather
+/// than the nearest ones, each bisected and given a normal as find_boundaries does (`max_pairs`
+/// is not used): for a search along chosen segments, such as the columns of a grid. Result k
+/// belongs to pair k: nothing when the pair's second point takes the first one's label under the
+/// first one's noise streams. Throws std::invalid_argument for bad options, scales, points or a
+/// pair index out of range.
+template <BoundaryProblem B>
+std::vector<std::optional<BoundaryPoint>> boundaries_between(const B& problem, const std::vector<LabelledPoint>& points,
+                                              const std::vector<std::pair<std::size_t, std::size_t>>& pairs, const std::vector<double>& scales,
+                                              const BoundaryOptions& options) {
+  options.validate();
+  const std::vector<std::vector<double>> scaled = detail::scaled_points(points, scales, problem.dimensions(), "boundaries_between");
+  for (const auto& [first, second] : pairs) {
+    if (first >= points.size() || second >= points.size()) {
+      throw std::invalid_argument("boundaries_between: pair (" + std::to_string(first) + ", " + std::to_string(second) + ") is out of range of " +
+                                  std::to_string(points.size()) + " points");
+    }
+  }
+  return detail::bisect_pairs(problem, points, scaled, pairs, scales, options);
 }
 
 }  // namespace partrace::search

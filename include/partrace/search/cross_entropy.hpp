@@ -10,7 +10,12 @@
 /// density give the estimate
 ///   P = 1/N sum 1[margin < 0] w(z),  w(z) = phi(z) / phi(z - mu) = exp(|mu|^2 / 2 - mu . z),
 /// with exact likelihood ratios, its coefficient of variation from the sample variance of the
-/// weighted indicators and a normal 95 % interval (clipped at 0). The family keeps unit
+/// weighted indicators and a normal 95 % interval (clipped at 0). With no failing sample among
+/// the final ones the estimate is 0, and `ci95` is [0, the upper end of the two-sided 95 %
+/// Clopper-Pearson interval of the first level's failures in its N samples]: that level is drawn
+/// from the model's own density (mu = 0), so the bound holds exactly, while the shifted samples
+/// bound nothing without a bound on the likelihood ratio over a failure domain none of them saw
+/// (with no failure anywhere: 1 - 0.025^(1/N), plain Monte Carlo's bound). The family keeps unit
 /// variances: adapting a covariance from p0 N elite points is unreliable in 15 dimensions, while a
 /// mean shift to the design point already captures a nearly linear limit state.
 ///
@@ -105,8 +110,12 @@ FailureProbability cross_entropy(const L& limit_state, const CrossEntropyOptions
     mean = std::move(moved);
   };
   const std::size_t elite = static_cast<std::size_t>(std::ceil(static_cast<double>(options.samples_per_level) * options.elite_fraction));
+  std::size_t nominal_failures = 0;  // failing samples of the first level, drawn from N(0, I)
   for (std::size_t level_number = 0; level_number < options.max_levels; ++level_number) {
     std::vector<Sample> batch = draw_and_evaluate(options.samples_per_level);
+    if (level_number == 0) {
+      nominal_failures = static_cast<std::size_t>(std::count_if(batch.begin(), batch.end(), [](const Sample& s) { return s.margin < 0.0; }));
+    }
     std::vector<double> margins;
     for (const Sample& sample : batch) margins.push_back(sample.margin);
     std::nth_element(margins.begin(), margins.begin() + static_cast<std::ptrdiff_t>(elite - 1), margins.end());
@@ -123,7 +132,7 @@ FailureProbability cross_entropy(const L& limit_state, const CrossEntropyOptions
     result.cv = standard_error / result.estimate;
     result.ci95 = {std::max(result.estimate - detail::z_975 * standard_error, 0.0), std::min(result.estimate + detail::z_975 * standard_error, 1.0)};
   } else {
-    result.ci95 = {0.0, std::numeric_limits<double>::quiet_NaN()};
+    result.ci95 = {0.0, detail::clopper_pearson_upper(nominal_failures, options.samples_per_level)};
   }
   result.convergence.push_back({result.simulations, result.estimate});
   std::sort(result.failing.begin(), result.failing.end(), [](const Sample& a, const Sample& b) { return a.index < b.index; });

@@ -40,7 +40,7 @@ struct FailureProbability {
   std::string method;                         ///< "subset" or "cross-entropy"
   double estimate = 0.0;                      ///< P(margin < 0)
   double cv = std::numeric_limits<double>::infinity();  ///< coefficient of variation of the estimate
-  ProbabilityInterval ci95;                   ///< 95 % interval
+  ProbabilityInterval ci95;                   ///< 95 % interval; with no failure found, [0, an upper bound] (each estimator says how)
   std::size_t simulations = 0;                ///< evaluations of the limit state spent
   std::vector<double> thresholds;             ///< the intermediate levels of the margin, in order
   std::vector<Sample> failing;                ///< failing samples found (margin < 0), by index, at most the kept number
@@ -57,6 +57,14 @@ inline constexpr double z_975 = 1.959963984540054;
 /// approximation, estimate exp(-+1.96 sqrt(ln(1 + cv^2))): the product of level probabilities is
 /// skewed, and the interval stays within (0, infinity).
 PARTRACE_DECL ProbabilityInterval log_normal_interval(double estimate, double cv);
+
+/// The upper end of the two-sided 95 % Clopper-Pearson interval of a binomial proportion seen
+/// `failures` times in `trials` independent trials: the p at which P(Binomial(trials, p) <=
+/// failures) = 0.025. With no failure it is 1 - 0.025^(1 / trials), about 3.7 / trials, so that
+/// [0, it] is the 95 % interval the estimators report elsewhere; the one-sided 95 % bound, 1 -
+/// 0.05^(1 / trials) (the "rule of three", about 3 / trials), is the smaller figure some tools
+/// quote. Throws std::invalid_argument for failures > trials or no trial.
+PARTRACE_DECL double clopper_pearson_upper(std::size_t failures, std::size_t trials);
 
 /// Keeps the failing samples among `samples`, at most `capacity` in all, in evaluation order.
 PARTRACE_DECL void keep_failing(const std::vector<Sample>& samples, std::size_t capacity, std::vector<Sample>& failing);

@@ -21,6 +21,16 @@
 /// Beck's bound for fully correlated levels, sum delta_i, in the log-normal interval of
 /// failure_probability.hpp: conservative in many dimensions, about right in one or two.
 ///
+/// When the last level (the budget's `max_levels`) holds no failing sample the estimate is 0 and
+/// its cv infinite, and `ci95` is [0, p0^L u] with L the levels before it and u = 1 - 0.025^(1/N)
+/// the upper end of the two-sided 95 % Clopper-Pearson interval of 0 failures in N samples
+/// (detail::clopper_pearson_upper): P(fail) = P(level L) P(fail | level L), the first factor is
+/// p0^L by the choice of thresholds, and the second is bounded as for N independent trials. With
+/// `max_levels = 1` that is plain Monte Carlo's exact bound. For L >= 1 it takes p0^L as known and
+/// the level's N chain samples as independent; they are correlated, so its 95 % is then nominal
+/// (the bound is what reliability tools report for the samples spent), and it lies far above a
+/// truth the budget cannot reach (P(Z > 8) = 6e-16 with N = 100 and 3 levels: 3.6e-4).
+///
 /// Deterministic: evaluation k of a run gets index `first_index + k` (level 0 first, then each
 /// level's chain steps in chain order), and its random draws come from the stream (seed, index,
 /// search_stream), so the result depends only on the limit state and the options, never on
@@ -164,7 +174,8 @@ FailureProbability subset_simulation(const L& limit_state, const SubsetSimulatio
     level_chain_length = chain_length;
   }
   result.cv = std::sqrt(cv_squared);
-  result.ci95 = detail::log_normal_interval(result.estimate, cv_bound);
+  result.ci95 = result.estimate > 0.0 ? detail::log_normal_interval(result.estimate, cv_bound)
+                                      : ProbabilityInterval{0.0, product * detail::clopper_pearson_upper(0, n)};
   std::sort(result.failing.begin(), result.failing.end(), [](const Sample& a, const Sample& b) { return a.index < b.index; });
   return result;
 }

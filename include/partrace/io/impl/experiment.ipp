@@ -88,8 +88,8 @@ PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment&
   const CommonOptions& options = command_line.options();
   const std::string program = experiment.name;
   const RankLayout layout = ranks.start ? ranks.start() : RankLayout{};
-  if (layout.size > 1 && (options.shard.count > 1 || resume || search.until_ci > 0.0)) {
-    std::cerr << program << ": --shard, --resume and --until-ci cannot be combined with several MPI ranks\n";
+  if (layout.size > 1 && (options.shard.count > 1 || resume)) {
+    std::cerr << program << ": --shard and --resume cannot be combined with several MPI ranks\n";
     return 2;
   }
   const bool writer = layout.rank == 0;
@@ -119,10 +119,15 @@ PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment&
     const auto values = command_line.values();
     for (std::size_t i = common_option_count; i < values.size(); ++i) own_options[values[i].first] = values[i].second;
     configuration["options"] = std::move(own_options);
+    const search::StoppingRule stopping_rule{search.until_ci, search.budget};
     if (!writer) {
       Execution execution;
       execution.threads = static_cast<int>(options.threads);
-      ensemble.run_distributed(execution);
+      if (search.until_ci > 0.0) {
+        ensemble.run_until_interval_distributed(stopping_rule, execution);
+      } else {
+        ensemble.run_distributed(execution);
+      }
       return 0;
     }
     const OpenMode mode = resume ? OpenMode::resume : overwrite ? OpenMode::overwrite : OpenMode::create;
@@ -134,7 +139,6 @@ PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment&
     PoseFile poses(options.out, options.poses, folder.resumed());
     std::size_t remaining = 0;
     for (std::size_t i = 0; i < ensemble.size; ++i) remaining += options.shard.owns(i) && !execution.finished.contains(i);
-    const search::StoppingRule stopping_rule{search.until_ci, search.budget};
     ProgressReporter progress(remaining, options.quiet);
     execution.on_finished = [&](const Trace& trace) {
       folder.append(trace);
@@ -147,7 +151,7 @@ PARTRACE_DECL int run_experiment_driver(int argc, char** argv, const Experiment&
     {
       const detail::InterruptHandler interrupt_handler;
       if (layout.size > 1) {
-        traces = ensemble.run_distributed(execution);
+        traces = search.until_ci > 0.0 ? ensemble.run_until_interval_distributed(stopping_rule, execution) : ensemble.run_distributed(execution);
         // Rank 0's own traces (index % size == 0) went to the folder as they finished.
         for (const Trace& trace : traces) {
           if (trace.index % static_cast<std::size_t>(layout.size) != 0) {

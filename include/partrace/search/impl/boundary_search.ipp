@@ -55,6 +55,29 @@ PARTRACE_DECL std::vector<std::vector<double>> complement_basis(const std::vecto
   return basis;
 }
 
+PARTRACE_DECL std::vector<std::vector<double>> scaled_points(const std::vector<LabelledPoint>& points, const std::vector<double>& scales,
+                                                             std::size_t dimensions, const std::string& caller) {
+  if (scales.size() != dimensions) {
+    throw std::invalid_argument(caller + ": scales has size " + std::to_string(scales.size()) + ", the problem has " + std::to_string(dimensions) +
+                                " coordinates");
+  }
+  for (std::size_t i = 0; i < dimensions; ++i) {
+    if (!(std::isfinite(scales[i]) && scales[i] > 0.0)) {
+      throw std::invalid_argument(caller + ": scales[" + std::to_string(i) + "] must be positive, got " + std::to_string(scales[i]));
+    }
+  }
+  std::vector<std::vector<double>> scaled;
+  for (const LabelledPoint& point : points) {
+    if (point.x.size() != dimensions) {
+      throw std::invalid_argument(caller + ": a point has " + std::to_string(point.x.size()) + " coordinates, the problem " + std::to_string(dimensions));
+    }
+    std::vector<double> y(dimensions);
+    for (std::size_t i = 0; i < dimensions; ++i) y[i] = point.x[i] / scales[i];
+    scaled.push_back(std::move(y));
+  }
+  return scaled;
+}
+
 PARTRACE_DECL std::vector<std::pair<std::size_t, std::size_t>> nearest_different_pairs(const std::vector<std::vector<double>>& scaled,
                                                                                        const std::vector<LabelledPoint>& points,
                                                                                        std::size_t max_pairs) {
