@@ -12,8 +12,9 @@
 // interval's middle (the paper reads "increase m1 by about 0.02" off its map). For the check it
 // prints the same interval as the grid alone shows it (halfway between the last upright and the
 // first falling cell), which a finer map (--cells, --m1-range) resolves without any bisection.
-// Every bisection step is a walker that finds its own cycle first: about 6 per edge, two edges per
-// column, so the default 11 x 11 map adds about 130 simulations to its 121.
+// Every bisection step is a walker that finds its own cycle first, 7 per edge (one to confirm the
+// falling cell, six halvings), two edges per column with an upright cell: the default 11 x 11 map
+// adds 98 simulations to its 121, minutes rather than seconds.
 //
 //   walker_stability_map [--cells N (per axis) --threads T --duration UNITS --out DIR --boundary --quiet --resume --help]
 

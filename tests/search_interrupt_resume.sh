@@ -31,6 +31,10 @@ set -e
 if [ "$status" -ne 130 ]; then echo "expected exit status 130 after SIGINT during the search, got $status"; exit 1; fi
 journalled=$(wc -l < "$journal")
 "${run[@]}" --out "$work/cut" --resume
+# Read back, not simulated again: the resumed journal holds each evaluation once, as the full run's does.
+if [ "$(wc -l < "$journal")" -ne "$(wc -l < "$work/full/search_journal.tsv")" ]; then
+  echo "the resumed journal has $(wc -l < "$journal") lines, the uninterrupted run's $(wc -l < "$work/full/search_journal.tsv")"; exit 1
+fi
 
 block() {
   python3 -c 'import json, sys

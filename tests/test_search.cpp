@@ -22,6 +22,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -158,13 +159,13 @@ TEST_CASE("search: cross-entropy importance sampling's 95 % intervals cover the 
 }
 
 TEST_CASE("search: Clopper-Pearson's upper 95 % end solves P(Binomial(n, u) <= k) = 0.025, 1 - 0.025^(1/n) for k = 0") {
-  CHECK(detail::clopper_pearson_upper(0, 100) == doctest::Approx(1.0 - std::pow(0.025, 0.01)).epsilon(1e-14));
+  CHECK(search::detail::clopper_pearson_upper(0, 100) == doctest::Approx(1.0 - std::pow(0.025, 0.01)).epsilon(1e-14));
   // 1 of 10: (1 - u)^10 + 10 u (1 - u)^9 = 0.025 at u = 0.4450 (the tabulated exact interval is 0.0025-0.4450).
-  const double u = detail::clopper_pearson_upper(1, 10);
+  const double u = search::detail::clopper_pearson_upper(1, 10);
   CHECK(std::pow(1.0 - u, 10) + 10.0 * u * std::pow(1.0 - u, 9) == doctest::Approx(0.025).epsilon(1e-10));
   CHECK(u == doctest::Approx(0.4450).epsilon(1e-3));
-  CHECK(detail::clopper_pearson_upper(10, 10) == 1.0);
-  CHECK_THROWS_AS(detail::clopper_pearson_upper(3, 2), std::invalid_argument);
+  CHECK(search::detail::clopper_pearson_upper(10, 10) == 1.0);
+  CHECK_THROWS_AS(search::detail::clopper_pearson_upper(3, 2), std::invalid_argument);
 }
 
 TEST_CASE("search: with no failure found, P(Z > 8) = 6e-16 gets a finite 95 % upper bound p0^L (1 - 0.025^(1/N)) that covers it") {
@@ -302,6 +303,25 @@ TEST_CASE("search: boundary search finds a circle of radius 2 to tolerance, with
   const std::vector<BoundaryPoint> serial = find_boundaries(problem, lattice(problem, scales), scales, options);
   REQUIRE(serial.size() == boundaries.size());
   for (std::size_t k = 0; k < serial.size(); ++k) CHECK(serial[k].point == boundaries[k].point);
+}
+
+TEST_CASE("search: boundaries_between bisects the given pairs of a circle, result k for pair k, nothing for a same-label pair") {
+  const std::vector<double> scales{1.0, 1.0};
+  const auto problem = sign_problem(2, [](std::span<const double> x) { return 2.0 - std::hypot(x[0], x[1]); });
+  const std::vector<LabelledPoint> points{{{0.0, 0.0}, "inside", 0}, {{3.0, 0.0}, "outside", 1}, {{0.0, -3.0}, "outside", 2}, {{1.0, 0.0}, "inside", 3}};
+  BoundaryOptions options;
+  options.tolerance = 1e-4;
+  options.normal_step = 0.05;
+  const std::vector<std::optional<BoundaryPoint>> found = boundaries_between(problem, points, {{0, 1}, {3, 0}, {0, 2}}, scales, options);
+  REQUIRE(found.size() == 3);
+  REQUIRE(found[0]);
+  CHECK(found[0]->point[0] == doctest::Approx(2.0).epsilon(1e-4));
+  CHECK(found[0]->normal[0] == doctest::Approx(1.0).epsilon(1e-3));  // inside toward outside: radial
+  CHECK(!found[1]);                                                   // both inside: nothing to bisect
+  REQUIRE(found[2]);
+  CHECK(found[2]->point[1] == doctest::Approx(-2.0).epsilon(1e-4));
+  CHECK(found[2]->normal[1] == doctest::Approx(-1.0).epsilon(1e-3));
+  CHECK_THROWS_WITH_AS(boundaries_between(problem, points, {{0, 4}}, scales, options), doctest::Contains("out of range"), std::invalid_argument);
 }
 
 namespace {
@@ -534,6 +554,26 @@ TEST_CASE("search: --until-ci grows each group in batches until its interval is 
   const std::vector<Trace> rest = run_until_interval(ensemble, rule, {}, finished);
   CHECK(finished.size() + rest.size() == serial.size());
   CHECK_THROWS_WITH_AS(run_until_interval(ensemble, StoppingRule{1.5, 0}, {}), doctest::Contains("1.5"), std::invalid_argument);
+  // Each round split over two "ranks" by index parity (as over MPI), merged before the next is planned: the same traces.
+  std::size_t rounds = 0;
+  const std::vector<Trace> split = detail::grow_until_interval(ensemble, rule, {}, [&](const std::vector<std::size_t>& indices) {
+    ++rounds;
+    RoundTraces merged;
+    for (std::size_t rank = 0; rank < 2; ++rank) {
+      std::vector<std::size_t> own;
+      for (std::size_t index : indices) {
+        if (index % 2 == rank) own.push_back(index);
+      }
+      for (Trace& trace : detail::run_round(ensemble, own, {}).traces) merged.traces.push_back(std::move(trace));
+    }
+    return merged;
+  });
+  CHECK(rounds >= 2);
+  REQUIRE(split.size() == serial.size());
+  for (std::size_t k = 0; k < serial.size(); ++k) {
+    CHECK(split[k].index == serial[k].index);
+    CHECK(split[k].final_state == serial[k].final_state);
+  }
 }
 
 }  // namespace test_search
