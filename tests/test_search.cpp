@@ -556,7 +556,7 @@ TEST_CASE("search: --until-ci grows each group in batches until its interval is 
   CHECK_THROWS_WITH_AS(run_until_interval(ensemble, StoppingRule{1.5, 0}, {}), doctest::Contains("1.5"), std::invalid_argument);
   // Each round split over two "ranks" by index parity (as over MPI), merged before the next is planned: the same traces.
   std::size_t rounds = 0;
-  const std::vector<Trace> split = detail::grow_until_interval(ensemble, rule, {}, [&](const std::vector<std::size_t>& indices) {
+  const std::vector<Trace> split = search::detail::grow_until_interval(ensemble, rule, {}, [&](const std::vector<std::size_t>& indices) {
     ++rounds;
     RoundTraces merged;
     for (std::size_t rank = 0; rank < 2; ++rank) {
@@ -564,7 +564,7 @@ TEST_CASE("search: --until-ci grows each group in batches until its interval is 
       for (std::size_t index : indices) {
         if (index % 2 == rank) own.push_back(index);
       }
-      for (Trace& trace : detail::run_round(ensemble, own, {}).traces) merged.traces.push_back(std::move(trace));
+      for (Trace& trace : search::detail::run_round(ensemble, own, {}).traces) merged.traces.push_back(std::move(trace));
     }
     return merged;
   });
