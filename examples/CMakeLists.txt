@@ -22,6 +22,11 @@ if(PARTRACE_BUILD_TESTS)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/search_interrupt_resume.sh $<TARGET_FILE:custom_particle>
             ${CMAKE_CURRENT_BINARY_DIR}/search_interrupt_resume)
   set_tests_properties(custom_particle_search_interrupt_resume PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  # walker_stability_map --boundary on a 3 x 3 map: column edges between their cells, normals toward falling.
+  add_test(NAME walker_stability_map_column_boundary
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../tests/walker_boundary.sh $<TARGET_FILE:walker_stability_map>
+            ${CMAKE_CURRENT_BINARY_DIR}/walker_boundary)
+  set_tests_properties(walker_stability_map_column_boundary PROPERTIES TIMEOUT 300)
   # report.html opened in headless Chromium (skipped, exit 77, when no browser is installed).
   set(partrace_browser_test_mjcf none)
   if(TARGET mjcf_particles)

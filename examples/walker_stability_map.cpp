@@ -211,13 +211,18 @@ void report_boundary(const io::FinishedRun& run, const CellProblem& problem, dou
     const double upright = points[edge.upright].x[1];
     const double falling = points[edge.falling].x[1];
     const double offset = (edge.switch_->point[1] - 0.5 * (upright + falling)) / m1_step;
-    const double nx = edge.normal ? (*edge.normal)[0] : 0.0;
-    const double nm = edge.normal ? (*edge.normal)[1] : 0.0;
-    std::printf("  xcm %+.4f %s edge: m1 %.4f (grid: upright %.2f, falling %.2f; %+.2f cells from halfway)  normal (%+.2f, %+.2f)\n", edge.xcm,
-                edge.below ? "lower" : "upper", edge.switch_->point[1], upright, falling, offset, nx, nm);
+    // Without a neighbouring column's edge there is no normal: empty fields in the table.
+    char normal[64] = "no neighbouring edge";
+    char normal_fields[64] = ",";
+    if (edge.normal) {
+      std::snprintf(normal, sizeof normal, "(%+.2f, %+.2f)", (*edge.normal)[0], (*edge.normal)[1]);
+      std::snprintf(normal_fields, sizeof normal_fields, "%.4f,%.4f", (*edge.normal)[0], (*edge.normal)[1]);
+    }
+    std::printf("  xcm %+.4f %s edge: m1 %.4f (grid: upright %.2f, falling %.2f; %+.2f cells from halfway)  normal %s\n", edge.xcm,
+                edge.below ? "lower" : "upper", edge.switch_->point[1], upright, falling, offset, normal);
     char line[256];
-    std::snprintf(line, sizeof line, "%.6f,%s,%.6f,%.4f,%.4f,%.6f,%.6f,%.4f,%zu\n", edge.xcm, edge.below ? "lower" : "upper", edge.switch_->point[1],
-                  nx, nm, upright, falling, offset, edge.switch_->evaluations);
+    std::snprintf(line, sizeof line, "%.6f,%s,%.6f,%s,%.6f,%.6f,%.4f,%zu\n", edge.xcm, edge.below ? "lower" : "upper", edge.switch_->point[1],
+                  normal_fields, upright, falling, offset, edge.switch_->evaluations);
     table << line;
   }
   if (!table.flush()) throw std::runtime_error("cannot write " + path.string());
