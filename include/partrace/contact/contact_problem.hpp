@@ -290,7 +290,9 @@ class ContactProblem {
   std::vector<int> island_limits_;        // (limits) limit indices, island by island
   std::vector<int> island_first_dof_;     // (islands) dof span of each island
   std::vector<int> island_end_dof_;
-  std::vector<int> island_rows_;          // (rows) one island's rows; island_delassus
+  std::vector<int> island_row_offsets_;   // (islands + 1) into island_rows_
+  std::vector<int> island_rows_;          // (rows) the rows of each island, island by island; find_islands
+  std::vector<int> loaded_rows_;          // (rows) in an island workspace: the rows of `whole` it holds; load_island
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> island_scaled_rows_;  // (rows x nv) those rows of S; island_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;

@@ -39,6 +39,8 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
   island_limits_.resize(static_cast<std::size_t>(limit_capacity_));
   island_first_dof_.reserve(trees + 1);
   island_end_dof_.reserve(trees + 1);
+  island_row_offsets_.reserve(trees + 2);
+  island_row_offsets_.push_back(0);
   if (trees > 1) {
     island_rows_.resize(static_cast<std::size_t>(rows));
     island_scaled_rows_ = decltype(island_scaled_rows_)::Zero(rows, nv_);
@@ -62,7 +64,7 @@ PARTRACE_DECL ContactProblem::ContactProblem(const ContactProblem& whole, Island
   impulse_ = Eigen::VectorXd::Zero(rows);
   regularization_ = Eigen::VectorXd::Zero(rows);
   velocity_before_ = Eigen::VectorXd::Zero(rows);
-  island_rows_.resize(static_cast<std::size_t>(rows));
+  loaded_rows_.resize(static_cast<std::size_t>(rows));
 }
 
 PARTRACE_DECL ContactProblem ContactProblem::island_workspace(const ContactProblem& whole) { return {whole, IslandWorkspaceTag{}}; }
@@ -136,6 +138,18 @@ PARTRACE_DECL void ContactProblem::find_islands() {
   };
   sort_by_island(limit_island_, limit_count(), island_limit_offsets_, island_limits_);
   sort_by_island(contact_island_, contact_count(), island_contact_offsets_, island_contacts_);
+  // Each island's rows, ascending: its limits' rows, then its contacts' (limits come first).
+  island_row_offsets_.assign(static_cast<std::size_t>(islands) + 1, 0);
+  if (islands > 1) {
+    int row = 0;
+    for (int island = 0; island < islands; ++island) {
+      for (int k = island_limit_offsets_[island]; k < island_limit_offsets_[island + 1]; ++k) island_rows_[row++] = island_limits_[k];
+      for (int k = island_contact_offsets_[island]; k < island_contact_offsets_[island + 1]; ++k) {
+        for (int r = 0; r < rows_per_contact; ++r) island_rows_[row++] = normal_row(island_contacts_[k]) + r;
+      }
+      island_row_offsets_[island + 1] = row;
+    }
+  }
   island_first_dof_.assign(static_cast<std::size_t>(islands), nv_);
   island_end_dof_.assign(static_cast<std::size_t>(islands), 0);
   for (int t = 0; t < trees; ++t) {
@@ -153,17 +167,14 @@ PARTRACE_DECL void ContactProblem::island_delassus() {
     const int first_dof = island_first_dof_[island];
     const int span = island_end_dof_[island] - first_dof;
     if (span <= 0) continue;  // only rows on no tree: G is zero there
-    int rows = 0;
-    for (int k = island_limit_offsets_[island]; k < island_limit_offsets_[island + 1]; ++k) island_rows_[rows++] = island_limits_[k];
-    for (int k = island_contact_offsets_[island]; k < island_contact_offsets_[island + 1]; ++k) {
-      for (int r = 0; r < rows_per_contact; ++r) island_rows_[rows++] = normal_row(island_contacts_[k]) + r;
-    }
-    for (int i = 0; i < rows; ++i) island_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(island_rows_[i]).segment(first_dof, span);
-    for (int i = 0; i < rows; ++i) {
+    const int* rows = island_rows_.data() + island_row_offsets_[island];
+    const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
+    for (int i = 0; i < count; ++i) island_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(rows[i]).segment(first_dof, span);
+    for (int i = 0; i < count; ++i) {
       for (int j = 0; j <= i; ++j) {
         const double entry = island_scaled_rows_.row(i).head(span).dot(island_scaled_rows_.row(j).head(span));
-        G(island_rows_[i], island_rows_[j]) = entry;
-        G(island_rows_[j], island_rows_[i]) = entry;
+        G(rows[i], rows[j]) = entry;
+        G(rows[j], rows[i]) = entry;
       }
     }
   }
@@ -177,21 +188,21 @@ PARTRACE_DECL bool ContactProblem::load_island(const ContactProblem& whole, int 
   for (int k = whole.island_limit_offsets_[island]; k < whole.island_limit_offsets_[island + 1]; ++k) {
     const int l = whole.island_limits_[k];
     limits_.push_back(whole.limits_[l]);
-    island_rows_[rows++] = l;
+    loaded_rows_[rows++] = l;
   }
   for (int k = whole.island_contact_offsets_[island]; k < whole.island_contact_offsets_[island + 1]; ++k) {
     const int c = whole.island_contacts_[k];
     if (c >= whole.active_contacts_) continue;
     contacts_.push_back(whole.contacts_[c]);
-    for (int r = 0; r < rows_per_contact; ++r) island_rows_[rows++] = whole.normal_row(c) + r;
+    for (int r = 0; r < rows_per_contact; ++r) loaded_rows_[rows++] = whole.normal_row(c) + r;
   }
   active_contacts_ = contact_count();
   if (rows == 0) return false;
   remembered_contacts_ = whole.remembered_contacts_;
   remembered_limits_ = whole.remembered_limits_;
   for (int j = 0; j < rows; ++j) {
-    const int from = island_rows_[j];
-    for (int i = 0; i < rows; ++i) delassus_(i, j) = whole.delassus_(island_rows_[i], from);
+    const int from = loaded_rows_[j];
+    for (int i = 0; i < rows; ++i) delassus_(i, j) = whole.delassus_(loaded_rows_[i], from);
     regularization_(j) = whole.regularization_(from);
     free_row_velocity_(j) = whole.free_row_velocity_(from);
     target_(j) = whole.target_(from);
@@ -202,7 +213,7 @@ PARTRACE_DECL bool ContactProblem::load_island(const ContactProblem& whole, int 
 }
 
 PARTRACE_DECL void ContactProblem::store_island(ContactProblem& whole) const {
-  for (int j = 0; j < row_count(); ++j) whole.impulse_(island_rows_[j]) = impulse_(j);
+  for (int j = 0; j < row_count(); ++j) whole.impulse_(loaded_rows_[j]) = impulse_(j);
 }
 
 PARTRACE_DECL void ContactProblem::clear() {
@@ -341,10 +352,23 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
         along_second(k) = cosine * b - sine * a;
       }
     };
-    rotate(jacobian_.row(first), jacobian_.row(second));
-    rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
-    rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
-    rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
+    if (island_count() > 1) {
+      // Outside its island's dofs and rows the contact's rows of J, S and G are zero (see island_delassus).
+      const int island = contact_island_[c];
+      const int first_dof = island_first_dof_[island];
+      const int span = std::max(0, island_end_dof_[island] - first_dof);
+      rotate(jacobian_.row(first).segment(first_dof, span), jacobian_.row(second).segment(first_dof, span));
+      rotate(scaled_jacobian_.row(first).segment(first_dof, span), scaled_jacobian_.row(second).segment(first_dof, span));
+      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
+      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
+      for (int k = 0; k < count; ++k) rotate(delassus_.row(first).segment<1>(island_rows[k]), delassus_.row(second).segment<1>(island_rows[k]));
+      for (int k = 0; k < count; ++k) rotate(delassus_.col(first).segment<1>(island_rows[k]), delassus_.col(second).segment<1>(island_rows[k]));
+    } else {
+      rotate(jacobian_.row(first), jacobian_.row(second));
+      rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
+      rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
+      rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
+    }
     rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
     rotate(velocity_before_.segment<1>(first), velocity_before_.segment<1>(second));
     ContactConstraint& contact = contacts_[c];
