@@ -197,6 +197,65 @@ TEST_CASE("the fast solver answers a resting stack as Lemke does, from its warm 
 }
 
 namespace {
+// Two-box stacks of 0.1 m cubes on the ground (mu 0.6), one per entry of `x_positions` (m), the
+// upper box of each dropped from 0.1 mm and a little off centre.
+struct Stacks {
+  World world;
+  State start;
+};
+Stacks two_box_stacks(std::initializer_list<double> x_positions) {
+  SceneBuilder scene;
+  const Vector3 size(0.1, 0.1, 0.1);
+  int count = 0;
+  for (std::size_t s = 0; s < x_positions.size(); ++s) {
+    for (int i = 0; i < 2; ++i) scene.free_body("box" + std::to_string(count++), solid_box(500.0, size), geometry::Box::from_size(size), material(0.6));
+  }
+  scene.fixed_shape("ground", ground_pose(), geometry::HalfSpace{}, material(0.6));
+  Stacks stacks{scene.build(), {}};
+  stacks.start = State::neutral(stacks.world.model());
+  int body = 0;
+  for (const double x : x_positions) {
+    place_free_body(stacks.world.model(), stacks.start, body++, Vector3(x, 0.0, 0.05));
+    place_free_body(stacks.world.model(), stacks.start, body++, Vector3(x + 0.003, -0.002, 0.1501));
+  }
+  return stacks;
+}
+}  // namespace
+
+TEST_CASE("contact islands: two stacks apart are two islands, each solved as if alone, as Lemke solves them together") {
+  const double dt = 1e-3;
+  const auto run = [&](auto& stepper, State x, int steps) {
+    Unactuated passive;
+    for (int k = 0; k < steps; ++k) REQUIRE(stepper.step(passive, x, k * dt, dt) == StepStatus::ok);
+    return x;
+  };
+  const Stacks both = two_box_stacks({0.0, 1.0});
+  const Stacks alone = two_box_stacks({0.0});
+  TimeStepper<> island_solver(both.world);
+  TimeStepper<contact::ReferenceContactSolver> whole_problem(both.world);
+  TimeStepper<> single(alone.world);
+  const State by_islands = run(island_solver, both.start, 300);
+  // The ground joins nothing: each stack's two boxes are one island.
+  CHECK(island_solver.contact_problem().island_count() == 2);
+  CHECK(island_solver.contact_problem().contact_count() >= 16);
+  // Lemke on the whole problem reaches the same rest (as the resting-stack test above).
+  const State by_lemke = run(whole_problem, both.start, 300);
+  CHECK((by_lemke.q - by_islands.q).cwiseAbs().maxCoeff() < 1e-9);
+  // The first stack moves as it does with no second stack: G's blocks are formed and solved
+  // apart, so only rounding (the block formed by dot products instead of a rank update) differs:
+  // 4.8e-12 m after 300 steps.
+  const State by_itself = run(single, alone.start, 300);
+  CHECK((by_itself.q - by_islands.q.head(alone.world.model().nq)).cwiseAbs().maxCoeff() < 1e-10);
+  CHECK((by_itself.v - by_islands.v.head(alone.world.model().nv)).cwiseAbs().maxCoeff() < 1e-10);
+  // Island by island, a step still allocates nothing.
+  State x = by_islands;
+  Unactuated passive;
+  const AllocationCounter allocations;
+  for (int k = 0; k < 50; ++k) REQUIRE(island_solver.step(passive, x, 0.3 + k * dt, dt) == StepStatus::ok);
+  CHECK(allocations.count() == 0);
+}
+
+namespace {
 // A contact solver whose answers never pass their check, to exercise the fallback and failure paths.
 struct RejectingSolver {
   explicit RejectingSolver(const contact::ContactProblem&) {}
