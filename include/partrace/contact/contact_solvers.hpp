@@ -73,15 +73,17 @@ concept ContactSolver = requires(Solver solver, ContactProblem& problem) {
 /// Lemke's termination status; the report's residual is that relative residual.
 class LemkeContactSolver {
  public:
-  /// Reserves the LCP workspace for the problem's capacity; `tolerance` (finite, > 0) bounds the
-  /// relative residual of an accepted answer.
-  explicit LemkeContactSolver(const ContactProblem& problem, double tolerance = 1e-6);
+  /// Reserves the LCP workspace for the problem's capacity, or for `max_contacts` (>= 1) contacts
+  /// when that is fewer: a problem with more active contacts is then not attempted (its report
+  /// says too_large). `tolerance` (finite, > 0) bounds the relative residual of an accepted answer.
+  explicit LemkeContactSolver(const ContactProblem& problem, double tolerance = 1e-6, int max_contacts = std::numeric_limits<int>::max());
 
   /// Solves `problem` and writes its impulses (normal and tangential per contact).
   ContactSolveReport solve(ContactProblem& problem);
 
  private:
   static double checked_tolerance(double tolerance);
+  static int checked_max_contacts(int max_contacts);
   static int lcp_size(int contacts, int limits, int edges) { return contacts * (edges + 2) + limits; }
   // Normal unknowns are the limits (rows 0 .. nl-1), then one per contact (its normal row).
   static int row_of_normal(const ContactProblem& problem, int i);
@@ -90,6 +92,7 @@ class LemkeContactSolver {
 
   int edges_;
   double tolerance_;
+  int max_contacts_;
   int capacity_;
   LemkeSolver lemke_;
   Eigen::MatrixXd matrix_;
@@ -436,11 +439,26 @@ class IslandContactSolver {
   Inner inner_;
 };
 
+/// Lemke's method on problems of up to twelve contacts (an LCP of 72 unknowns with four friction
+/// edges, plus the limits): the second stage of FastContactSolver. Its workspace grows as the
+/// square of the LCP (a walker's 16-contact capacity would take 220 kB per stepper, most of a
+/// particle's memory) and its pivoting as the cube. The problems that reach it past the sweeps
+/// are a few contacts turning over at an impact, or a humanoid's limbs landing (10 contacts and 6
+/// limits, which the tolerant sweeps do not settle); a larger problem goes on to
+/// TolerantPgsContactSolver.
+class SmallLemkeContactSolver : public LemkeContactSolver {
+ public:
+  /// Contacts a problem may have for this stage to try it.
+  static constexpr int most_contacts = 12;
+  explicit SmallLemkeContactSolver(const ContactProblem& problem) : LemkeContactSolver(problem, 1e-6, most_contacts) {}
+};
+
 /// The reference: Lemke's method, with projected Gauss-Seidel when Lemke fails its check.
 using ReferenceContactSolver = FallbackContactSolver<LemkeContactSolver, PgsContactSolver>;
 /// The fast choice: warm-started projected Gauss-Seidel with its active-set solve (64 sweeps); Lemke's method
-/// when that does not converge; and, when neither meets its tolerance, TolerantPgsContactSolver.
-using FastContactSolver = FallbackContactSolver<QuickPgsContactSolver, FallbackContactSolver<LemkeContactSolver, TolerantPgsContactSolver>>;
+/// when that does not converge (on up to twelve contacts, SmallLemkeContactSolver); and, when
+/// neither meets its tolerance, TolerantPgsContactSolver.
+using FastContactSolver = FallbackContactSolver<QuickPgsContactSolver, FallbackContactSolver<SmallLemkeContactSolver, TolerantPgsContactSolver>>;
 /// What a TimeStepper and a Particle use unless told otherwise: FastContactSolver, island by island.
 using DefaultContactSolver = IslandContactSolver<FastContactSolver>;
 

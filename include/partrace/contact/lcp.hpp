@@ -41,6 +41,8 @@ enum class LcpStatus {
   /// M, q or the warm start contain a non-finite value, or M violates a solver requirement
   /// (such as a positive diagonal for projected Gauss-Seidel).
   invalid_input,
+  /// The problem is larger than the solver was made for, so it was not attempted.
+  too_large,
 };
 
 /// Lower-case name of `status`, e.g. "ray_termination", for logs and test messages.
@@ -56,6 +58,8 @@ enum class LcpStatus {
       return "inaccurate";
     case LcpStatus::invalid_input:
       return "invalid_input";
+    case LcpStatus::too_large:
+      return "too_large";
   }
   return "unknown";
 }

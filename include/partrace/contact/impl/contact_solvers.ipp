@@ -26,10 +26,11 @@ PARTRACE_DECL std::string ContactSolveReport::describe() const {
   return text.empty() ? "residual " + detail::format_number(residual) + " after " + std::to_string(iterations) + " iterations" : text;
 }
 
-PARTRACE_DECL LemkeContactSolver::LemkeContactSolver(const ContactProblem& problem, double tolerance)
+PARTRACE_DECL LemkeContactSolver::LemkeContactSolver(const ContactProblem& problem, double tolerance, int max_contacts)
     : edges_(problem.settings().friction_edges),
       tolerance_(checked_tolerance(tolerance)),
-      capacity_(lcp_size(problem.contact_capacity(), problem.limit_capacity(), edges_)),
+      max_contacts_(std::min(checked_max_contacts(max_contacts), problem.contact_capacity())),
+      capacity_(lcp_size(max_contacts_, problem.limit_capacity(), edges_)),
       lemke_(capacity_),
       matrix_(Eigen::MatrixXd::Zero(capacity_, capacity_)),
       offset_(Eigen::VectorXd::Zero(capacity_)),
@@ -50,6 +51,11 @@ PARTRACE_DECL ContactSolveReport LemkeContactSolver::solve(ContactProblem& probl
   const int n = lcp_size(nc, nl, edges_);
   auto impulse = problem.impulse();
   if (problem.active_row_count() == 0) return {true, 0.0, 0, false};
+  if (nc > max_contacts_) {
+    ContactSolveReport report{false, std::numeric_limits<double>::infinity(), 0, false};
+    report.add({"lemke", LcpStatus::too_large, report.residual, 0, false});
+    return report;
+  }
   build(problem, nc, nl, n);
   auto z = solution_.head(n);
   const LcpResult result = lemke_.solve(matrix_.topLeftCorner(n, n), offset_.head(n), z);
@@ -63,6 +69,11 @@ PARTRACE_DECL ContactSolveReport LemkeContactSolver::solve(ContactProblem& probl
   ContactSolveReport report{accepted, result.relative_residual, result.iterations, false};
   report.add({"lemke", result.status, result.relative_residual, result.iterations, accepted});
   return report;
+}
+
+PARTRACE_DECL int LemkeContactSolver::checked_max_contacts(int max_contacts) {
+  if (max_contacts < 1) throw std::invalid_argument("LemkeContactSolver: max_contacts = " + std::to_string(max_contacts) + "; need >= 1");
+  return max_contacts;
 }
 
 PARTRACE_DECL double LemkeContactSolver::checked_tolerance(double tolerance) {

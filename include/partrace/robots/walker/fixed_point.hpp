@@ -40,6 +40,7 @@
 #include <array>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -111,34 +112,40 @@ class StrideMap {
   Stride operator()(const GaitState& start, Leg stance = Leg::left) const {
     const double dt = time_step;
     const Leg swing = other(stance);
-    TimeStepper<> stepper(world_);
     GaitTracker tracker(world_, params_, stance, options_.min_strike_angle);
     State state = make_state(params_, start, stance);
     State before_step = state;
     const Vector3 stance_contact = posture(params_, state).foot(stance);
     Stride result;
     const long steps = std::lround(options_.max_duration / dt);
-    for (long k = 0; k < steps; ++k) {
-      const double t = static_cast<double>(k) * dt;
-      before_step.q = state.q;
-      before_step.v = state.v;
-      if (stepper.step(tracker, state, t, dt) != StepStatus::ok) {
-        result.outcome = StrideOutcome::step_failed;
-        break;
-      }
-      if (tracker.heel_strike_count() > 0) {
-        finish_at_touchdown(before_step, t, swing, stance_contact, result);
-        break;
-      }
-      const Posture now = posture(params_, state);
-      if (has_fallen(now, options_.fall)) {
-        result.outcome = StrideOutcome::fell;
-        break;
-      }
-      if (std::abs(state.q(hip_angle_index)) < options_.min_strike_angle) {
-        result.swing_clearance = std::min(result.swing_clearance, now.foot(swing).z());
+    std::optional<double> heel_strike_step;  // start time of the step in which the heel struck
+    {
+      // The stride's stepper is gone before the touchdown search makes its own, so that one
+      // stepper at a time holds a solver's workspace (a particle's memory in flight).
+      TimeStepper<> stepper(world_);
+      for (long k = 0; k < steps; ++k) {
+        const double t = static_cast<double>(k) * dt;
+        before_step.q = state.q;
+        before_step.v = state.v;
+        if (stepper.step(tracker, state, t, dt) != StepStatus::ok) {
+          result.outcome = StrideOutcome::step_failed;
+          break;
+        }
+        if (tracker.heel_strike_count() > 0) {
+          heel_strike_step = t;
+          break;
+        }
+        const Posture now = posture(params_, state);
+        if (has_fallen(now, options_.fall)) {
+          result.outcome = StrideOutcome::fell;
+          break;
+        }
+        if (std::abs(state.q(hip_angle_index)) < options_.min_strike_angle) {
+          result.swing_clearance = std::min(result.swing_clearance, now.foot(swing).z());
+        }
       }
     }
+    if (heel_strike_step) finish_at_touchdown(before_step, *heel_strike_step, swing, stance_contact, result);
     result.scuffs = tracker.scuff_count();
     return result;
   }
