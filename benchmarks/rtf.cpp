@@ -19,10 +19,8 @@
 // Scenes from MJCF files both engines load (partrace through include/partrace/mjcf, so only when
 // tinyxml2 is found: PARTRACE_WITH_MJCF), at rest from the file's pose with zero control at the
 // file's step: rolling_sphere and box_stack (benchmarks/mujoco/), MuJoCo's own humanoid.xml
-// (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms), 4 s each, from the libmujoco-samples
-// package; `--scene all` leaves humanoids_22 out (partrace needs over 15 minutes for one run of
-// it: its one dense contact problem holds 176 points once the feet land), `--scene humanoids_22`
-// runs it. Robots built in C++ and mirrored by an MJCF file: the passive walker from its fixed
+// (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms: 22 kinematic trees, so 22 contact
+// islands once they lie apart), 4 s each, from the libmujoco-samples package. Robots built in C++ and mirrored by an MJCF file: the passive walker from its fixed
 // point, nondimensional (its dt, rtf and durations are in units of sqrt(l / g); time_unit says
 // which); the nominal Links quadruped standing (quadruped_standing) and walking its 0.6 s gait
 // around the one-foot circle of examples/quadruped_gait.cpp (quadruped_walking), 5 s each; the
@@ -699,7 +697,6 @@ SceneReport walker() {
 struct Scene {
   std::string_view name;
   SceneReport (*run)();
-  bool in_all = true;  ///< run by `--scene all`; false for a scene that takes partrace far longer than the rest
 };
 
 constexpr Scene scenes[] = {
@@ -713,7 +710,7 @@ constexpr Scene scenes[] = {
     {"arm_path_a", arm_path_a},
 #ifdef PARTRACE_WITH_MJCF
     {"humanoid", humanoid},
-    {"humanoids_22", humanoids_22, false},  // partrace: over 15 min of CPU per 4 s run (issue 14); run it by name
+    {"humanoids_22", humanoids_22},
 #endif
 };
 
@@ -749,7 +746,7 @@ int main(int argc, char** argv) {
   int repetitions = 3;
   std::string scene_names;
   for (const Scene& scene : scenes) scene_names += std::string(scene_names.empty() ? "" : ", ") + std::string(scene.name);
-  parser.add_option("--scene", "NAME", "one scene (" + scene_names + ") or all (all but humanoids_22, which takes partrace minutes)", &scene_name);
+  parser.add_option("--scene", "NAME", "one scene (" + scene_names + ") or all", &scene_name);
   parser.add_option("--repetitions", "N", "runs of each scene in each engine; the median is reported with the spread", &repetitions,
                     {.min = 1, .max = 1000});
   const io::ParseResult parsed = parser.parse(argc, argv);
@@ -760,7 +757,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Scene& scene : scenes) {
-      if (scene_name == "all" ? !scene.in_all : scene.name != scene_name) continue;
+      if (scene_name != "all" && scene.name != scene_name) continue;
       try {
         print(median_of(scene, repetitions));
       } catch (const SceneUnavailable& missing) {
