@@ -255,6 +255,25 @@ TEST_CASE("contact islands: two stacks apart are two islands, each solved as if 
   CHECK(allocations.count() == 0);
 }
 
+TEST_CASE("a Lemke stage sized for fewer contacts than a problem has refuses it as too_large; the full one solves it") {
+  const Stacks stacks = two_box_stacks({0.0, 1.0});
+  TimeStepper<contact::ReferenceContactSolver> stepper(stacks.world);
+  State x = stacks.start;
+  Unactuated passive;
+  for (int k = 0; k < 100; ++k) REQUIRE(stepper.step(passive, x, k * 1e-3, 1e-3) == StepStatus::ok);
+  contact::ContactProblem problem = stepper.contact_problem();
+  REQUIRE(problem.active_contact_count() > contact::SmallLemkeContactSolver::most_contacts);
+  contact::SmallLemkeContactSolver small(problem);
+  const contact::ContactSolveReport refused = small.solve(problem);
+  CHECK_FALSE(refused.solved);
+  REQUIRE(refused.attempt_count == 1);
+  CHECK(refused.attempts[0].status == contact::LcpStatus::too_large);
+  CHECK(refused.describe().find("lemke: too_large") != std::string::npos);
+  contact::LemkeContactSolver full(problem);
+  CHECK(full.solve(problem).solved);
+  CHECK_THROWS_WITH_AS(contact::LemkeContactSolver(problem, 1e-6, 0), "LemkeContactSolver: max_contacts = 0; need >= 1", std::invalid_argument);
+}
+
 namespace {
 // A contact solver whose answers never pass their check, to exercise the fallback and failure paths.
 struct RejectingSolver {

@@ -128,6 +128,7 @@ TEST_SUITE("contact/lcp") {
     CHECK(partrace::contact::to_string(LcpStatus::max_iterations) == "max_iterations");
     CHECK(partrace::contact::to_string(LcpStatus::ray_termination) == "ray_termination");
     CHECK(partrace::contact::to_string(LcpStatus::invalid_input) == "invalid_input");
+    CHECK(partrace::contact::to_string(LcpStatus::too_large) == "too_large");
   }
 
   TEST_CASE("complementarity_residual is the infinity norm of min(z, w)") {

@@ -19,6 +19,8 @@
 #include <partrace/contact/contact_problem.hpp>
 #include <partrace/contact/lemke.hpp>
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <array>
 #include <concepts>
@@ -127,7 +129,8 @@ class LemkeContactSolver {
 /// off the current guess (apart: zero impulse; sticking: zero velocity on its three rows; sliding
 /// at a polygon vertex: friction mu lambda_n times that vertex; sliding along an edge: friction on
 /// the edge's line and zero velocity along it; a loaded limit: zero velocity), solves that square
-/// linear system by Gaussian elimination with partial pivoting, and keeps the answer only if every
+/// linear system (by Cholesky on the held rows when no contact slides, whose block of G is
+/// symmetric positive definite, else by Gaussian elimination with partial pivoting), and keeps the answer only if every
 /// normal impulse is >= 0, every friction lies in its polygon and the natural-map residual passes.
 /// It is tried on the warm start (so an unchanged contact set costs one factorisation) and after
 /// sweeps 8, 16, 32, ...; when the modes read off the guess fail, the same solve with every loaded
@@ -215,9 +218,12 @@ class PgsContactSolver {
     auto y = mode_rhs_.head(rows);
     A.setZero();
     y.setZero();
+    int held = 0;          // rows held still, listed in held_rows_ (ascending)
+    bool sliding = false;  // some contact slides (a vertex or edge mode)
     const auto hold_still = [&](int row) {  // zero velocity on `row`: G x = -b there
       A.row(row) = G.row(row);
       y(row) = -b(row);
+      held_rows_[held++] = row;
     };
     for (int l = 0; l < nl; ++l) {
       if (x(l) > 0.0) {
@@ -247,12 +253,14 @@ class PgsContactSolver {
         hold_still(tangent);
         hold_still(tangent + 1);
       } else if (place.kind == FrictionPolygon::Place::vertex) {
+        sliding = true;
         const Eigen::Vector2d& vertex = polygon_.vertex(place.index);
         A(tangent, tangent) = 1.0;
         A(tangent, row) = -friction * vertex.x();
         A(tangent + 1, tangent + 1) = 1.0;
         A(tangent + 1, row) = -friction * vertex.y();
       } else {
+        sliding = true;
         const Eigen::Vector2d& outward = polygon_.outward_normal(place.index);
         const Eigen::Vector2d along(-outward.y(), outward.x());
         A(tangent, tangent) = outward.x();
@@ -262,7 +270,7 @@ class PgsContactSolver {
         y(tangent + 1) = -(along.x() * b(tangent) + along.y() * b(tangent + 1));
       }
     }
-    if (!solve_in_place(A, y)) return false;
+    if (!(sliding ? solve_in_place(A, y) : solve_held_rows(G, held, y))) return false;
     auto guess = guess_.head(rows);
     guess = x;
     x = y;
@@ -279,6 +287,34 @@ class PgsContactSolver {
     }
     x = guess;
     return false;
+  }
+
+  // The active-set system when no contact slides: the unknowns not held still are zero, and the
+  // held rows' block of G (G_HH x_H = -b_H) is symmetric positive definite, G being regularised,
+  // so it is solved by Cholesky (half the work of the LU of the whole system, and blocked). On
+  // entry `y` holds -b on the `held` rows listed in held_rows_; on return, the whole answer. False
+  // when the factorisation fails.
+  template <typename Delassus, typename Vector>
+  bool solve_held_rows(const Delassus& G, int held, Vector& y) {
+    auto block = mode_matrix_.topLeftCorner(held, held);
+    for (int j = 0; j < held; ++j) {
+      for (int i = j; i < held; ++i) block(i, j) = G(held_rows_[i], held_rows_[j]);  // the lower triangle, all LLT reads
+    }
+    for (int i = 0; i < held; ++i) y(i) = y(held_rows_[i]);  // held_rows_[i] >= i: nothing read is overwritten
+    Eigen::Ref<Eigen::MatrixXd> factor(block);
+    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(factor);
+    if (cholesky.info() != Eigen::Success) return false;
+    auto solution = y.head(held);
+    cholesky.solveInPlace(solution);
+    // Back to the rows, from the last: row held_rows_[i] >= i, and the rows between are zero.
+    int row = static_cast<int>(y.size()) - 1;
+    for (int i = held - 1; i >= 0; --i) {
+      const double value = y(i);
+      for (; row > held_rows_[i]; --row) y(row) = 0.0;
+      y(row--) = value;
+    }
+    for (; row >= 0; --row) y(row) = 0.0;
+    return true;
   }
 
   // Solves A z = y in place (y becomes z) by Gaussian elimination with partial pivoting; false
@@ -348,6 +384,7 @@ class PgsContactSolver {
   Eigen::MatrixXd mode_matrix_;                  // (rows x rows) the active-set system, factorised in place
   Eigen::VectorXd mode_rhs_;                     // (rows) its right-hand side, then its solution
   Eigen::VectorXd guess_;                        // (rows) the impulses before an active-set solve
+  std::vector<int> held_rows_;                   // (rows) the rows an active-set solve holds still, ascending
 };
 
 /// Tries `Primary`; if its answer fails the check, runs `Secondary` and reports `fell_back`.
