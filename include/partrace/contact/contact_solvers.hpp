@@ -216,60 +216,73 @@ class PgsContactSolver {
     auto x = problem.impulse().head(rows);
     auto A = mode_matrix_.topLeftCorner(rows, rows);
     auto y = mode_rhs_.head(rows);
-    A.setZero();
-    y.setZero();
     int held = 0;          // rows held still, listed in held_rows_ (ascending)
     bool sliding = false;  // some contact slides (a vertex or edge mode)
-    const auto hold_still = [&](int row) {  // zero velocity on `row`: G x = -b there
-      A.row(row) = G.row(row);
-      y(row) = -b(row);
-      held_rows_[held++] = row;
-    };
-    for (int l = 0; l < nl; ++l) {
-      if (x(l) > 0.0) {
-        hold_still(l);
-      } else {
-        A(l, l) = 1.0;
-      }
-    }
-    for (int c = 0; c < nc; ++c) {
-      const int row = problem.normal_row(c);
-      const int tangent = problem.tangent_row(c);
-      const double friction = problem.contacts()[c].friction;
-      if (!(x(row) > 0.0) || friction == 0.0) {
-        if (x(row) > 0.0) {
-          hold_still(row);
+    // Reads the modes off x and writes y; with `build`, the whole system's matrix A as well (only
+    // needed when a contact slides: otherwise solve_held_rows takes G's block directly).
+    const auto read_modes = [&](bool build) {
+      held = 0;
+      sliding = false;
+      if (build) A.setZero();
+      y.setZero();
+      const auto hold_still = [&](int row) {  // zero velocity on `row`: G x = -b there
+        if (build) A.row(row) = G.row(row);
+        y(row) = -b(row);
+        held_rows_[held++] = row;
+      };
+      const auto unknown_zero = [&](int row) {
+        if (build) A(row, row) = 1.0;
+      };
+      for (int l = 0; l < nl; ++l) {
+        if (x(l) > 0.0) {
+          hold_still(l);
         } else {
-          A(row, row) = 1.0;
+          unknown_zero(l);
         }
-        A(tangent, tangent) = 1.0;
-        A(tangent + 1, tangent + 1) = 1.0;
-        continue;
       }
-      hold_still(row);
-      const FrictionPolygon::Place place =
-          all_stick ? FrictionPolygon::Place{} : polygon_.place(x.segment<2>(tangent), friction * x(row), mode_slack);
-      if (place.kind == FrictionPolygon::Place::inside) {
-        hold_still(tangent);
-        hold_still(tangent + 1);
-      } else if (place.kind == FrictionPolygon::Place::vertex) {
+      for (int c = 0; c < nc; ++c) {
+        const int row = problem.normal_row(c);
+        const int tangent = problem.tangent_row(c);
+        const double friction = problem.contacts()[c].friction;
+        if (!(x(row) > 0.0) || friction == 0.0) {
+          if (x(row) > 0.0) {
+            hold_still(row);
+          } else {
+            unknown_zero(row);
+          }
+          unknown_zero(tangent);
+          unknown_zero(tangent + 1);
+          continue;
+        }
+        hold_still(row);
+        const FrictionPolygon::Place place =
+            all_stick ? FrictionPolygon::Place{} : polygon_.place(x.segment<2>(tangent), friction * x(row), mode_slack);
+        if (place.kind == FrictionPolygon::Place::inside) {
+          hold_still(tangent);
+          hold_still(tangent + 1);
+          continue;
+        }
         sliding = true;
-        const Eigen::Vector2d& vertex = polygon_.vertex(place.index);
-        A(tangent, tangent) = 1.0;
-        A(tangent, row) = -friction * vertex.x();
-        A(tangent + 1, tangent + 1) = 1.0;
-        A(tangent + 1, row) = -friction * vertex.y();
-      } else {
-        sliding = true;
-        const Eigen::Vector2d& outward = polygon_.outward_normal(place.index);
-        const Eigen::Vector2d along(-outward.y(), outward.x());
-        A(tangent, tangent) = outward.x();
-        A(tangent, tangent + 1) = outward.y();
-        A(tangent, row) = -friction * polygon_.apothem();
-        A.row(tangent + 1) = along.x() * G.row(tangent) + along.y() * G.row(tangent + 1);
-        y(tangent + 1) = -(along.x() * b(tangent) + along.y() * b(tangent + 1));
+        if (!build) continue;
+        if (place.kind == FrictionPolygon::Place::vertex) {
+          const Eigen::Vector2d& vertex = polygon_.vertex(place.index);
+          A(tangent, tangent) = 1.0;
+          A(tangent, row) = -friction * vertex.x();
+          A(tangent + 1, tangent + 1) = 1.0;
+          A(tangent + 1, row) = -friction * vertex.y();
+        } else {
+          const Eigen::Vector2d& outward = polygon_.outward_normal(place.index);
+          const Eigen::Vector2d along(-outward.y(), outward.x());
+          A(tangent, tangent) = outward.x();
+          A(tangent, tangent + 1) = outward.y();
+          A(tangent, row) = -friction * polygon_.apothem();
+          A.row(tangent + 1) = along.x() * G.row(tangent) + along.y() * G.row(tangent + 1);
+          y(tangent + 1) = -(along.x() * b(tangent) + along.y() * b(tangent + 1));
+        }
       }
-    }
+    };
+    read_modes(false);
+    if (sliding) read_modes(true);
     if (!(sliding ? solve_in_place(A, y) : solve_held_rows(G, held, y))) return false;
     auto guess = guess_.head(rows);
     guess = x;
@@ -291,9 +304,9 @@ class PgsContactSolver {
 
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
   // held rows' block of G (G_HH x_H = -b_H) is symmetric positive definite, G being regularised,
-  // so it is solved by Cholesky (half the work of the LU of the whole system, and blocked). On
-  // entry `y` holds -b on the `held` rows listed in held_rows_; on return, the whole answer. False
-  // when the factorisation fails.
+  // so it is solved by Cholesky (Eigen's LLT, in place: a sixth of the work of the LU of the
+  // whole system). On entry `y` holds -b on the `held` rows listed in held_rows_; on return, the
+  // whole answer. False when the factorisation fails.
   template <typename Delassus, typename Vector>
   bool solve_held_rows(const Delassus& G, int held, Vector& y) {
     auto block = mode_matrix_.topLeftCorner(held, held);
@@ -302,7 +315,7 @@ class PgsContactSolver {
     }
     for (int i = 0; i < held; ++i) y(i) = y(held_rows_[i]);  // held_rows_[i] >= i: nothing read is overwritten
     Eigen::Ref<Eigen::MatrixXd> factor(block);
-    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(factor);
+    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(factor);  // in place, over the block
     if (cholesky.info() != Eigen::Success) return false;
     auto solution = y.head(held);
     cholesky.solveInPlace(solution);
