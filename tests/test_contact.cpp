@@ -255,7 +255,7 @@ TEST_CASE("contact islands: two stacks apart are two islands, each solved as if 
   CHECK(allocations.count() == 0);
 }
 
-TEST_CASE("a Lemke stage sized for fewer contacts than a problem has refuses it as too_large; the full one solves it") {
+TEST_CASE("a Lemke stage sized for fewer contacts than a problem has refuses it as too_large, and the full one solves it") {
   const Stacks stacks = two_box_stacks({0.0, 1.0});
   TimeStepper<contact::ReferenceContactSolver> stepper(stacks.world);
   State x = stacks.start;
