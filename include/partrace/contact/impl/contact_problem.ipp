@@ -113,11 +113,11 @@ PARTRACE_DECL void ContactProblem::find_islands() {
     const int root_b = find(b);
     if (root_a != root_b) tree_parent_[std::max(root_a, root_b)] = std::min(root_a, root_b);
   }
-  // Islands are numbered in the order their first row appears. A row on no tree (a contact
-  // between static bodies: its Jacobian row is zero) couples with nothing and joins island 0.
+  // Islands are numbered in the order their first row appears. A contact on no tree (between
+  // bodies without dofs: its Jacobian row is zero) couples with nothing and joins island 0,
+  // afterwards, so that it never makes an island of its own (a one-tree model keeps one island).
   int islands = 0;
   const auto island_of = [&](int tree) {
-    if (tree < 0) return islands == 0 ? islands++ : 0;
     int& island = tree_island_[find(tree)];
     if (island < 0) island = islands++;
     return island;
@@ -125,7 +125,13 @@ PARTRACE_DECL void ContactProblem::find_islands() {
   for (int l = 0; l < limit_count(); ++l) limit_island_[l] = island_of(dof_tree_[limits_[l].dof]);
   for (int c = 0; c < contact_count(); ++c) {
     const int a = tree_of(contacts_[c].body_a);
-    contact_island_[c] = island_of(a >= 0 ? a : tree_of(contacts_[c].body_b));
+    const int tree = a >= 0 ? a : tree_of(contacts_[c].body_b);
+    contact_island_[c] = tree >= 0 ? island_of(tree) : -1;
+  }
+  for (int c = 0; c < contact_count(); ++c) {
+    if (contact_island_[c] >= 0) continue;
+    contact_island_[c] = 0;
+    islands = std::max(islands, 1);
   }
   // Counting sort of the limits and contacts by island, keeping their order within each.
   const auto sort_by_island = [islands](const std::vector<int>& island_of_item, int items, std::vector<int>& offsets, std::vector<int>& sorted) {
