@@ -7,6 +7,7 @@
 # --overwrite, or by a resume or merge of a different run; an incomplete folder says so.
 # Usage: interrupt_resume.sh BINARY MERGE_BINARY REPORT_BINARY WORK_DIR
 set -euo pipefail
+source "$(dirname "$0")/sigint_after_lines.sh"
 binary=$1
 merge=$2
 report=$3
@@ -25,16 +26,8 @@ done
 
 "${run[@]}" --out "$work/cut" &
 pid=$!
-# Interrupt once some particles are on disk, whatever the machine's speed.
-for _ in $(seq 1 400); do
-  if [ -f "$work/cut/traces.jsonl" ] && [ "$(wc -l < "$work/cut/traces.jsonl")" -gt 10 ]; then break; fi
-  sleep 0.02
-done
-kill -INT "$pid"
-set +e
-wait "$pid"
-status=$?
-set -e
+# Interrupt once some particles are on disk.
+sigint_after_lines "$pid" "$work/cut/traces.jsonl" 10 400
 if [ "$status" -ne 130 ]; then echo "expected exit status 130 after SIGINT, got $status"; exit 1; fi
 kept=$(($(wc -l < "$work/cut/traces.jsonl") - 1))
 if [ "$kept" -le 0 ] || [ "$kept" -ge 600 ]; then echo "expected some but not all of 600 particles kept, got $kept"; exit 1; fi

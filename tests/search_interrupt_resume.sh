@@ -5,6 +5,7 @@
 # Exits 77 (CTest's skip) when no python3 is installed to read summary.json.
 # Usage: search_interrupt_resume.sh BINARY WORK_DIR
 set -euo pipefail
+source "$(dirname "$0")/sigint_after_lines.sh"
 binary=$1
 work=$2
 if ! command -v python3 > /dev/null; then
@@ -17,17 +18,9 @@ run=("$binary" --particles 100 --threads 2 --seed 5 --search subset --quiet)
 "${run[@]}" --out "$work/full"
 "${run[@]}" --out "$work/cut" &
 pid=$!
-# Interrupt once the search has journalled some evaluations, whatever the machine's speed.
+# Interrupt once the search has journalled some evaluations.
 journal="$work/cut/search_journal.tsv"
-for _ in $(seq 1 1000); do
-  if [ -f "$journal" ] && [ "$(wc -l < "$journal")" -gt 20 ]; then break; fi
-  sleep 0.02
-done
-kill -INT "$pid"
-set +e
-wait "$pid"
-status=$?
-set -e
+sigint_after_lines "$pid" "$journal" 20 1000
 if [ "$status" -ne 130 ]; then echo "expected exit status 130 after SIGINT during the search, got $status"; exit 1; fi
 journalled=$(wc -l < "$journal")
 "${run[@]}" --out "$work/cut" --resume
