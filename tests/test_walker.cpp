@@ -396,3 +396,39 @@ TEST_CASE("walker: legs of unequal mass walk from their two-stride cycle, not fr
 }
 
 }  // namespace test_walker
+
+namespace test_walker {
+
+TEST_CASE("walker: the nominal cycle's linearisation in the parameters guesses a perturbed walker's cycle") {
+  // Independent oracle: the perturbed walker's own cycle, found by the plain search from the
+  // nominal state. Measured: the prediction is 0.092 of x0's distance from it (1.46e-2 against
+  // 0.158), and the search from it, started with the nominal Jacobian, takes 50 strides instead
+  // of 68 to reach the same cycle (1.4e-9 apart).
+  const CyclePrediction prediction(nominal());
+  REQUIRE(prediction.valid());
+  Params params = nominal();
+  params.m1 = 1.005;
+  params.m2 = 0.995;
+  params.alpha *= 1.005;
+  params.zcm *= 0.995;
+  const FixedPoint plain = find_fixed_point(params);
+  REQUIRE(plain.converged);
+  const GaitState guess = prediction.guess(params);
+  const double nominal_distance = (prediction.fixed_point().vector() - plain.state.vector()).cwiseAbs().maxCoeff();
+  const double guess_distance = (guess.vector() - plain.state.vector()).cwiseAbs().maxCoeff();
+  CAPTURE(nominal_distance);
+  CAPTURE(guess_distance);
+  CHECK(guess_distance < 0.2 * nominal_distance);
+
+  FixedPointOptions options;
+  options.initial_jacobian = prediction.state_jacobian();
+  const FixedPoint predicted = find_fixed_point(params, guess, options);
+  CAPTURE(predicted.failure);
+  REQUIRE(predicted.converged);
+  CHECK((predicted.state.vector() - plain.state.vector()).cwiseAbs().maxCoeff() < 1e-7);
+  CHECK(predicted.strides_simulated < plain.strides_simulated);
+  // The nominal walker itself is predicted at its own cycle.
+  CHECK((prediction.guess(nominal()).vector() - prediction.fixed_point().vector()).cwiseAbs().maxCoeff() == 0.0);
+}
+
+}  // namespace test_walker

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# walker_stability_map --boundary on a 3 x 3 map (xcm -0.004..0.004, m1 0.96..1.04): each column's
+# walker_stability_map --boundary on a 3 x 3 map (xcm -0.004..0.004, m1 0.92..1.08): each column's
 # upright run is bisected on both sides where a falling cell bounds it, every switch lies between
 # its column's last upright and first falling cell, and each normal is a unit vector pointing from
 # upright toward falling (down in m1 for a lower edge, up for an upper one).
@@ -8,7 +8,7 @@ set -euo pipefail
 binary=$1
 work=$2
 rm -rf "$work"
-"$binary" --threads 2 --cells 3 --xcm-range 0.004 --m1-range 0.04 --boundary --quiet --out "$work" > "$work.out"
+"$binary" --threads 2 --cells 3 --xcm-range 0.004 --m1-range 0.08 --boundary --quiet --out "$work" > "$work.out"
 if ! grep -q "upright m1 interval through the nominal (xcm = 0): by bisection" "$work.out"; then
   echo "walker_stability_map --boundary printed no interval through the nominal"; cat "$work.out"; exit 1
 fi

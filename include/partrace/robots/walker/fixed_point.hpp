@@ -282,6 +282,11 @@ struct FixedPointOptions {
   /// many strides (about 1000 time steps each). A search that converges needs 10 to 80; one that
   /// would fail can otherwise spend thousands, which dominates an ensemble of walkers.
   long max_search_strides = 150;
+  /// The cycle map's Jacobian dC/dx to start Broyden's updates from (e.g.
+  /// CyclePrediction::state_jacobian(), the nominal walker's); without it the first Newton
+  /// iteration measures one by forward differences (8 cycles). A step it gives that reduces no
+  /// residual makes the search measure a fresh one, as after any failed step.
+  std::optional<Eigen::Matrix<double, 8, 8>> initial_jacobian;
   StrideOptions stride{};         ///< options of every stride-map evaluation
 };
 
@@ -380,6 +385,11 @@ inline void newton_search(const CycleMap& cycle, const GaitState& guess, const F
   // only when a step fails: after each successful step G takes Broyden's rank-one update.
   GaitMatrix residual_jacobian = GaitMatrix::Zero();
   bool have_jacobian = false;
+  if (options.initial_jacobian) {
+    result.jacobian = *options.initial_jacobian;
+    residual_jacobian = result.jacobian - identity;
+    have_jacobian = true;
+  }
   auto fresh_jacobian = [&](double step) {
     if (!cycle_jacobian(cycle, x, current.end().vector(), step, result.jacobian)) return false;
     residual_jacobian = result.jacobian - identity;

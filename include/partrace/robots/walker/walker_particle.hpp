@@ -5,6 +5,7 @@
 /// it falls or the time is up. Units are nondimensional (g = 1, l = 1; time in sqrt(l / g)).
 
 #include <partrace/particle/concepts.hpp>
+#include <partrace/robots/walker/cycle_prediction.hpp>
 #include <partrace/robots/walker/fixed_point.hpp>
 #include <partrace/robots/walker/walker_model.hpp>
 #include <partrace/robots/walker/walker_params.hpp>
@@ -69,20 +70,32 @@ struct WalkerModel {
   static World build_world(const Params& params) { return walker::build_world(with_physical_inertia(params)); }
 
   /// The post-heel-strike state of this particle's own walking cycle (left leg in stance),
-  /// labelled before the trace by its fixed-point search: `cycle_found` (1 or 0),
+  /// found by a fixed-point search from nominal_cycle()'s prediction and labelled before the
+  /// trace: `cycle_found` (1 or 0),
   /// `cycle_spectral_radius` (the largest eigenvalue modulus of the linearised cycle map per
   /// stride, i.e. to the power 1 / strides_per_cycle, so that one- and two-stride cycles compare;
   /// nan when the search failed) and `cycle_stable` (1 when found with every eigenvalue inside
   /// the unit circle, else 0).
   static TraceStart initial_state(const Params& params, const World&) {
     const Params physical = with_physical_inertia(params);
-    const FixedPoint cycle = find_fixed_point(physical);
+    const CyclePrediction& prediction = nominal_cycle();
+    FixedPointOptions options;
+    if (prediction.valid() && strides_per_cycle(physical) == 2) options.initial_jacobian = prediction.state_jacobian();
+    const FixedPoint cycle = find_fixed_point(physical, prediction.guess(physical), options);
     const double spectral_radius = cycle.converged ? std::pow(cycle.eigenvalue_moduli().maxCoeff(), 1.0 / cycle.strides_per_cycle)
                                                    : std::numeric_limits<double>::quiet_NaN();
     return {make_state(physical, cycle.converged ? cycle.state : reference_fixed_point, Leg::left),
             {{"cycle_found", cycle.converged ? 1.0 : 0.0},
              {"cycle_spectral_radius", spectral_radius},
              {"cycle_stable", cycle.stable ? 1.0 : 0.0}}};
+  }
+
+  /// The nominal walker's two-stride cycle linearised in its parameters, made once (about 200
+  /// strides) on first use: every particle's search starts from its prediction, with its
+  /// Jacobian as Broyden's first matrix (CyclePrediction).
+  static const CyclePrediction& nominal_cycle() {
+    static const CyclePrediction prediction(with_physical_inertia(nominal()));
+    return prediction;
   }
 
   /// The telemetry: roll and yaw of the hinge axis (rad), the hip's and the feet's heights (l).
