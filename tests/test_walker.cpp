@@ -420,9 +420,7 @@ TEST_CASE("walker: the nominal cycle's linearisation in the parameters guesses a
   CAPTURE(guess_distance);
   CHECK(guess_distance < 0.2 * nominal_distance);
 
-  FixedPointOptions options;
-  options.initial_jacobian = prediction.state_jacobian();
-  const FixedPoint predicted = find_fixed_point(params, guess, options);
+  const FixedPoint predicted = prediction.search(params);
   CAPTURE(predicted.failure);
   REQUIRE(predicted.converged);
   CHECK((predicted.state.vector() - plain.state.vector()).cwiseAbs().maxCoeff() < 1e-7);

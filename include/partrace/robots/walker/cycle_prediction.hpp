@@ -14,13 +14,15 @@
 /// forward-difference Jacobian of its first iteration nor the iterations that would carry it from
 /// x0. Measured on legs 0.5 % to 1 % apart in mass with slope and centre of mass moved as much,
 /// the guess is a tenth as far from the walker's cycle as x0 is (the two-stride map is only
-/// piecewise smooth, so the differences are not exact derivatives); on the 400 walkers of
-/// examples/walker_particles the search finds 174 cycles instead of 92 with 23 % fewer strides.
+/// piecewise smooth, so the differences are not exact derivatives). On the 400 walkers of
+/// examples/walker_particles, search() finds 201 cycles in 31,500 strides where the search from
+/// x0 found 92 in 59,400.
 
 #include <partrace/robots/walker/fixed_point.hpp>
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -36,6 +38,9 @@ inline constexpr std::array<double Params::*, 15> perturbed_parameters = {
 class CyclePrediction {
  public:
   using ParameterJacobian = Eigen::Matrix<double, 8, 15>;
+
+  /// Newton iterations of a search from a prediction (see search).
+  static constexpr int predicted_search_iterations = 30;
 
   /// Finds the two-stride cycle of `nominal` from `guess` and measures C_x and C_p there by
   /// central differences: steps of `state_step` (rad, rad per sqrt(l / g)) in the state and
@@ -77,6 +82,22 @@ class CyclePrediction {
       change(static_cast<Eigen::Index>(i)) = params.*perturbed_parameters[i] - nominal_.*perturbed_parameters[i];
     }
     return GaitState::from_vector(fixed_point_.vector() + response_ * change);
+  }
+
+  /// The fixed point of the walker of `params` (find_fixed_point) searched from guess(params)
+  /// with C_x as the first Broyden matrix when it has a two-stride cycle, as the nominal does
+  /// here. That search needs no continuation (the guess already moves with the mass difference,
+  /// which the continuation approximates) but more Newton iterations: measured on the 400 walkers
+  /// of examples/walker_particles, the continuation found 174 cycles in 45,900 strides, up to
+  /// 30 iterations without it 201 in 31,500; nine of the cycles it found were within 2.5e-9 of the
+  /// tolerance after 15 iterations. Other options are taken from `options`.
+  FixedPoint search(const Params& params, FixedPointOptions options = {}) const {
+    if (valid_ && strides_per_cycle(params) == 2) {
+      options.initial_jacobian = state_jacobian_;
+      options.continuation_depth = 0;
+      options.max_iterations = std::max(options.max_iterations, predicted_search_iterations);
+    }
+    return find_fixed_point(params, guess(params), options);
   }
 
  private:

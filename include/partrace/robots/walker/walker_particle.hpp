@@ -78,10 +78,7 @@ struct WalkerModel {
   /// the unit circle, else 0).
   static TraceStart initial_state(const Params& params, const World&) {
     const Params physical = with_physical_inertia(params);
-    const CyclePrediction& prediction = nominal_cycle();
-    FixedPointOptions options;
-    if (prediction.valid() && strides_per_cycle(physical) == 2) options.initial_jacobian = prediction.state_jacobian();
-    const FixedPoint cycle = find_fixed_point(physical, prediction.guess(physical), options);
+    const FixedPoint cycle = nominal_cycle().search(physical);
     const double spectral_radius = cycle.converged ? std::pow(cycle.eigenvalue_moduli().maxCoeff(), 1.0 / cycle.strides_per_cycle)
                                                    : std::numeric_limits<double>::quiet_NaN();
     return {make_state(physical, cycle.converged ? cycle.state : reference_fixed_point, Leg::left),
@@ -91,8 +88,8 @@ struct WalkerModel {
   }
 
   /// The nominal walker's two-stride cycle linearised in its parameters, made once (about 200
-  /// strides) on first use: every particle's search starts from its prediction, with its
-  /// Jacobian as Broyden's first matrix (CyclePrediction).
+  /// strides) on first use: every particle's search starts from its prediction
+  /// (CyclePrediction::search).
   static const CyclePrediction& nominal_cycle() {
     static const CyclePrediction prediction(with_physical_inertia(nominal()));
     return prediction;
