@@ -627,4 +627,87 @@ TEST_CASE("collide, signed distance and the broad phase allocate nothing") {
   CHECK(distance == doctest::Approx(0.6));
 }
 
+
+TEST_CASE("speed bounds: no point of a geom on a turning chain outruns geom_motion_speed_bound over the step") {
+  // Independent check: the box's corners (a rigid body's fastest points lie at the corners of a
+  // convex shape, speed being convex in the point) followed along the constant-velocity motion
+  // by integrate_configuration and update_poses, their speeds by differences over h / 2000.
+  // Measured: at most 0.81 of the bound.
+  ModelBuilder builder;
+  builder.add_body("torso", "world", JointSpec::free("root"), solid_box(500.0, Vector3(0.3, 0.2, 0.4)));
+  builder.add_body("upper", "torso", JointSpec::revolute("shoulder", Vector3(0.0, 1.0, 0.3), Transform::from_translation(Vector3(0.2, 0.0, 0.0))),
+                   solid_box(500.0, Vector3(0.05, 0.05, 0.4)));
+  builder.add_body("lower", "upper", JointSpec::revolute("elbow", Vector3::UnitY(), Transform::from_translation(Vector3(0.0, 0.0, -0.4))),
+                   solid_box(500.0, Vector3(0.05, 0.05, 0.3)));
+  builder.add_body("hand", "lower", JointSpec::revolute("wrist", Vector3::UnitX(), Transform::from_translation(Vector3(0.0, 0.0, -0.3))),
+                   solid_box(500.0, Vector3(0.1, 0.06, 0.2)));
+  const Model model = builder.build();
+  Geom geom;
+  geom.name = "palm";
+  geom.body = model.body_index("hand");
+  geom.X_BG = Transform(Eigen::AngleAxisd(0.4, Vector3(1.0, 1.0, 0.0).normalized()).toRotationMatrix(), Vector3(0.02, 0.0, -0.1));
+  const Vector3 half = Vector3(0.05, 0.03, 0.1);
+  geom.shape = Box::make(half);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Data data(model);
+  Data later(model);
+  Eigen::VectorXd q_t(model.nq);
+  double worst_ratio = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q = neutral_configuration(model);
+    q.segment<3>(0) = Vector3(uniform(random), uniform(random), uniform(random));
+    q.segment<4>(3) = Eigen::Vector4d(uniform(random), uniform(random), uniform(random), uniform(random)).normalized();
+    for (int j = 7; j < model.nq; ++j) q(j) = 3.0 * uniform(random);
+    Eigen::VectorXd v(model.nv);
+    for (int j = 0; j < model.nv; ++j) v(j) = 10.0 * uniform(random);
+    const double horizon = trial < 10 ? 0.02 : 0.002;  // s: h Omega up to about 1, and about 0.1
+    forward_kinematics(model, data, q, v);
+    const Transform X_WG = data.X_world[geom.body] * geom.X_BG;
+    const double first_order = geom_speed_bound(model, data, geom, X_WG, v);
+    const double bound = geom_motion_speed_bound(model, geom, data.velocity[geom.body], first_order, v, horizon);
+    const int samples = 2000;
+    const double delta = horizon / samples;
+    double fastest = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vector3 point((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(), (corner & 4 ? 1 : -1) * half.z());
+      auto position = [&](double t) {
+        integrate_configuration(model, q, v, t, q_t);
+        update_poses(model, later, q_t);
+        return (later.X_world[geom.body] * geom.X_BG).apply(point);
+      };
+      Vector3 previous = position(0.0);
+      for (int k = 1; k <= samples; ++k) {
+        const Vector3 next = position(k * delta);
+        fastest = std::max(fastest, (next - previous).norm() / delta);
+        previous = next;
+      }
+    }
+    CAPTURE(trial);
+    CHECK(fastest <= bound);
+    worst_ratio = std::max(worst_ratio, fastest / bound);
+  }
+  MESSAGE("fastest corner speed over geom_motion_speed_bound, worst of 20 motions: " << worst_ratio);
+
+  // Shoulder and elbow turning at opposite rates about parallel axes through one point leave
+  // the hand still: the first-order bound sums both rates' lever arms, the motion bound is left
+  // with its second-order term alone.
+  ModelBuilder cancelling;
+  cancelling.add_body("upper", "world", JointSpec::revolute("shoulder", Vector3::UnitY()), solid_box(500.0, Vector3(0.05, 0.05, 0.4)));
+  cancelling.add_body("lower", "upper", JointSpec::revolute("elbow", Vector3::UnitY()), solid_box(500.0, Vector3(0.05, 0.05, 0.3)));
+  const Model still = cancelling.build();
+  Geom tip;
+  tip.name = "tip";
+  tip.body = still.body_index("lower");
+  tip.X_BG = Transform::from_translation(Vector3(0.0, 0.0, -0.6));
+  tip.shape = Sphere::make(0.05);
+  Data still_data(still);
+  const Eigen::Vector2d rates(5.0, -5.0);
+  forward_kinematics(still, still_data, Eigen::Vector2d(0.3, 0.2), rates);
+  const double first_order = geom_speed_bound(still, still_data, tip, still_data.X_world[tip.body] * tip.X_BG, rates);
+  const double motion = geom_motion_speed_bound(still, tip, still_data.velocity[tip.body], first_order, rates, 1e-3);
+  CHECK(first_order == doctest::Approx(2.0 * 5.0 * 0.65));      // two joints, each 5 rad/s at 0.6 m + the 0.05 m radius
+  CHECK(motion == doctest::Approx(3.0 * 10.0 * first_order * 1e-3 * (1.0 + 10.0 * 1e-3)));  // no speed now: the second-order term, Omega = 10 rad/s
+}
+
 }  // namespace test_geometry

@@ -8,6 +8,7 @@
 #include <partrace/multibody/configuration.hpp>
 #include <partrace/multibody/kinematics.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -51,16 +52,50 @@ double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, 
   return bound;
 }
 
+/// A bound (m/s) on the speed of every point of geom `geom` over `horizon` (s) of the tree moving
+/// with constant joint velocity `v` from the poses in `data`, from the geom's motion at the start:
+///
+///     |v_c| + |omega| radius + 3 Omega B horizon (1 + Omega horizon),
+///
+/// where `twist` is its body's twist along v (body frame, angular first), v_c its centre's velocity
+/// and omega the body's angular velocity, `speed_bound` is B = geom_speed_bound and Omega the sum
+/// of the |qdot| of the rotational dofs on its path to the root. The last term bounds how much the
+/// speed changes: the velocity of a point p is the sum over the path's joints j of
+/// qdot_j u_j x (p - o_j), whose rate is at most |qdot_j| (2 Omega |p - o_j| + B) for each, in all
+/// at most 3 Omega B, with the levers growing by at most B t over the step (the factor 1 + Omega
+/// horizon). Where the joints' motions cancel (a limb jittering at rest, a body turning slowly
+/// about a far axis) this is far below B, which sums every dof's speed. Static geoms give 0.
+template <typename Velocity>
+double geom_motion_speed_bound(const Model& model, const Geom& geom, const Vector6& twist, double speed_bound,
+                               const Eigen::MatrixBase<Velocity>& v, double horizon) {
+  if (geom.body == world_index) return 0.0;
+  double turning = 0.0;
+  for (int j = geom.body; j != world_index; j = model.bodies[j].parent) {
+    const Body& body = model.bodies[j];
+    switch (body.joint_type) {
+      case JointType::revolute: turning += std::abs(v(body.v_index)); break;
+      case JointType::free:
+      case JointType::ball: turning += v.template segment<3>(body.v_index).cwiseAbs().sum(); break;
+      case JointType::fixed:
+      case JointType::prismatic: break;
+    }
+  }
+  const Vector3 omega = twist.head<3>();
+  const Vector3 centre_velocity = twist.tail<3>() + omega.cross(geom.X_BG.translation);
+  return centre_velocity.norm() + omega.norm() * bounding_radius(geom.shape) +
+         3.0 * turning * speed_bound * horizon * (1.0 + turning * horizon);
+}
+
 /// An upper bound (m/s) on how fast the distance between geoms `a` (world pose `X_a`) and `b`
 /// (`X_b`) changes while the tree moves with `v`: their speed bounds `speed_a` and `speed_b`
-/// (geom_speed_bound) summed, or, when the two lie on one tree, both taken relative to their
-/// common ancestor (see geom_speed_bound).
+/// (geom_speed_bound, or the tighter geom_motion_speed_bound) summed, or, when the two lie on one
+/// tree and that is less, both taken relative to their common ancestor (see geom_speed_bound).
 template <typename Velocity>
 double pair_speed_bound(const Model& model, const Data& data, const Geom& a, const Transform& X_a, double speed_a, const Geom& b,
                         const Transform& X_b, double speed_b, const Eigen::MatrixBase<Velocity>& v) {
   const int shared = model.common_ancestor(a.body, b.body);
   if (shared == world_index) return speed_a + speed_b;
-  return geom_speed_bound(model, data, a, X_a, v, shared) + geom_speed_bound(model, data, b, X_b, v, shared);
+  return std::min(speed_a + speed_b, geom_speed_bound(model, data, a, X_a, v, shared) + geom_speed_bound(model, data, b, X_b, v, shared));
 }
 
 /// Workspace for conservative advancement on one Model (private buffers, so the caller's Data is

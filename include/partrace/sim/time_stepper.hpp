@@ -110,6 +110,8 @@ class TimeStepper {
         tracker_(static_cast<int>(world.collision().candidate_pairs().size())),
         geom_poses_(world.collision().geom_count()),
         geom_speed_(world.collision().geom_count(), 0.0),
+        twist_(world.model().bodies.size(), Vector6::Zero()),
+        twist_product_(world.model().bodies.size(), Vector6::Zero()),
         pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_modes_(world.collision().candidate_pairs().size()),
         pair_strongest_(world.collision().candidate_pairs().size(), -std::numeric_limits<double>::infinity()),
@@ -381,8 +383,12 @@ class TimeStepper {
     const contact::ContactSettings& settings = world_.settings();
     const auto& geoms = collision.geoms();
     double fastest = 0.0;
+    detail::body_velocities(model, data_, velocity_next_, twist_, twist_product_);
     for (int g = 0; g < collision.geom_count(); ++g) {
-      geom_speed_[g] = geometry::geom_speed_bound(model, data_, geoms[g], geom_poses_[g], velocity_next_);
+      const double speed = geometry::geom_speed_bound(model, data_, geoms[g], geom_poses_[g], velocity_next_);
+      geom_speed_[g] = speed > 0.0 && std::isfinite(speed) ? std::min(speed, geometry::geom_motion_speed_bound(model, geoms[g], twist_[geoms[g].body],
+                                                                                              speed, velocity_next_, h))
+                                            : speed;
       if (std::isfinite(geom_speed_[g])) fastest = std::max(fastest, geom_speed_[g]);
     }
     double earliest = h;
@@ -568,6 +574,8 @@ class TimeStepper {
   contact::ContactEventTracker tracker_;
   std::vector<Transform> geom_poses_;     // (geoms) X_WG; collide
   std::vector<double> geom_speed_;        // (geoms) speed bounds along v+, m/s; earliest_impact
+  std::vector<Vector6> twist_;            // (bodies) body twists along v+, body frame; earliest_impact
+  std::vector<Vector6> twist_product_;    // (bodies) their velocity products, filled alongside (not read)
   std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
   std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
   std::vector<contact::PairMode> pair_modes_;  // (candidate pairs) mode summary; record_modes
