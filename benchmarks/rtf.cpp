@@ -1,4 +1,4 @@
-// Real-time factor (simulated time per wall-clock second, one thread) of partrace on eight scenes,
+// Real-time factor (simulated time per wall-clock second, one thread) of partrace on nine scenes,
 // each followed in the same process by the same scene in MuJoCo when built with it
 // (PARTRACE_WITH_MUJOCO). Prints one JSON object per line:
 //
@@ -12,15 +12,17 @@
 // mirrors. Each scene runs `--repetitions` times (default 3) in each engine, alternating; the
 // figures are those of the run with the median wall time, the spread is [fastest, slowest] in us
 // per step, and ratio = rtf / mujoco_rtf of the medians. Without MuJoCo its fields are null.
-// "check" says whether the scene behaved in that engine: the sphere rolled, the stack stood, the
-// walker walked, the quadruped stood or walked without falling, the arm lifted the ball, the
-// humanoids fell and lie on the floor.
+// "check" says whether the scene behaved in that engine: the sphere rolled, the stack and the
+// pyramid stood, the walker walked, the quadruped stood or walked without falling, the arm lifted
+// the ball, the humanoids fell and lie on the floor.
 //
 // Scenes from MJCF files both engines load (partrace through include/partrace/mjcf, so only when
 // tinyxml2 is found: PARTRACE_WITH_MJCF), at rest from the file's pose with zero control at the
-// file's step: rolling_sphere and box_stack (benchmarks/mujoco/), MuJoCo's own humanoid.xml
-// (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms: 22 kinematic trees, so 22 contact
-// islands once they lie apart), 4 s each, from the libmujoco-samples package. Robots built in C++ and mirrored by an MJCF file: the passive walker from its fixed
+// file's step: rolling_sphere, box_stack and box_pyramid (benchmarks/mujoco/; box_pyramid's 21
+// boxes resting on each other make one contact island of about 144 points), MuJoCo's own
+// humanoid.xml (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms: 22 kinematic trees, so
+// 22 contact islands once they lie apart), 4 s each, from the libmujoco-samples package. Robots
+// built in C++ and mirrored by an MJCF file: the passive walker from its fixed
 // point, nondimensional (its dt, rtf and durations are in units of sqrt(l / g); time_unit says
 // which); the nominal Links quadruped standing (quadruped_standing) and walking its 0.6 s gait
 // around the one-foot circle of examples/quadruped_gait.cpp (quadruped_walking), 5 s each; the
@@ -165,6 +167,31 @@ struct StackWatch {
 
   void observe(const Eigen::Ref<const Eigen::VectorXd>& qpos, const Eigen::Ref<const Eigen::VectorXd>&, double) { top = qpos.segment<3>(top_qpos); }
   std::string verdict() const { return stack_check(top); }
+};
+
+/// box_pyramid: how far each box (each free joint) got from its start, the file's pose. The
+/// pyramid stood if no box ever moved more than standing_drift.
+struct PyramidWatch {
+  static constexpr double standing_drift = 5e-3;  ///< m: 5 % of a box; a box that moved farther has fallen or slid off
+  std::vector<int> box_qpos;                      ///< qpos index of each box's free joint, the top box last
+  std::vector<Vector3> start;                     ///< each box's position in the file (m)
+  double top_drift = 0.0;                         ///< the top box's distance from its start at the last observation (m)
+  double largest_drift = 0.0;                     ///< the largest distance of any box from its start over the run (m)
+
+  void observe(const Eigen::Ref<const Eigen::VectorXd>& qpos, const Eigen::Ref<const Eigen::VectorXd>&, double) {
+    for (std::size_t k = 0; k < box_qpos.size(); ++k) {
+      const double drift = (Vector3(qpos.segment<3>(box_qpos[k])) - start[k]).norm();
+      largest_drift = std::max(largest_drift, drift);
+      if (k + 1 == box_qpos.size()) top_drift = drift;
+    }
+  }
+  /// "top box drift D m, largest box drift L m (standing|fell)".
+  std::string verdict() const {
+    char text[128];
+    std::snprintf(text, sizeof text, "top box drift %.2e m, largest box drift %.2e m (%s)", top_drift, largest_drift,
+                  largest_drift <= standing_drift ? "standing" : "fell");
+    return text;
+  }
 };
 
 /// humanoid and humanoids_22: the torsos' heights (each a free joint's z) at the end, each on the
@@ -571,6 +598,27 @@ SceneReport box_stack() {
   });
 }
 
+/// The boxes of `description`: every free joint, in file order, and where the file puts it.
+PyramidWatch boxes_of(const mjcf::ModelDescription& description) {
+  PyramidWatch watch;
+  const Eigen::VectorXd qpos = description.default_qpos();
+  for (const mjcf::JointDescription& joint : description.joints) {
+    if (joint.kind != mjcf::JointKind::free) continue;
+    watch.box_qpos.push_back(joint.qpos_index);
+    watch.start.push_back(qpos.segment<3>(joint.qpos_index));
+  }
+  if (watch.box_qpos.empty()) throw std::runtime_error("rtf: " + description.file + " has no free-floating box");
+  return watch;
+}
+
+/// box_pyramid: 21 boxes in rows of 6 down to 1, each resting on the two below it, so 36 touching
+/// pairs (6 boxes on the ground, 30 box-on-box faces), each a rectangle of 4 clipped corners at
+/// rest: 144 points, and 146 to 158 while it settles, a slightly turned face clipping to 6. The
+/// capacity leaves room over the 288 of every pair at a manifold's 8 points.
+SceneReport box_pyramid() {
+  return from_file("box_pyramid", benchmark_file("box_pyramid"), 5.0, 384, boxes_of);
+}
+
 /// MuJoCo's humanoid.xml dropped from its file pose at its 5 ms step: it lands on its feet at
 /// 0.21 s, falls forward and lies on the floor from about 1.5 s.
 SceneReport humanoid() {
@@ -711,6 +759,7 @@ constexpr Scene scenes[] = {
 #ifdef PARTRACE_WITH_MJCF
     {"humanoid", humanoid},
     {"humanoids_22", humanoids_22},
+    {"box_pyramid", box_pyramid},
 #endif
 };
 
