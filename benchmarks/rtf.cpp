@@ -19,7 +19,8 @@
 // Scenes from MJCF files both engines load (partrace through include/partrace/mjcf, so only when
 // tinyxml2 is found: PARTRACE_WITH_MJCF), at rest from the file's pose with zero control at the
 // file's step: rolling_sphere, box_stack and box_pyramid (benchmarks/mujoco/; box_pyramid's 21
-// boxes resting on each other make one contact island of about 144 points), MuJoCo's own
+// boxes resting on each other make one contact island of about 144 points; --scene all leaves it
+// out, since partrace fails on it), MuJoCo's own
 // humanoid.xml (humanoid, 5 ms) and 22_humanoids.xml (humanoids_22, 5 ms: 22 kinematic trees, so
 // 22 contact islands once they lie apart), 4 s each, from the libmujoco-samples package. Robots
 // built in C++ and mirrored by an MJCF file: the passive walker from its fixed
@@ -745,6 +746,7 @@ SceneReport walker() {
 struct Scene {
   std::string_view name;
   SceneReport (*run)();
+  bool in_all = true;  ///< run by --scene all
 };
 
 constexpr Scene scenes[] = {
@@ -759,7 +761,9 @@ constexpr Scene scenes[] = {
 #ifdef PARTRACE_WITH_MJCF
     {"humanoid", humanoid},
     {"humanoids_22", humanoids_22},
-    {"box_pyramid", box_pyramid},
+    // Not in all: partrace's contact solvers do not answer its one island of 150 points (it fails
+    // at t = 0.8 s, after about 100 ms per step; README, measured figures).
+    {"box_pyramid", box_pyramid, false},
 #endif
 };
 
@@ -794,7 +798,9 @@ int main(int argc, char** argv) {
   std::string scene_name = "all";
   int repetitions = 3;
   std::string scene_names;
-  for (const Scene& scene : scenes) scene_names += std::string(scene_names.empty() ? "" : ", ") + std::string(scene.name);
+  for (const Scene& scene : scenes) {
+    scene_names += std::string(scene_names.empty() ? "" : ", ") + std::string(scene.name) + (scene.in_all ? "" : " (not in all)");
+  }
   parser.add_option("--scene", "NAME", "one scene (" + scene_names + ") or all", &scene_name);
   parser.add_option("--repetitions", "N", "runs of each scene in each engine; the median is reported with the spread", &repetitions,
                     {.min = 1, .max = 1000});
@@ -806,7 +812,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const Scene& scene : scenes) {
-      if (scene_name != "all" && scene.name != scene_name) continue;
+      if (scene_name == "all" ? !scene.in_all : scene.name != scene_name) continue;
       try {
         print(median_of(scene, repetitions));
       } catch (const SceneUnavailable& missing) {
