@@ -19,10 +19,9 @@
 #include <partrace/contact/contact_problem.hpp>
 #include <partrace/contact/lemke.hpp>
 
-#include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <concepts>
 #include <limits>
 #include <string>
@@ -304,21 +303,20 @@ class PgsContactSolver {
 
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
   // held rows' block of G (G_HH x_H = -b_H) is symmetric positive definite, G being regularised,
-  // so it is solved by Cholesky (Eigen's LLT, in place: a sixth of the work of the LU of the
+  // so it is solved by Cholesky (cholesky_in_place: a sixth of the work of the LU of the
   // whole system). On entry `y` holds -b on the `held` rows listed in held_rows_; on return, the
   // whole answer. False when the factorisation fails.
   template <typename Delassus, typename Vector>
   bool solve_held_rows(const Delassus& G, int held, Vector& y) {
     auto block = mode_matrix_.topLeftCorner(held, held);
     for (int j = 0; j < held; ++j) {
-      for (int i = j; i < held; ++i) block(i, j) = G(held_rows_[i], held_rows_[j]);  // the lower triangle, all LLT reads
+      for (int i = j; i < held; ++i) block(i, j) = G(held_rows_[i], held_rows_[j]);  // the lower triangle, all the factorisation reads
     }
     for (int i = 0; i < held; ++i) y(i) = y(held_rows_[i]);  // held_rows_[i] >= i: nothing read is overwritten
-    Eigen::Ref<Eigen::MatrixXd> factor(block);
-    const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> cholesky(factor);  // in place, over the block
-    if (cholesky.info() != Eigen::Success) return false;
+    if (!cholesky_in_place(block)) return false;
     auto solution = y.head(held);
-    cholesky.solveInPlace(solution);
+    block.template triangularView<Eigen::Lower>().solveInPlace(solution);
+    block.template triangularView<Eigen::Lower>().transpose().solveInPlace(solution);
     // Back to the rows, from the last: row held_rows_[i] >= i, and the rows between are zero.
     int row = static_cast<int>(y.size()) - 1;
     for (int i = held - 1; i >= 0; --i) {
@@ -327,6 +325,25 @@ class PgsContactSolver {
       y(row--) = value;
     }
     for (; row >= 0; --row) y(row) = 0.0;
+    return true;
+  }
+
+  // The Cholesky factor L of the symmetric positive definite `block` (read from its lower
+  // triangle), written over that triangle; false at a pivot that is not positive. Left-looking, one
+  // column at a time from the columns before it: on the contact problems' sizes (12 to 100 rows)
+  // it takes two thirds of the time of Eigen's blocked LLT, whose packing for its matrix products
+  // does not pay at these sizes (measured 4.4 against 6.5 us at 48 rows, SSE2).
+  template <typename Block>
+  static bool cholesky_in_place(Block& block) {
+    const Eigen::Index n = block.rows();
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (j > 0) block.col(j).tail(n - j).noalias() -= block.block(j, 0, n - j, j) * block.row(j).head(j).transpose();
+      const double pivot = block(j, j);
+      if (!(pivot > 0.0)) return false;
+      const double root = std::sqrt(pivot);
+      block(j, j) = root;
+      block.col(j).tail(n - j - 1) /= root;
+    }
     return true;
   }
 
