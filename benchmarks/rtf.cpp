@@ -262,7 +262,7 @@ class ClosedLoop {
         geom_impulse_(world.collision().geom_count(), 0.0),
         steps_per_control_(std::lround(controller_.period() / dt)) {
     if (steps_per_control_ < 1 || std::abs(static_cast<double>(steps_per_control_) * dt - controller_.period()) > 1e-12) {
-      throw std::runtime_error("rtf: the control period " + std::to_string(controller_.period()) + " s is not a multiple of the step " +
+      throw std::runtime_error("the control period " + std::to_string(controller_.period()) + " s is not a multiple of the step " +
                                std::to_string(dt) + " s");
     }
   }
@@ -397,11 +397,11 @@ template <typename Setup, typename BeforeStep, typename Observe>
 Measurement run_mujoco(const std::string& path, double dt, long steps, Setup&& setup, BeforeStep&& before_step, Observe&& observe) {
   char error[1000] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (model == nullptr) throw std::runtime_error("rtf: MuJoCo could not load " + path + ": " + error);
+  if (model == nullptr) throw std::runtime_error("MuJoCo could not load " + path + ": " + error);
   if (model->opt.timestep != dt) {
     const double file_step = model->opt.timestep;
     mj_deleteModel(model);
-    throw std::runtime_error("rtf: " + path + " has timestep " + std::to_string(file_step) + ", the partrace scene " + std::to_string(dt));
+    throw std::runtime_error("" + path + " has timestep " + std::to_string(file_step) + ", the partrace scene " + std::to_string(dt));
   }
   mjData* data = mj_makeData(model);
   setup(model, data);
@@ -425,7 +425,7 @@ void no_action(const mjModel*, mjData*, long) {}
 /// The id of body `name` in `model`; throws if the MJCF has none.
 int mujoco_body(const mjModel* model, const char* name) {
   const int id = mj_name2id(model, mjOBJ_BODY, name);
-  if (id < 0) throw std::runtime_error(std::string("rtf: the MJCF scene has no body ") + name);
+  if (id < 0) throw std::runtime_error(std::string("the MJCF scene has no body ") + name);
   return id;
 }
 
@@ -543,7 +543,7 @@ Measurement partrace_from_file(const mjcf::ModelDescription& description, double
   for (long i = 0; i < steps; ++i) {
     const double time = static_cast<double>(i) * dt;
     if (stepper.step(passive, x, time, dt) != StepStatus::ok) {
-      throw std::runtime_error("rtf: partrace failed on " + description.file + " at t = " + std::to_string(time) + " s: " + stepper.failure_detail());
+      throw std::runtime_error("partrace failed on " + description.file + " at t = " + std::to_string(time) + " s: " + stepper.failure_detail());
     }
     contacts += stepper.contact_problem().contact_count();
     mjcf::mujoco_velocity(description, x.v, qvel);
@@ -558,7 +558,7 @@ Measurement partrace_from_file(const mjcf::ModelDescription& description, double
 /// file does not exist.
 template <class MakeWatch>
 SceneReport from_file(const std::string& scene, const std::string& path, double duration, int max_contacts, MakeWatch make_watch) {
-  if (!std::filesystem::exists(path)) throw SceneUnavailable("rtf: the scene " + scene + " needs " + path);
+  if (!std::filesystem::exists(path)) throw SceneUnavailable("the scene " + scene + " needs " + path);
   const mjcf::ModelDescription description = mjcf::load_model(path);
   const double dt = description.timestep;
   SceneReport report{scene, dt, step_count(duration, dt), "s", partrace_from_file(description, duration, max_contacts, make_watch(description)),
@@ -572,7 +572,7 @@ SceneReport from_file(const std::string& scene, const std::string& path, double 
 /// time), or SceneUnavailable.
 std::string mujoco_sample(const std::string& relative) {
   const std::string folder = PARTRACE_MUJOCO_MODEL_DIR;
-  if (folder.empty()) throw SceneUnavailable("rtf: this scene needs MuJoCo's sample models (Debian package libmujoco-samples)");
+  if (folder.empty()) throw SceneUnavailable("this scene needs MuJoCo's sample models (Debian package libmujoco-samples)");
   return folder + "/" + relative;
 }
 
@@ -583,7 +583,7 @@ FallWatch torsos_of(const mjcf::ModelDescription& description) {
     const std::string& body = description.bodies[joint.body].name;
     if (joint.kind == mjcf::JointKind::free && body.size() >= 5 && body.compare(body.size() - 5, 5, "torso") == 0) watch.torso_qpos.push_back(joint.qpos_index);
   }
-  if (watch.torso_qpos.empty()) throw std::runtime_error("rtf: " + description.file + " has no free-floating torso");
+  if (watch.torso_qpos.empty()) throw std::runtime_error("" + description.file + " has no free-floating torso");
   watch.height.assign(watch.torso_qpos.size(), 0.0);
   return watch;
 }
@@ -608,7 +608,7 @@ PyramidWatch boxes_of(const mjcf::ModelDescription& description) {
     watch.box_qpos.push_back(joint.qpos_index);
     watch.start.push_back(qpos.segment<3>(joint.qpos_index));
   }
-  if (watch.box_qpos.empty()) throw std::runtime_error("rtf: " + description.file + " has no free-floating box");
+  if (watch.box_qpos.empty()) throw std::runtime_error("" + description.file + " has no free-floating box");
   return watch;
 }
 
@@ -733,7 +733,7 @@ SceneReport walker() {
   const double walker_duration = 10.0;  // sqrt(l / g): about ten walking steps
   const robots::walker::Params params = robots::walker::nominal();
   const robots::walker::FixedPoint fixed_point = robots::walker::find_fixed_point(params);
-  if (!fixed_point.converged) throw std::runtime_error("rtf: the walker's fixed-point search failed: " + std::string(fixed_point.failure));
+  if (!fixed_point.converged) throw std::runtime_error("the walker's fixed-point search failed: " + std::string(fixed_point.failure));
   const State start = robots::walker::make_state(params, fixed_point.state, robots::walker::Leg::left);
   SceneReport report{"walker", robots::walker::time_step, step_count(walker_duration, robots::walker::time_step), "sqrt(l/g)",
                      partrace_walker(params, start, walker_duration), mujoco_walker(params, start, walker_duration)};
@@ -817,7 +817,7 @@ int main(int argc, char** argv) {
         print(median_of(scene, repetitions));
       } catch (const SceneUnavailable& missing) {
         if (scene_name != "all") throw;
-        std::fprintf(stderr, "%s; skipped\n", missing.what());
+        std::fprintf(stderr, "rtf: %s; skipped\n", missing.what());
       }
     }
   } catch (const std::exception& error) {
