@@ -844,15 +844,15 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   std::vector<double> mujoco_touch(description.bodies.size(), -1.0);
   for (long step = 0; step < steps; ++step) mujoco_step_recording_floor_contacts(mujoco, floor, mujoco_touch);
   // The same bodies touch the floor: the feet (measured 0.2069 s in partrace, MuJoCo's 0.210 s
-  // step), the hands (1.2300 s, 1.240 s) and the head (1.4814 s, 1.500 s). partrace's time of
+  // step), the hands (1.2268 s, 1.240 s) and the head (1.4817 s, 1.500 s). partrace's time of
   // impact lies inside a step, MuJoCo's contact is seen at the next step's start: one step apart
   // at the first landing. From there the two fall along slightly different paths (rigid contact
-  // against MuJoCo's soft contact, which lets bodies sink about 0.7 mm), so the hands land 2.0
-  // steps apart and the head 3.7. The allowance grows the same way: 1, 2.5 and 4 steps. (Where
-  // within its tolerance band a time of impact ends moves the hands by 0.5 ms: 1.2305 s with the
-  // looser speed bound of geometry::geom_speed_bound alone. MuJoCo's rigid limit below is the
-  // converged oracle.)
-  const std::map<std::string, double> allowed_steps{{"right_foot", 1.0}, {"left_foot", 1.0}, {"right_hand", 2.5}, {"left_hand", 2.5}, {"head", 4.0}};
+  // against MuJoCo's soft contact, which lets bodies sink about 0.7 mm), so the hands land 2.7
+  // steps apart and the head 3.7. The allowance grows the same way: 1, 3 and 4 steps. MuJoCo's own
+  // hands time at 5 ms is 2.7 steps from its rigid limit (1.2265 s, below), against which
+  // partrace's lies 0.05 steps off: the rigid limit is the converged oracle, this one bounds the
+  // two engines' difference at the file's step.
+  const std::map<std::string, double> allowed_steps{{"right_foot", 1.0}, {"left_foot", 1.0}, {"right_hand", 3.0}, {"left_hand", 3.0}, {"head", 4.0}};
   for (std::size_t b = 1; b < description.bodies.size(); ++b) {
     const std::string& name = description.bodies[b].name;
     INFO("body " << name << ": first floor contact partrace " << passive.first_touch[b] << " s, MuJoCo " << mujoco_touch[b] << " s");
@@ -873,7 +873,7 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   // two steps, the least MuJoCo accepts; solimp 0.99 0.99 0.001) at a 0.5 ms step, where its head
   // time has settled (1.4880 s at 1 ms, 1.4850 at 0.5 ms, 1.4833 and 1.4861 at 0.25 and 0.1 ms). Against
   // it every body's first floor contact lies within two of partrace's 5 ms steps: measured feet
-  // 0.5 steps, hands 0.7, head 0.7.
+  // 0.5 steps, hands 0.05, head 0.7.
   MujocoModel rigid(*path);
   const double fine_step = 5e-4;  // s
   rigid.model->opt.timestep = fine_step;

@@ -20,8 +20,10 @@
 /// - time of impact: conservative advancement along v+ for pairs that are apart; when one would
 ///   touch before the mini-step ends, the mini-step is cut to that time and solved again, so a
 ///   step never crosses a first contact (tolerance: ContactSettings::touch_distance, in metres;
-///   in time, that distance over the approach speed);
-/// - predicted contacts: a touching pair whose bodies turn fast enough to bring another feature
+///   in time, that distance over the approach speed). A pair resting within ten touch distances
+///   whose impact would be plastic is not cut for: it lands on its speculative contact points at
+///   the mini-step's end;
+/// - predicted contacts: a touching or resting pair whose bodies turn fast enough to bring another feature
 ///   into contact within the mini-step (its distance along v+ at the end falls below where it
 ///   started) gets a contact point where it would meet, and the mini-step is solved again;
 /// - events: contact begin / end and stick / slip transitions, stamped with the mini-step's
@@ -114,6 +116,7 @@ class TimeStepper {
         twist_product_(world.model().bodies.size(), Vector6::Zero()),
         pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_modes_(world.collision().candidate_pairs().size()),
+        pair_approach_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_strongest_(world.collision().candidate_pairs().size(), -std::numeric_limits<double>::infinity()),
         tau_(Eigen::VectorXd::Zero(world.model().nv)),
         applied_force_(Eigen::VectorXd::Zero(world.model().nv)),
@@ -393,10 +396,23 @@ class TimeStepper {
     }
     double earliest = h;
     if (fastest == 0.0) return earliest;
+    for (const int pair : touched_pairs_) pair_approach_[pair] = std::numeric_limits<double>::infinity();
+    const Eigen::MatrixXd::ConstRowsBlockXpr jacobian = problem_.jacobian();
+    for (int c = 0; c < problem_.contact_count(); ++c) {
+      double& approach = pair_approach_[problem_.contacts()[c].pair];
+      approach = std::min(approach, jacobian.row(problem_.normal_row(c)).dot(velocity_next_));
+    }
     for (const geometry::GeomPair& pair : broad_phase_.update(collision, geom_poses_, settings.margin + 2.0 * fastest * h)) {
       const double bound = pair_speed(pair, velocity_next_);
       if (!std::isfinite(bound) || bound == 0.0) continue;
       const int index = world_.pair_index(pair.a, pair.b);
+      // A resting pair (contact points within resting_gap touch distances) whose impact would be
+      // plastic (no restitution, or closing slower than restitution_threshold) lands on its
+      // speculative points at the end of the mini-step instead of cutting it: the chatter of a
+      // humanoid's limbs lying on the floor, 10 to 30 um apart, cut each of its steps 6 times.
+      // Other features of the pair turning into contact are found by add_predicted_contacts.
+      const bool plastic = world_.pair_material(index).restitution == 0.0 || pair_approach_[index] > -settings.restitution_threshold;
+      if (pair_distance_[index] <= resting_gap * settings.touch_distance && plastic) continue;
       double distance = pair_distance_[index];
       if (!std::isfinite(distance)) {
         distance = geometry::signed_distance(geoms[pair.a].shape, geom_poses_[pair.a], geoms[pair.b].shape, geom_poses_[pair.b]).distance;
@@ -420,7 +436,8 @@ class TimeStepper {
   // A touching pair is held apart only at its contact points, so turning bodies can bring other
   // features of the pair into each other within the mini-step (a tumbling cylinder's far rim into
   // the box it lies on: one contact point, separating, while the pair sinks a centimetre). For
-  // each touching pair that can move by more than the margin within h (its speed bound times h),
+  // each touching or resting pair (within resting_gap touch distances) that can move by more than
+  // the margin within h (its speed bound times h),
   // its distance along v+ at the end of the mini-step is checked; where it falls more than
   // deepening_allowance below where it started (or below contact), the witness points found
   // there are carried back, each with its body, to the start of the mini-step and added as a
@@ -437,7 +454,7 @@ class TimeStepper {
     for (const int index : touched_pairs_) {
       const double distance = pair_distance_[index];
       const geometry::GeomPair& pair = pairs[index];
-      if (distance > settings.touch_distance || !(pair_speed(pair, velocity_next_) * h > settings.margin)) continue;
+      if (distance > resting_gap * settings.touch_distance || !(pair_speed(pair, velocity_next_) * h > settings.margin)) continue;
       const geometry::TimeOfImpact::Placement end = time_of_impact_.placement_at(model, collision, pair.a, pair.b, x.q, velocity_next_, h);
       if (end.distance.distance >= std::min(distance, 0.0) - deepening_allowance * settings.margin) continue;
       const Transform& start_a = geom_poses_[pair.a];
@@ -561,6 +578,10 @@ class TimeStepper {
   static constexpr double deepening_allowance = 0.5;
   // Largest angle (rad) between a predicted contact's normal turned back with either body.
   static constexpr double predicted_normal_spread = 0.5;
+  // Distance (in ContactSettings::touch_distance) within which a pair's contact points rest on
+  // the other shape: a plastic impact there is not cut for (earliest_impact), and turning features
+  // are checked for (add_predicted_contacts).
+  static constexpr double resting_gap = 10.0;
   // Rounds of add_predicted_contacts in one mini-step.
   static constexpr int max_prediction_rounds = 2;
 
@@ -578,6 +599,7 @@ class TimeStepper {
   std::vector<Vector6> twist_product_;    // (bodies) their velocity products, filled alongside (not read)
   std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
   std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
+  std::vector<double> pair_approach_;     // (candidate pairs) least normal velocity of the pair's points along v+, m/s; earliest_impact
   std::vector<contact::PairMode> pair_modes_;  // (candidate pairs) mode summary; record_modes
   std::vector<double> step_normal_impulse_;  // (geoms) normal impulse over the current step's mini-steps, N s
   std::vector<double> pair_strongest_;    // (candidate pairs) strength of the point setting the normal; record_modes
