@@ -46,8 +46,9 @@ class CyclePrediction {
   /// central differences: steps of `state_step` (rad, rad per sqrt(l / g)) in the state and
   /// `parameter_step` times max(|p_i|, 0.01) in parameter i. A parameter whose perturbed walker is
   /// invalid (an inertia entry past the triangle inequality) or does not complete its cycle gets
-  /// a one-sided difference, or none (a zero column). `valid()` is false when the nominal cycle is
-  /// not found; guesses are then `guess` itself.
+  /// a one-sided difference, or none (a zero column). `valid()` is false when the nominal cycle or
+  /// C_x is not found or I - C_x is singular; guess() then returns fixed_point(), the nominal
+  /// cycle if it was found, else `guess`.
   explicit CyclePrediction(const Params& nominal, const GaitState& guess = reference_fixed_point, double state_step = 1e-4,
                            double parameter_step = 1e-4)
       : nominal_(nominal), fixed_point_(guess) {
