@@ -5,5 +5,6 @@
 #include <partrace/sim/free_body.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/step_status.hpp>
+#include <partrace/sim/stepper_statistics.hpp>
 #include <partrace/sim/time_stepper.hpp>
 #include <partrace/sim/world.hpp>

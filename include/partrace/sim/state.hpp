@@ -45,6 +45,14 @@ PARTRACE_DECL std::string state_problem(const Model& model, const State& x);
 /// state_problem).
 PARTRACE_DECL void validate_state(const Model& model, const State& x, std::string_view who);
 
+/// What a system driving a TimeStepper provides: generalised forces (N or N m per dof) at a
+/// state and time. It may also have `on_contact_event(const contact::ContactEvent&)`, which then
+/// receives every event.
+template <typename System>
+concept Actuation = requires(System& system, const State& x, double t, Eigen::Ref<Eigen::VectorXd> tau) {
+  { system(x, t, tau) };
+};
+
 /// A system with no actuation: every generalised force is zero. The simplest `Actuation`.
 struct Unactuated {
   /// Writes zero generalised forces.

@@ -41,6 +41,7 @@
 #include <partrace/multibody/midpoint_velocity.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/step_status.hpp>
+#include <partrace/sim/stepper_statistics.hpp>
 #include <partrace/sim/world.hpp>
 
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
@@ -55,33 +56,6 @@
 #include <vector>
 
 namespace partrace {
-
-/// Counters a stepper keeps over its life.
-struct StepperStatistics {
-  long steps = 0;                ///< calls of step / do_step that succeeded
-  long substeps = 0;             ///< mini-steps taken
-  long time_of_impact_cuts = 0;  ///< mini-steps cut at a time of impact
-  long contact_solves = 0;       ///< contact problems solved (with at least one row)
-  long solver_fallbacks = 0;     ///< solves answered by the fallback solver
-  long solver_failures = 0;      ///< solves that no solver answered
-  long solver_iterations = 0;    ///< pivots and sweeps of every solver tried, summed
-  long inelastic_resolves = 0;   ///< impacts solved again without restitution, whose bounce would have added energy
-  long elastic_kept = 0;         ///< of those, the ones no solver answered, where the elastic answer stood
-  long midpoint_sweeps = 0;      ///< fixed-point sweeps of the mid-velocity bias forces
-  long midpoint_split = 0;       ///< free velocities whose mid-velocity iteration needed sub-intervals (fast spin)
-  long midpoint_unconverged = 0; ///< free velocities whose mid-velocity iteration did not converge (explicit bias used)
-  long predicted_contacts = 0;   ///< contact points added where a touching pair turned into itself (TimeStepper::add_predicted_contacts)
-  long events = 0;               ///< contact events emitted
-  int most_contacts = 0;         ///< largest number of contact points in one mini-step
-};
-
-/// What a system driving a TimeStepper provides: generalised forces (N or N m per dof) at a
-/// state and time. It may also have `on_contact_event(const contact::ContactEvent&)`, which then
-/// receives every event.
-template <typename System>
-concept Actuation = requires(System& system, const State& x, double t, Eigen::Ref<Eigen::VectorXd> tau) {
-  { system(x, t, tau) };
-};
 
 /// The time-stepping complementarity integrator for one World; one per particle in flight.
 /// Every buffer is sized when it is made, so a step never allocates: the contact capacity is
@@ -411,8 +385,10 @@ class TimeStepper {
       // speculative points at the end of the mini-step instead of cutting it: the chatter of a
       // humanoid's limbs lying on the floor, 10 to 30 um apart, cut each of its steps 6 times.
       // Other features of the pair turning into contact are found by add_predicted_contacts.
-      const bool plastic = world_.pair_material(index).restitution == 0.0 || pair_approach_[index] > -settings.restitution_threshold;
-      if (pair_distance_[index] <= resting_gap * settings.touch_distance && plastic) continue;
+      if (pair_distance_[index] <= resting_gap * settings.touch_distance &&
+          (world_.pair_material(index).restitution == 0.0 || pair_approach_[index] > -settings.restitution_threshold)) {
+        continue;
+      }
       double distance = pair_distance_[index];
       if (!std::isfinite(distance)) {
         distance = geometry::signed_distance(geoms[pair.a].shape, geom_poses_[pair.a], geoms[pair.b].shape, geom_poses_[pair.b]).distance;
