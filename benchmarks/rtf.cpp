@@ -237,7 +237,7 @@ Measurement partrace_walker(const robots::walker::Params& params, const State& s
   double lowest_hip = std::numeric_limits<double>::infinity();
   const double dt = robots::walker::time_step;
   test::run_scene(stepper, passive, x, dt, step_count(duration, dt), timing, [&](const State& state, double) {
-    lowest_hip = std::min(lowest_hip, robots::walker::posture(params, state).hip_height);
+    lowest_hip = std::min(lowest_hip, robots::walker::balance(params, state).hip_height);
   });
   return {timing.microseconds_per_step * 1e-6 * static_cast<double>(step_count(duration, dt)), timing.contacts_per_step,
           walker_check(lowest_hip)};

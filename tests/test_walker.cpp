@@ -145,6 +145,11 @@ TEST_CASE("walker: gait states survive the round trip through the engine State f
     const double mirror_sign = stance == Leg::left ? 1.0 : -1.0;
     CHECK(now.yaw == doctest::Approx(mirror_sign * reference_fixed_point.yaw));
     CHECK(now.roll == doctest::Approx(mirror_sign * reference_fixed_point.roll));
+    // The per-step fall check and clearance read the same numbers, bit for bit.
+    const Balance upright = balance(params, state);
+    CHECK(upright.roll == now.roll);
+    CHECK(upright.hip_height == now.hip_height);
+    for (const Leg leg : {Leg::left, Leg::right}) CHECK(foot_height(params, state, leg) == now.foot(leg).z());
   }
 }
 

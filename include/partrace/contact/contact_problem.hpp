@@ -247,6 +247,13 @@ class ContactProblem {
   // G within the islands only, over each island's dof span (assemble with several islands).
   void island_delassus();
 
+  // G = S S^T for one island of few rows, as a sum of outer products of S's columns that skips
+  // the zero entries (the dofs a row's bodies do not hang from).
+  void small_delassus();
+
+  // Rows up to which small_delassus is used rather than Eigen's blocked rank update.
+  static constexpr int small_delassus_rows = 24;
+
   static int limited_dof_count(const Model& model);
 
   // Turns the tangent pair of every contact about its normal so that t1 points along the

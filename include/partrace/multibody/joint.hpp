@@ -98,11 +98,72 @@ namespace detail {
 PARTRACE_DECL Transform joint_motion(JointType type, const Vector3& axis, const double* q);
 
 /// Column `k` of the joint's motion subspace S, in the body frame. `joint_rotation` is R_JB, used
-/// by free joints, whose linear velocity is given in the joint frame.
-PARTRACE_DECL Vector6 motion_subspace_column(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k);
+/// by free joints, whose linear velocity is given in the joint frame. Inline, as project_force:
+/// both run once per dof in every pass over the tree.
+inline Vector6 motion_subspace_column(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k) {
+  Vector6 s = Vector6::Zero();
+  switch (type) {
+    case JointType::revolute:
+      s.head<3>() = axis;
+      break;
+    case JointType::prismatic:
+      s.tail<3>() = axis;
+      break;
+    case JointType::free:
+      if (k < 3) {
+        s(k) = 1.0;
+      } else {
+        s.tail<3>() = joint_rotation.row(k - 3).transpose();
+      }
+      break;
+    case JointType::ball:
+      s(k) = 1.0;
+      break;
+    case JointType::fixed:
+      break;
+  }
+  return s;
+}
+
+/// S qdot: the joint's twist (body frame) for its dofs' velocities `qdot` (nv entries).
+inline Vector6 joint_velocity(JointType type, const Vector3& axis, const Matrix3& joint_rotation, const double* qdot) {
+  Vector6 s = Vector6::Zero();
+  switch (type) {
+    case JointType::revolute:
+      s.head<3>() = axis * qdot[0];
+      break;
+    case JointType::prismatic:
+      s.tail<3>() = axis * qdot[0];
+      break;
+    case JointType::free:
+      s.head<3>() = Vector3(qdot[0], qdot[1], qdot[2]);
+      s.tail<3>() = joint_rotation.transpose() * Vector3(qdot[3], qdot[4], qdot[5]);
+      break;
+    case JointType::ball:
+      s.head<3>() = Vector3(qdot[0], qdot[1], qdot[2]);
+      break;
+    case JointType::fixed:
+      break;
+  }
+  return s;
+}
 
 /// S^T f for column k: the generalised force that spatial force `f` (body frame) exerts on dof k.
-PARTRACE_DECL double project_force(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k, const Vector6& f);
+inline double project_force(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k, const Vector6& f) {
+  switch (type) {
+    case JointType::revolute:
+      return axis.dot(f.head<3>());
+    case JointType::prismatic:
+      return axis.dot(f.tail<3>());
+    case JointType::free:
+      return k < 3 ? f(k) : joint_rotation.row(k - 3).dot(f.tail<3>());
+    case JointType::ball:
+      return f(k);
+    case JointType::fixed:
+      return 0.0;
+  }
+  return 0.0;
+}
 
 }  // namespace detail
 }  // namespace partrace

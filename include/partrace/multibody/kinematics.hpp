@@ -10,6 +10,17 @@ namespace partrace {
 
 namespace detail {
 
+// Body twists (body frame) for joint velocity `v` at the poses already in `data` (X_parent,
+// joint_rotation): writes `velocity` (one per body).
+template <typename VelocityVector>
+void body_twists(const Model& model, const Data& data, const Eigen::MatrixBase<VelocityVector>& v, std::vector<Vector6>& velocity) {
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    const Vector6 joint_velocity = detail::joint_velocity(body.joint_type, body.joint_axis, data.joint_rotation[i], v.derived().data() + body.v_index);
+    velocity[i] = body.parent == world_index ? joint_velocity : Vector6(data.X_parent[i].inverse_act_motion(velocity[body.parent]) + joint_velocity);
+  }
+}
+
 // Body twists and velocity-product accelerations for joint velocity `v` at the poses already in
 // `data` (X_parent, joint_rotation): writes `velocity` and `velocity_product` (one per body).
 template <typename VelocityVector>
@@ -17,10 +28,7 @@ void body_velocities(const Model& model, const Data& data, const Eigen::MatrixBa
                      std::vector<Vector6>& velocity_product) {
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
-    Vector6 joint_velocity = Vector6::Zero();
-    for (int k = 0; k < body.nv; ++k) {
-      joint_velocity += motion_subspace_column(body.joint_type, body.joint_axis, data.joint_rotation[i], k) * v(body.v_index + k);
-    }
+    const Vector6 joint_velocity = detail::joint_velocity(body.joint_type, body.joint_axis, data.joint_rotation[i], v.derived().data() + body.v_index);
     const Vector6 parent_velocity = body.parent == world_index ? Vector6::Zero() : data.X_parent[i].inverse_act_motion(velocity[body.parent]);
     velocity[i] = parent_velocity + joint_velocity;
     velocity_product[i] = cross_motion(velocity[i], joint_velocity);

@@ -75,12 +75,25 @@ void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<D
     throw std::invalid_argument("solve_mass_matrix: right-hand side has " + std::to_string(x.rows()) +
                                 " rows, the model expects " + std::to_string(model.nv));
   }
-  for (int i = model.nv - 1; i >= 0; --i) {
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(j) -= H(i, j) * x.row(i);
-  }
-  for (int i = 0; i < model.nv; ++i) x.row(i) /= H(i, i);
-  for (int i = 0; i < model.nv; ++i) {
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+  if constexpr (Derived::ColsAtCompileTime == 1) {
+    // A vector: scalar loops, without the per-row block expressions of the matrix case.
+    for (int i = model.nv - 1; i >= 0; --i) {
+      const double xi = x(i);
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x(j) -= H(i, j) * xi;
+    }
+    for (int i = 0; i < model.nv; ++i) {
+      double xi = x(i) / H(i, i);
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) xi -= H(i, j) * x(j);
+      x(i) = xi;
+    }
+  } else {
+    for (int i = model.nv - 1; i >= 0; --i) {
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(j) -= H(i, j) * x.row(i);
+    }
+    for (int i = 0; i < model.nv; ++i) x.row(i) /= H(i, i);
+    for (int i = 0; i < model.nv; ++i) {
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+    }
   }
 }
 
@@ -94,10 +107,31 @@ void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::M
     throw std::invalid_argument("scale_by_inverse_mass_factor: the matrix has " + std::to_string(A.cols()) + " columns, the model expects " +
                                 std::to_string(model.nv));
   }
-  for (int i = model.nv - 1; i >= 0; --i) {
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j) -= H(i, j) * A.col(i);
+  if constexpr (Derived::InnerStrideAtCompileTime == 1 && !Derived::IsRowMajor) {
+    // Contiguous columns: plain loops over their entries, which for a few contact rows cost
+    // less than the column expressions' set-up.
+    const Eigen::Index rows = A.rows();
+    const Eigen::Index stride = A.outerStride();
+    double* const entries = A.derived().data();
+    for (int i = model.nv - 1; i >= 0; --i) {
+      const double* column_i = entries + i * stride;
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) {
+        const double factor = H(i, j);
+        double* column_j = entries + j * stride;
+        for (Eigen::Index r = 0; r < rows; ++r) column_j[r] -= factor * column_i[r];
+      }
+    }
+    for (int i = 0; i < model.nv; ++i) {
+      const double scale = 1.0 / std::sqrt(H(i, i));
+      double* column_i = entries + i * stride;
+      for (Eigen::Index r = 0; r < rows; ++r) column_i[r] *= scale;
+    }
+  } else {
+    for (int i = model.nv - 1; i >= 0; --i) {
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j) -= H(i, j) * A.col(i);
+    }
+    for (int i = 0; i < model.nv; ++i) A.col(i) /= std::sqrt(H(i, i));
   }
-  for (int i = 0; i < model.nv; ++i) A.col(i) /= std::sqrt(H(i, i));
 }
 
 /// The second half of that solve: replaces the nv-vector `x` by L^-1 D^-1/2 x in place, so that
@@ -109,9 +143,11 @@ void unscale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen:
     throw std::invalid_argument("unscale_by_inverse_mass_factor: the vector has " + std::to_string(x.rows()) + " rows, the model expects " +
                                 std::to_string(model.nv));
   }
-  for (int i = 0; i < model.nv; ++i) x.row(i) /= std::sqrt(H(i, i));
+  for (int i = 0; i < model.nv; ++i) x(i) /= std::sqrt(H(i, i));
   for (int i = 0; i < model.nv; ++i) {
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+    double xi = x(i);
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) xi -= H(i, j) * x(j);
+    x(i) = xi;
   }
 }
 

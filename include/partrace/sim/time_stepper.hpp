@@ -87,7 +87,6 @@ class TimeStepper {
         geom_poses_(world.collision().geom_count()),
         geom_speed_(world.collision().geom_count(), 0.0),
         twist_(world.model().bodies.size(), Vector6::Zero()),
-        twist_product_(world.model().bodies.size(), Vector6::Zero()),
         pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_approach_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_modes_(world.collision().candidate_pairs().size()),
@@ -360,7 +359,7 @@ class TimeStepper {
     const contact::ContactSettings& settings = world_.settings();
     const auto& geoms = collision.geoms();
     double fastest = 0.0;
-    detail::body_velocities(model, data_, velocity_next_, twist_, twist_product_);
+    detail::body_twists(model, data_, velocity_next_, twist_);
     for (int g = 0; g < collision.geom_count(); ++g) {
       const double speed = geometry::geom_speed_bound(model, data_, geoms[g], geom_poses_[g], velocity_next_);
       geom_speed_[g] = speed > 0.0 && std::isfinite(speed) ? std::min(speed, geometry::geom_motion_speed_bound(model, geoms[g], twist_[geoms[g].body],
@@ -572,7 +571,6 @@ class TimeStepper {
   std::vector<Transform> geom_poses_;     // (geoms) X_WG; collide
   std::vector<double> geom_speed_;        // (geoms) speed bounds along v+, m/s; earliest_impact
   std::vector<Vector6> twist_;            // (bodies) body twists along v+, body frame; earliest_impact
-  std::vector<Vector6> twist_product_;    // (bodies) their velocity products, filled alongside (not read)
   std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
   std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
   std::vector<double> pair_approach_;     // (candidate pairs) least normal velocity of the pair's points along v+, m/s; earliest_impact

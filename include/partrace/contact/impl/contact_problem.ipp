@@ -186,6 +186,26 @@ PARTRACE_DECL void ContactProblem::island_delassus() {
   }
 }
 
+PARTRACE_DECL void ContactProblem::small_delassus() {
+  const int rows = row_count();
+  auto G = delassus_.topLeftCorner(rows, rows);
+  G.setZero();
+  const Eigen::Index stride = delassus_.outerStride();
+  double* const g = delassus_.data();
+  for (Eigen::Index k = 0; k < scaled_jacobian_.cols(); ++k) {
+    const double* column = scaled_jacobian_.col(k).data();
+    for (int j = 0; j < rows; ++j) {
+      const double entry = column[j];
+      if (entry == 0.0) continue;
+      double* g_column = g + j * stride;
+      for (int i = j; i < rows; ++i) g_column[i] += entry * column[i];
+    }
+  }
+  for (int j = 0; j < rows; ++j) {
+    for (int i = j + 1; i < rows; ++i) g[i * stride + j] = g[j * stride + i];
+  }
+}
+
 PARTRACE_DECL bool ContactProblem::load_island(const ContactProblem& whole, int island) {
   if (delassus_.rows() < row_capacity()) throw std::logic_error("ContactProblem::load_island: not an island workspace of a model with several trees");
   contacts_.clear();
@@ -261,6 +281,8 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   auto G = delassus_.topLeftCorner(rows, rows);
   if (island_count() > 1) {
     island_delassus();
+  } else if (rows <= small_delassus_rows) {
+    small_delassus();
   } else {
     G.setZero();
     G.selfadjointView<Eigen::Lower>().rankUpdate(S);

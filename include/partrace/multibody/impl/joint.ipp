@@ -50,46 +50,5 @@ PARTRACE_DECL Transform joint_motion(JointType type, const Vector3& axis, const 
   return {};
 }
 
-PARTRACE_DECL Vector6 motion_subspace_column(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k) {
-  Vector6 s = Vector6::Zero();
-  switch (type) {
-    case JointType::revolute:
-      s.head<3>() = axis;
-      break;
-    case JointType::prismatic:
-      s.tail<3>() = axis;
-      break;
-    case JointType::free:
-      if (k < 3) {
-        s(k) = 1.0;
-      } else {
-        s.tail<3>() = joint_rotation.row(k - 3).transpose();
-      }
-      break;
-    case JointType::ball:
-      s(k) = 1.0;
-      break;
-    case JointType::fixed:
-      break;
-  }
-  return s;
-}
-
-PARTRACE_DECL double project_force(JointType type, const Vector3& axis, const Matrix3& joint_rotation, int k, const Vector6& f) {
-  switch (type) {
-    case JointType::revolute:
-      return axis.dot(f.head<3>());
-    case JointType::prismatic:
-      return axis.dot(f.tail<3>());
-    case JointType::free:
-      return k < 3 ? f(k) : joint_rotation.row(k - 3).dot(f.tail<3>());
-    case JointType::ball:
-      return f(k);
-    case JointType::fixed:
-      return 0.0;
-  }
-  return 0.0;
-}
-
 }  // namespace detail
 }  // namespace partrace

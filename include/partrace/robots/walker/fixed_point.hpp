@@ -135,13 +135,12 @@ class StrideMap {
           heel_strike_step = t;
           break;
         }
-        const Posture now = posture(params_, state);
-        if (has_fallen(now, options_.fall)) {
+        if (has_fallen(balance(params_, state), options_.fall)) {
           result.outcome = StrideOutcome::fell;
           break;
         }
         if (std::abs(state.q(hip_angle_index)) < options_.min_strike_angle) {
-          result.swing_clearance = std::min(result.swing_clearance, now.foot(swing).z());
+          result.swing_clearance = std::min(result.swing_clearance, foot_height(params_, state, swing));
         }
       }
     }

@@ -209,7 +209,7 @@ WalkResult walk(const World& world, const Params& params, const State& start, Le
       result.heel_strikes.push_back(tracker.last_heel_strike());
     }
     observe(std::as_const(state), result.end_time, std::as_const(tracker));
-    const Posture now = posture(params, state);
+    const Balance now = balance(params, state);
     result.max_abs_roll = std::max(result.max_abs_roll, std::abs(now.roll));
     result.min_hip_height = std::min(result.min_hip_height, now.hip_height);
     if (has_fallen(now, options.fall)) {

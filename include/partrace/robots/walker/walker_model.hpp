@@ -265,6 +265,20 @@ struct Posture {
   const Vector3& foot(Leg leg) const { return leg == Leg::left ? left_foot : right_foot; }
 };
 
+namespace detail {
+
+/// Height of the hinge's midpoint above the ramp (l) for the legs' `motion`.
+inline double hip_height(const Params& params, const WalkerMotion& motion) {
+  const double left_hip = motion.left.disk_centre.z() + params.l * motion.left.rotation(2, 2);
+  const double right_hip = motion.right.disk_centre.z() + params.l * motion.right.rotation(2, 2);
+  return 0.5 * (left_hip + right_hip);
+}
+
+/// Roll of the hinge axis (rad) for the legs' `motion`, as yaw_roll_pitch gives it.
+inline double roll(const WalkerMotion& motion) { return std::asin(std::clamp(motion.left.rotation(2, 1), -1.0, 1.0)); }
+
+}  // namespace detail
+
 /// The posture of the walker in `state`.
 inline Posture posture(const Params& params, const State& state) {
   const detail::WalkerMotion motion = detail::leg_motions(params, state);
@@ -274,12 +288,31 @@ inline Posture posture(const Params& params, const State& state) {
   out.roll = left_angles(1);
   out.left_pitch = left_angles(2);
   out.right_pitch = detail::yaw_roll_pitch(motion.right.rotation)(2);
-  const Vector3 left_hip = motion.left.disk_centre + params.l * motion.left.rotation.col(2);
-  const Vector3 right_hip = motion.right.disk_centre + params.l * motion.right.rotation.col(2);
-  out.hip_height = 0.5 * (left_hip.z() + right_hip.z());
+  out.hip_height = detail::hip_height(params, motion);
   out.left_foot = motion.left.disk_centre + params.r * detail::lowest_rim_direction(motion.left.rotation);
   out.right_foot = motion.right.disk_centre + params.r * detail::lowest_rim_direction(motion.right.rotation);
   return out;
+}
+
+/// What a fall check reads, Posture's roll and hip height, without its other angles and the feet:
+/// the check that runs after every step.
+struct Balance {
+  double roll = 0.0;        ///< as Posture::roll (rad)
+  double hip_height = 0.0;  ///< as Posture::hip_height (l)
+};
+
+/// The balance of the walker in `state`: the same numbers as posture(params, state) gives.
+inline Balance balance(const Params& params, const State& state) {
+  const detail::WalkerMotion motion = detail::leg_motions(params, state);
+  return {detail::roll(motion), detail::hip_height(params, motion)};
+}
+
+/// Height above the ramp (l) of the lowest point of `leg`'s foot rim in `state`: posture's
+/// foot(leg).z() alone.
+inline double foot_height(const Params& params, const State& state, Leg leg) {
+  const detail::WalkerMotion motion = detail::leg_motions(params, state);
+  const detail::LegMotion& foot = motion.leg(leg);
+  return foot.disk_centre.z() + params.r * detail::lowest_rim_direction(foot.rotation).z();
 }
 
 /// When the walker counts as fallen. Roll is the tilt of the hinge axis, within [-pi/2, pi/2], so
@@ -293,9 +326,14 @@ struct FallCriteria {
   double min_hip_height = 0.8;
 };
 
+/// True when `balance` is a fall by `criteria`.
+inline bool has_fallen(const Balance& balance, const FallCriteria& criteria = {}) {
+  return std::abs(balance.roll) > criteria.max_roll || balance.hip_height < criteria.min_hip_height;
+}
+
 /// True when `posture` is a fall by `criteria`.
 inline bool has_fallen(const Posture& posture, const FallCriteria& criteria = {}) {
-  return std::abs(posture.roll) > criteria.max_roll || posture.hip_height < criteria.min_hip_height;
+  return has_fallen(Balance{posture.roll, posture.hip_height}, criteria);
 }
 
 }  // namespace partrace::robots::walker

@@ -107,7 +107,7 @@ struct WalkerModel {
 
   /// A fall: roll beyond pi/2 or the hip below 0.8 l (FallCriteria).
   static std::optional<std::string> failure(const Params& params, const World&, const State& state, double) {
-    const Posture pose = posture(params, state);  // geometry only: r, w, l
+    const Balance pose = balance(params, state);  // geometry only: w, l
     if (!has_fallen(pose)) return std::nullopt;
     return std::abs(pose.roll) > FallCriteria{}.max_roll ? "fell, roll beyond pi/2" : "fell, hip below 0.8 l";
   }
