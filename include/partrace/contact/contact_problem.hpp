@@ -186,7 +186,7 @@ class ContactProblem {
   template <typename Vector>
   void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h, bool with_restitution = true) {
     const int rows = row_count();
-    free_row_velocity_.head(rows).noalias() = jacobian_.topRows(rows) * free_velocity;
+    multiply(free_row_velocity_.head(rows), jacobian_.topRows(rows), free_velocity);
     restitution_contacts_ = 0;
     for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
     for (int c = 0; c < contact_count(); ++c) {
@@ -218,7 +218,7 @@ class ContactProblem {
   /// what assemble was given.
   template <typename Vector>
   void apply(const Model& model, const Data& data, Eigen::MatrixBase<Vector>& velocity) {
-    velocity_change_.noalias() = scaled_jacobian_.topRows(row_count()).transpose() * impulse_.head(row_count());
+    multiply(velocity_change_, scaled_jacobian_.topRows(row_count()).transpose(), impulse_.head(row_count()));
     unscale_by_inverse_mass_factor(model, data, velocity_change_);
     velocity += velocity_change_;
   }
@@ -227,7 +227,7 @@ class ContactProblem {
   template <typename Vector>
   void row_velocity_after(Eigen::MatrixBase<Vector>& out) const {
     const int rows = row_count();
-    out.noalias() = delassus_.topLeftCorner(rows, rows) * impulse_.head(rows);
+    multiply(out, delassus_.topLeftCorner(rows, rows), impulse_.head(rows));
     out += free_row_velocity_.head(rows);
   }
 
@@ -251,8 +251,20 @@ class ContactProblem {
   // the zero entries (the dofs a row's bodies do not hang from).
   void small_delassus();
 
-  // Rows up to which small_delassus is used rather than Eigen's blocked rank update.
+  // Rows up to which small_delassus is used rather than Eigen's blocked rank update, and the
+  // products with J, S and G are taken coefficient by coefficient (multiply).
   static constexpr int small_delassus_rows = 24;
+
+  // out = matrix * vector: for a problem of few rows by coefficients, which costs less than
+  // setting up Eigen's blocked matrix-vector kernel; else by that kernel.
+  template <typename Out, typename Matrix, typename Vector>
+  void multiply(Out&& out, const Matrix& matrix, const Vector& vector) const {
+    if (row_count() <= small_delassus_rows) {
+      out.noalias() = matrix.lazyProduct(vector);
+    } else {
+      out.noalias() = matrix * vector;
+    }
+  }
 
   static int limited_dof_count(const Model& model);
 

@@ -519,7 +519,8 @@ class TimeStepper {
       // Touching: carrying load, or within the touch distance now and still at the end of the step.
       if (loaded || std::max(point.distance, point.distance + h * row_velocity(row)) <= settings.touch_distance) mode.touching = true;
       const int tangent = problem_.tangent_row(c);
-      if (loaded && std::hypot(row_velocity(tangent), row_velocity(tangent + 1)) > settings.slip_speed) mode.sliding = true;
+      const double slip_squared = row_velocity(tangent) * row_velocity(tangent) + row_velocity(tangent + 1) * row_velocity(tangent + 1);
+      if (loaded && slip_squared > settings.slip_speed * settings.slip_speed) mode.sliding = true;
       // The point: impulse-weighted once loaded; the strongest (or, unloaded, the deepest) sets the normal.
       const double strength = loaded ? normal_impulse : -1.0 - point.distance;
       if (strength > pair_strongest_[point.pair]) {

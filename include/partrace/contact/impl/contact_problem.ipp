@@ -298,7 +298,7 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
     R.segment<rows_per_contact>(first).setConstant(settings_.regularization * std::max(own_scale, 0.0));
   }
   G.diagonal() += R;
-  velocity_before_.head(rows).noalias() = J * data.v;
+  multiply(velocity_before_.head(rows), J, data.v);
 }
 
 PARTRACE_DECL double ContactProblem::impulse_work() const {
@@ -368,7 +368,8 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
   for (int c = 0; c < contact_count(); ++c) {
     const int first = tangent_row(c);
     const int second = first + 1;
-    const double speed = std::hypot(free_row_velocity_(first), free_row_velocity_(second));
+    // Velocities are far from where their squares overflow: std::hypot's care would cost more than it guards.
+    const double speed = std::sqrt(free_row_velocity_(first) * free_row_velocity_(first) + free_row_velocity_(second) * free_row_velocity_(second));
     if (!(speed > 0.0)) continue;
     const double cosine = free_row_velocity_(first) / speed;
     const double sine = free_row_velocity_(second) / speed;

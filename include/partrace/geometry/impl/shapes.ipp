@@ -120,7 +120,7 @@ PARTRACE_DECL Vector3 core_support(const Box& box, const Vector3& direction) {
 }
 
 PARTRACE_DECL Vector3 rim_support(double radius, double z, const Vector3& direction) {
-  const double planar = std::hypot(direction.x(), direction.y());
+  const double planar = std::sqrt(direction.x() * direction.x() + direction.y() * direction.y());  // directions are of order 1
   if (!(planar > 0.0)) return {0.0, 0.0, z};
   return {radius * direction.x() / planar, radius * direction.y() / planar, z};
 }
