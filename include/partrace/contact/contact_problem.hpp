@@ -244,8 +244,11 @@ class ContactProblem {
   // Fills the island lists from the contacts and limits (see the file comment).
   void find_islands();
 
-  // G within the islands only, over each island's dof span (assemble with several islands).
-  void island_delassus();
+  // G = S S^T for a model of several trees, tree by tree: each tree's rows (those whose bodies
+  // hang from it) take the products of their S entries over its dofs alone. Two rows that
+  // share no tree are uncoupled (zero), so G costs the sum over trees of rows^2 dofs of each,
+  // not all rows^2 nv.
+  void tree_delassus();
 
   // G = S S^T for one island of few rows, as a sum of outer products of S's columns that skips
   // the zero entries (the dofs a row's bodies do not hang from).
@@ -312,7 +315,9 @@ class ContactProblem {
   std::vector<int> island_row_offsets_;   // (islands + 1) into island_rows_
   std::vector<int> island_rows_;          // (rows) the rows of each island, island by island; find_islands
   std::vector<int> loaded_rows_;          // (rows) in an island workspace: the rows of `whole` it holds; load_island
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> island_scaled_rows_;  // (rows x nv) those rows of S; island_delassus
+  std::vector<int> tree_row_offsets_;     // (trees + 1) into tree_rows_; tree_delassus
+  std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of S; tree_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;
   int contact_capacity_;

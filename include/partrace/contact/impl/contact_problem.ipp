@@ -43,7 +43,9 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
   island_row_offsets_.push_back(0);
   if (trees > 1) {
     island_rows_.resize(static_cast<std::size_t>(rows));
-    island_scaled_rows_ = decltype(island_scaled_rows_)::Zero(rows, nv_);
+    tree_row_offsets_.resize(trees + 1);
+    tree_rows_.resize(2 * static_cast<std::size_t>(rows));  // a contact's rows hang from at most two trees
+    tree_scaled_rows_ = decltype(tree_scaled_rows_)::Zero(rows, nv_);
   }
 }
 
@@ -166,24 +168,41 @@ PARTRACE_DECL void ContactProblem::find_islands() {
   }
 }
 
-PARTRACE_DECL void ContactProblem::island_delassus() {
-  auto G = delassus_.topLeftCorner(row_count(), row_count());
+PARTRACE_DECL void ContactProblem::tree_delassus() {
+  const int rows = row_count();
+  const int trees = static_cast<int>(tree_first_dof_.size());
+  auto G = delassus_.topLeftCorner(rows, rows);
   G.setZero();
-  for (int island = 0; island < island_count(); ++island) {
-    const int first_dof = island_first_dof_[island];
-    const int span = island_end_dof_[island] - first_dof;
-    if (span <= 0) continue;  // only rows on no tree: G is zero there
-    const int* rows = island_rows_.data() + island_row_offsets_[island];
-    const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
-    for (int i = 0; i < count; ++i) island_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(rows[i]).segment(first_dof, span);
-    for (int i = 0; i < count; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        const double entry = island_scaled_rows_.row(i).head(span).dot(island_scaled_rows_.row(j).head(span));
-        G(rows[i], rows[j]) = entry;
-        G(rows[j], rows[i]) = entry;
+  const auto tree_of = [&](int body) { return body == world_index ? -1 : body_tree_[body]; };
+  // Each tree's rows, ascending (a counting sort: limits' rows first, then contacts' in order).
+  std::fill(tree_row_offsets_.begin(), tree_row_offsets_.end(), 0);
+  const auto for_each_row_tree = [&](auto&& visit) {
+    for (int l = 0; l < limit_count(); ++l) visit(l, dof_tree_[limits_[l].dof]);
+    for (int c = 0; c < contact_count(); ++c) {
+      const int a = tree_of(contacts_[c].body_a);
+      const int b = tree_of(contacts_[c].body_b);
+      for (int r = 0; r < rows_per_contact; ++r) {
+        if (a >= 0) visit(normal_row(c) + r, a);
+        if (b >= 0 && b != a) visit(normal_row(c) + r, b);
       }
     }
+  };
+  for_each_row_tree([&](int, int tree) { ++tree_row_offsets_[tree + 1]; });
+  for (int t = 0; t < trees; ++t) tree_row_offsets_[t + 1] += tree_row_offsets_[t];
+  for_each_row_tree([&](int row, int tree) { tree_rows_[tree_row_offsets_[tree]++] = row; });
+  for (int t = trees; t > 0; --t) tree_row_offsets_[t] = tree_row_offsets_[t - 1];
+  tree_row_offsets_[0] = 0;
+  for (int t = 0; t < trees; ++t) {
+    const int first_dof = tree_first_dof_[t];
+    const int span = tree_end_dof_[t] - first_dof;
+    const int* tree_rows = tree_rows_.data() + tree_row_offsets_[t];
+    const int count = tree_row_offsets_[t + 1] - tree_row_offsets_[t];
+    for (int i = 0; i < count; ++i) tree_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span);
+    for (int i = 0; i < count; ++i) {
+      for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += tree_scaled_rows_.row(i).head(span).dot(tree_scaled_rows_.row(j).head(span));
+    }
   }
+  G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
 }
 
 PARTRACE_DECL void ContactProblem::small_delassus() {
@@ -279,8 +298,8 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   scale_by_inverse_mass_factor(model, data, S);
   find_islands();
   auto G = delassus_.topLeftCorner(rows, rows);
-  if (island_count() > 1) {
-    island_delassus();
+  if (tree_first_dof_.size() > 1) {
+    tree_delassus();
   } else if (rows <= small_delassus_rows) {
     small_delassus();
   } else {
@@ -382,7 +401,7 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
       }
     };
     if (island_count() > 1) {
-      // Outside its island's dofs and rows the contact's rows of J, S and G are zero (see island_delassus).
+      // Outside its island's dofs and rows the contact's rows of J, S and G are zero (see tree_delassus).
       const int island = contact_island_[c];
       const int first_dof = island_first_dof_[island];
       const int span = std::max(0, island_end_dof_[island] - first_dof);
