@@ -244,11 +244,12 @@ class ContactProblem {
   // Fills the island lists from the contacts and limits (see the file comment).
   void find_islands();
 
-  // G = S S^T for a model of several trees, tree by tree: each tree's rows (those whose bodies
-  // hang from it) take the products of their S entries over its dofs alone. Two rows that
-  // share no tree are uncoupled (zero), so G costs the sum over trees of rows^2 dofs of each,
-  // not all rows^2 nv.
-  void tree_delassus();
+  // S and G = S S^T for a model of several trees, tree by tree: each tree's rows (those whose
+  // bodies hang from it) are scaled by its factor over its dofs alone, and take the products
+  // of their S entries there. Two rows that share no tree are uncoupled (zero), so this costs
+  // the sum over trees of each tree's rows times its dofs (times its rows, for G), not all rows
+  // times nv. Needs S zero outside the rows' trees.
+  void tree_delassus(const Model& model, const Data& data);
 
   // G = S S^T for one island of few rows, as a sum of outer products of S's columns that skips
   // the zero entries (the dofs a row's bodies do not hang from).
@@ -317,7 +318,7 @@ class ContactProblem {
   std::vector<int> loaded_rows_;          // (rows) in an island workspace: the rows of `whole` it holds; load_island
   std::vector<int> tree_row_offsets_;     // (trees + 1) into tree_rows_; tree_delassus
   std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of S; tree_delassus
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of J, then of S; tree_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;
   int contact_capacity_;

@@ -134,6 +134,23 @@ void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::M
   }
 }
 
+/// scale_by_inverse_mass_factor on one kinematic tree's columns: `A` (rows x span) holds the
+/// columns of dofs first_dof .. first_dof + span - 1, which must be a whole tree (every ancestor
+/// of each of its dofs among them), as a Jacobian's rows are zero outside their bodies' trees.
+template <typename Derived>
+void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int first_dof, Eigen::MatrixBase<Derived>& A) {
+  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  const int end_dof = first_dof + static_cast<int>(A.cols());
+  if (first_dof < 0 || end_dof > model.nv) {
+    throw std::invalid_argument("scale_tree_by_inverse_mass_factor: dofs " + std::to_string(first_dof) + " to " + std::to_string(end_dof - 1) +
+                                " of a model with " + std::to_string(model.nv));
+  }
+  for (int i = end_dof - 1; i >= first_dof; --i) {
+    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);
+  }
+  for (int i = first_dof; i < end_dof; ++i) A.col(i - first_dof) *= 1.0 / std::sqrt(H(i, i));
+}
+
 /// The second half of that solve: replaces the nv-vector `x` by L^-1 D^-1/2 x in place, so that
 /// M^-1 A^T y = L^-1 D^-1/2 (A L^-1 D^-1/2)^T y.
 template <typename Derived>

@@ -168,7 +168,7 @@ PARTRACE_DECL void ContactProblem::find_islands() {
   }
 }
 
-PARTRACE_DECL void ContactProblem::tree_delassus() {
+PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data& data) {
   const int rows = row_count();
   const int trees = static_cast<int>(tree_first_dof_.size());
   auto G = delassus_.topLeftCorner(rows, rows);
@@ -197,7 +197,11 @@ PARTRACE_DECL void ContactProblem::tree_delassus() {
     const int span = tree_end_dof_[t] - first_dof;
     const int* tree_rows = tree_rows_.data() + tree_row_offsets_[t];
     const int count = tree_row_offsets_[t + 1] - tree_row_offsets_[t];
-    for (int i = 0; i < count; ++i) tree_scaled_rows_.row(i).head(span) = scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span);
+    if (count == 0) continue;
+    auto scaled = tree_scaled_rows_.topLeftCorner(count, span);
+    for (int i = 0; i < count; ++i) scaled.row(i) = jacobian_.row(tree_rows[i]).segment(first_dof, span);
+    scale_tree_by_inverse_mass_factor(model, data, first_dof, scaled);
+    for (int i = 0; i < count; ++i) scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span) = scaled.row(i);
     for (int i = 0; i < count; ++i) {
       for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += tree_scaled_rows_.row(i).head(span).dot(tree_scaled_rows_.row(j).head(span));
     }
@@ -294,18 +298,21 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
       add_directional_jacobians(model, data, contact.body_a, contact.position, directions, -1.0, contact_rows);
   }
   auto S = scaled_jacobian_.topRows(rows);
-  S = J;
-  scale_by_inverse_mass_factor(model, data, S);
   find_islands();
   auto G = delassus_.topLeftCorner(rows, rows);
   if (tree_first_dof_.size() > 1) {
-    tree_delassus();
-  } else if (rows <= small_delassus_rows) {
-    small_delassus();
+    S.setZero();
+    tree_delassus(model, data);
   } else {
-    G.setZero();
-    G.selfadjointView<Eigen::Lower>().rankUpdate(S);
-    G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+    S = J;
+    scale_by_inverse_mass_factor(model, data, S);
+    if (rows <= small_delassus_rows) {
+      small_delassus();
+    } else {
+      G.setZero();
+      G.selfadjointView<Eigen::Lower>().rankUpdate(S);
+      G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+    }
   }
   auto R = regularization_.head(rows);
   for (int l = 0; l < limit_count(); ++l) R(l) = settings_.regularization * G(l, l);
