@@ -12,7 +12,9 @@
 #include <boost/numeric/odeint/integrate/integrate_const.hpp>
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -92,6 +94,37 @@ TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu
 
 TEST_CASE("local regularisation: a 1000 kg box beside a 1 mg pebble and a needle-like bar sinks no more than 1e-4 m") {
   for (const SceneResult& result : mass_ratio_rest()) check_scene(result);
+}
+
+TEST_CASE("the regularisation scale lies between a third of a block's smallest eigenvalue and that eigenvalue") {
+  // Blocks Q diag(l) Q^T with eigenvalues spread over eight decades, coinciding in pairs and all
+  // three, and one zero; Q from the QR of a fixed pseudo-random matrix per case.
+  const std::array<Eigen::Vector3d, 7> spectra = {Eigen::Vector3d(1.0, 2.0, 3.0),     Eigen::Vector3d(1e-4, 1.0, 1e4),
+                                                  Eigen::Vector3d(2.0, 2.0, 5.0),     Eigen::Vector3d(0.5, 7.0, 7.0),
+                                                  Eigen::Vector3d(3.0, 3.0, 3.0),     Eigen::Vector3d(1e-4, 1e-4, 1e4),
+                                                  Eigen::Vector3d(0.0, 1.0, 2.0)};
+  std::uint64_t seed = 12345;
+  const auto uniform = [&seed] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(seed >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  };
+  for (const Eigen::Vector3d& spectrum : spectra) {
+    Eigen::Matrix3d random;
+    for (int i = 0; i < 9; ++i) random(i) = uniform();
+    const Eigen::Matrix3d Q = random.householderQr().householderQ();
+    const Eigen::Matrix3d block = Q * spectrum.asDiagonal() * Q.transpose();
+    const double smallest = spectrum.minCoeff();
+    const double measure = contact::smallest_eigenvalue_measure(block);
+    CAPTURE(spectrum.transpose());
+    CAPTURE(measure);
+    // Rounding: the determinant of a block of largest eigenvalue L carries an error of about 1e-16 L^3.
+    const double rounding = 1e-12 * spectrum.maxCoeff();
+    CHECK(measure >= smallest / 3.0 - rounding);
+    CHECK(measure <= smallest + rounding);
+  }
+  // Three equal eigenvalues give exactly a third; a zero block gives zero.
+  CHECK(contact::smallest_eigenvalue_measure(2.0 * Eigen::Matrix3d::Identity()) == doctest::Approx(2.0 / 3.0).epsilon(1e-15));
+  CHECK(contact::smallest_eigenvalue_measure(Eigen::Matrix3d::Zero()) == 0.0);
 }
 
 TEST_CASE("scene 4: a sphere rolls down an incline at 5/7 g sin(theta), to 3e-8 relative") {

@@ -20,9 +20,11 @@
 /// slip, so a sliding contact feels mu f_n straight against its motion (and a contact about to
 /// stick gets its full static limit there), whatever its heading.
 ///
-/// Regularisation is local: each contact's rows get ContactSettings::regularization times the
-/// smallest eigenvalue of that contact's own 3 x 3 Delassus block (the inverse of the point's
-/// largest effective mass, m/(N s)), each limit row times its own diagonal entry. A light body
+/// Regularisation is local: each contact's rows get ContactSettings::regularization times a
+/// measure of the smallest eigenvalue lambda_min of that contact's own 3 x 3 Delassus block (the
+/// inverse of the point's largest effective mass, m/(N s)): the block's determinant over the sum
+/// of its principal 2 x 2 minors, which lies between lambda_min / 3 and lambda_min and costs a
+/// tenth of the eigenvalue. Each limit row gets regularization times its own diagonal entry. A light body
 /// elsewhere in the scene softens nothing but its own contacts, and a body with a tiny inertia
 /// about one axis does not soften its contacts along the directions where it is heavy. At rest
 /// the regularisation costs a penetration of about regularization * lambda_min * impulse * h /
@@ -53,7 +55,7 @@
 #include <partrace/multibody/jacobian.hpp>
 #include <partrace/multibody/mass_matrix.hpp>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <stdexcept>
@@ -61,6 +63,16 @@
 #include <vector>
 
 namespace partrace::contact {
+
+/// A measure of the smallest eigenvalue l1 of the symmetric positive semi-definite 3 x 3 matrix
+/// `block`: its determinant over the sum of its principal 2 x 2 minors, l1 l2 l3 / (l1 l2 + l1 l3
+/// + l2 l3) for eigenvalues l1 <= l2 <= l3, which lies between l1 / 3 and l1 (0 for a singular
+/// block). A tenth of the cost of the eigenvalue; the contacts' regularisation scale.
+inline double smallest_eigenvalue_measure(const Eigen::Matrix3d& block) {
+  const double minors = block(0, 0) * block(1, 1) - block(0, 1) * block(1, 0) + block(0, 0) * block(2, 2) - block(0, 2) * block(2, 0) +
+                        block(1, 1) * block(2, 2) - block(1, 2) * block(2, 1);
+  return minors > 0.0 ? std::max(block.determinant() / minors, 0.0) : 0.0;
+}
 
 /// Rows each contact owns in a ContactProblem: the normal, then the tangents t1 and t2.
 inline constexpr int rows_per_contact = 3;

@@ -318,10 +318,8 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   for (int l = 0; l < limit_count(); ++l) R(l) = settings_.regularization * G(l, l);
   for (int c = 0; c < contact_count(); ++c) {
     const int first = normal_row(c);
-    const Eigen::Matrix3d own_block = G.block<rows_per_contact, rows_per_contact>(first, first);
-    const double own_scale =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>().computeDirect(own_block, Eigen::EigenvaluesOnly).eigenvalues()(0);
-    R.segment<rows_per_contact>(first).setConstant(settings_.regularization * std::max(own_scale, 0.0));
+    const double own_scale = smallest_eigenvalue_measure(G.block<rows_per_contact, rows_per_contact>(first, first));
+    R.segment<rows_per_contact>(first).setConstant(settings_.regularization * own_scale);
   }
   G.diagonal() += R;
   multiply(velocity_before_.head(rows), J, data.v);
