@@ -38,6 +38,10 @@ struct State {
 /// of norm 1 within quaternion_norm_tolerance. Never allocates (the stepper checks every step).
 PARTRACE_DECL bool is_valid_state(const Model& model, const State& x);
 
+/// True when every free joint's quaternion in `q` (of size model.nq) has norm 1 within
+/// quaternion_norm_tolerance: is_valid_state's last check, for a caller that has checked the rest.
+PARTRACE_DECL bool has_unit_quaternions(const Model& model, const Eigen::VectorXd& q);
+
 /// Why `x` is not a state of `model` (see is_valid_state), or an empty string if it is one.
 PARTRACE_DECL std::string state_problem(const Model& model, const State& x);
 

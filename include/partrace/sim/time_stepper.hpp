@@ -208,7 +208,8 @@ class TimeStepper {
   StepStatus kinematics(const State& x) {
     const Model& model = world_.model();
     if (!x.q.allFinite() || !x.v.allFinite()) return fail(StepStatus::non_finite_state, "the state holds a non-finite value");
-    if (!is_valid_state(model, x)) return fail(StepStatus::invalid_state, state_problem(model, x));
+    // The sizes were checked by step, the entries just now.
+    if (!has_unit_quaternions(model, x.q)) return fail(StepStatus::invalid_state, state_problem(model, x));
     forward_kinematics(model, data_, x.q, x.v);
     mass_matrix(model, data_);
     try {

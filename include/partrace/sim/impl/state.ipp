@@ -30,14 +30,18 @@ PARTRACE_DECL void State::set_free_body(const Model& model, int body, const Vect
   v.segment<3>(b.v_index + 3) = linear_velocity;
 }
 
-PARTRACE_DECL bool is_valid_state(const Model& model, const State& x) {
-  if (x.q.size() != model.nq || x.v.size() != model.nv || !x.q.allFinite() || !x.v.allFinite()) return false;
+PARTRACE_DECL bool has_unit_quaternions(const Model& model, const Eigen::VectorXd& q) {
   for (const Body& body : model.bodies) {
-    if (body.joint_type == JointType::free && !(std::abs(x.q.segment<4>(body.q_index + 3).norm() - 1.0) <= quaternion_norm_tolerance)) {
+    if (body.joint_type == JointType::free && !(std::abs(q.segment<4>(body.q_index + 3).norm() - 1.0) <= quaternion_norm_tolerance)) {
       return false;
     }
   }
   return true;
+}
+
+PARTRACE_DECL bool is_valid_state(const Model& model, const State& x) {
+  if (x.q.size() != model.nq || x.v.size() != model.nv || !x.q.allFinite() || !x.v.allFinite()) return false;
+  return has_unit_quaternions(model, x.q);
 }
 
 PARTRACE_DECL std::string state_problem(const Model& model, const State& x) {
