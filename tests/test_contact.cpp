@@ -178,6 +178,26 @@ TEST_CASE("the friction polygon projection keeps inner points and projects outer
   CHECK(t1.cross(t2).isApprox(normal, 1e-14));
 }
 
+TEST_CASE("the Delassus operator of a one-tree problem is J M^-1 J^T plus the regularisation") {
+  // A box tilted onto one edge and spinning, so that its rows couple through every dof.
+  const World world = box_on_ground();
+  State x = State::neutral(world.model());
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.07), Quaternion(Eigen::AngleAxisd(0.3, Vector3(1.0, 0.4, 0.0).normalized())));
+  x.v << 0.4, -0.2, 1.1, 0.05, 0.0, -0.1;
+  TimeStepper<> stepper(world);
+  Unactuated passive;
+  const double dt = 1e-3;
+  const contact::ContactProblem& problem = stepper.contact_problem();
+  int step = 0;
+  for (; step < 500 && problem.contact_count() < 2; ++step) REQUIRE(stepper.step(passive, x, step * dt, dt) == StepStatus::ok);
+  REQUIRE(problem.contact_count() >= 2);
+  const Eigen::MatrixXd J = problem.jacobian();
+  const Eigen::MatrixXd dense = J * stepper.data().mass_matrix.ldlt().solve(J.transpose());
+  Eigen::MatrixXd formed = problem.delassus();
+  formed.diagonal() -= problem.regularization();
+  CHECK((formed - dense).cwiseAbs().maxCoeff() <= 1e-12 * dense.cwiseAbs().maxCoeff());
+}
+
 TEST_CASE("Lemke and PGS contact solvers agree on a resting box, and their impulses balance gravity") {
   const World world = box_on_ground();
   const double dt = 1e-3;
@@ -274,9 +294,16 @@ TEST_CASE("contact islands: two stacks apart are two islands, each solved as if 
   // Lemke on the whole problem reaches the same rest (as the resting-stack test above).
   const State by_lemke = run(whole_problem, both.start, 300);
   CHECK((by_lemke.q - by_islands.q).cwiseAbs().maxCoeff() < 1e-9);
+  // G, formed tree by tree, is J M^-1 J^T (from a dense factorisation of M, independently) plus
+  // the regularisation on its diagonal (measured: 5e-16 of its largest entry apart).
+  const contact::ContactProblem& problem = island_solver.contact_problem();
+  const Eigen::MatrixXd J = problem.jacobian();
+  const Eigen::MatrixXd dense = J * island_solver.data().mass_matrix.ldlt().solve(J.transpose());
+  Eigen::MatrixXd formed = problem.delassus();
+  formed.diagonal() -= problem.regularization();
+  CHECK((formed - dense).cwiseAbs().maxCoeff() <= 1e-12 * dense.cwiseAbs().maxCoeff());
   // The first stack moves as it does with no second stack: G's blocks are formed and solved
-  // apart, so only rounding (the block formed by dot products instead of a rank update) differs:
-  // 4.8e-12 m after 300 steps.
+  // apart, so at most rounding differs.
   const State by_itself = run(single, alone.start, 300);
   CHECK((by_itself.q - by_islands.q.head(alone.world.model().nq)).cwiseAbs().maxCoeff() < 1e-10);
   CHECK((by_itself.v - by_islands.v.head(alone.world.model().nv)).cwiseAbs().maxCoeff() < 1e-10);
