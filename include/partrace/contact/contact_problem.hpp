@@ -263,8 +263,8 @@ class ContactProblem {
   // times nv. Needs S zero outside the rows' trees.
   void tree_delassus(const Model& model, const Data& data);
 
-  // G = S S^T for one island of few rows, as a sum of outer products of S's columns that skips
-  // the zero entries (the dofs a row's bodies do not hang from).
+  // G = S S^T for a one-tree problem of few rows, as a sum of outer products of S's columns that
+  // skips the zero entries (the dofs a row's bodies do not hang from).
   void small_delassus();
 
   // Rows up to which small_delassus is used rather than Eigen's blocked rank update, and the

@@ -97,43 +97,6 @@ void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<D
   }
 }
 
-/// With M = L^T D L from factor_mass_matrix, replaces the rows x nv matrix `A` by A L^-1 D^-1/2
-/// in place (column operations along the tree), so that A M^-1 A^T = (A L^-1 D^-1/2)(...)^T: the
-/// first half of a solve, applied to a constraint Jacobian from the right.
-template <typename Derived>
-void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& A) {
-  const Eigen::MatrixXd& H = data.mass_matrix_factor;
-  if (A.cols() != model.nv) {
-    throw std::invalid_argument("scale_by_inverse_mass_factor: the matrix has " + std::to_string(A.cols()) + " columns, the model expects " +
-                                std::to_string(model.nv));
-  }
-  if constexpr (Derived::InnerStrideAtCompileTime == 1 && !Derived::IsRowMajor) {
-    // Contiguous columns: plain loops over their entries, which for a few contact rows cost
-    // less than the column expressions' set-up.
-    const Eigen::Index rows = A.rows();
-    const Eigen::Index stride = A.outerStride();
-    double* const entries = A.derived().data();
-    for (int i = model.nv - 1; i >= 0; --i) {
-      const double* column_i = entries + i * stride;
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) {
-        const double factor = H(i, j);
-        double* column_j = entries + j * stride;
-        for (Eigen::Index r = 0; r < rows; ++r) column_j[r] -= factor * column_i[r];
-      }
-    }
-    for (int i = 0; i < model.nv; ++i) {
-      const double scale = 1.0 / std::sqrt(H(i, i));
-      double* column_i = entries + i * stride;
-      for (Eigen::Index r = 0; r < rows; ++r) column_i[r] *= scale;
-    }
-  } else {
-    for (int i = model.nv - 1; i >= 0; --i) {
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j) -= H(i, j) * A.col(i);
-    }
-    for (int i = 0; i < model.nv; ++i) A.col(i) /= std::sqrt(H(i, i));
-  }
-}
-
 /// scale_by_inverse_mass_factor on one kinematic tree's columns: `A` (rows x span) holds the
 /// columns of dofs first_dof .. first_dof + span - 1, which must be a whole tree (every ancestor
 /// of each of its dofs among them), as a Jacobian's rows are zero outside their bodies' trees.
@@ -145,10 +108,44 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
     throw std::invalid_argument("scale_tree_by_inverse_mass_factor: dofs " + std::to_string(first_dof) + " to " + std::to_string(end_dof - 1) +
                                 " of a model with " + std::to_string(model.nv));
   }
-  for (int i = end_dof - 1; i >= first_dof; --i) {
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);
+  if constexpr (Derived::InnerStrideAtCompileTime == 1 && !Derived::IsRowMajor) {
+    // Contiguous columns: plain loops over their entries, which for a few contact rows cost
+    // less than the column expressions' set-up.
+    const Eigen::Index rows = A.rows();
+    const Eigen::Index stride = A.outerStride();
+    double* const entries = A.derived().data();
+    const auto column = [&](int dof) { return entries + (dof - first_dof) * stride; };
+    for (int i = end_dof - 1; i >= first_dof; --i) {
+      const double* column_i = column(i);
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) {
+        const double factor = H(i, j);
+        double* column_j = column(j);
+        for (Eigen::Index r = 0; r < rows; ++r) column_j[r] -= factor * column_i[r];
+      }
+    }
+    for (int i = first_dof; i < end_dof; ++i) {
+      const double scale = 1.0 / std::sqrt(H(i, i));
+      double* column_i = column(i);
+      for (Eigen::Index r = 0; r < rows; ++r) column_i[r] *= scale;
+    }
+  } else {
+    for (int i = end_dof - 1; i >= first_dof; --i) {
+      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);
+    }
+    for (int i = first_dof; i < end_dof; ++i) A.col(i - first_dof) *= 1.0 / std::sqrt(H(i, i));
   }
-  for (int i = first_dof; i < end_dof; ++i) A.col(i - first_dof) *= 1.0 / std::sqrt(H(i, i));
+}
+
+/// With M = L^T D L from factor_mass_matrix, replaces the rows x nv matrix `A` by A L^-1 D^-1/2
+/// in place (column operations along the tree), so that A M^-1 A^T = (A L^-1 D^-1/2)(...)^T: the
+/// first half of a solve, applied to a constraint Jacobian from the right.
+template <typename Derived>
+void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& A) {
+  if (A.cols() != model.nv) {
+    throw std::invalid_argument("scale_by_inverse_mass_factor: the matrix has " + std::to_string(A.cols()) + " columns, the model expects " +
+                                std::to_string(model.nv));
+  }
+  scale_tree_by_inverse_mass_factor(model, data, 0, A);
 }
 
 /// The second half of that solve: replaces the nv-vector `x` by L^-1 D^-1/2 x in place, so that

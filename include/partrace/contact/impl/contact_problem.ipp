@@ -203,7 +203,7 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
     scale_tree_by_inverse_mass_factor(model, data, first_dof, scaled);
     for (int i = 0; i < count; ++i) scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span) = scaled.row(i);
     for (int i = 0; i < count; ++i) {
-      for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += tree_scaled_rows_.row(i).head(span).dot(tree_scaled_rows_.row(j).head(span));
+      for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += scaled.row(i).dot(scaled.row(j));
     }
   }
   G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
