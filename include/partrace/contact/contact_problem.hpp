@@ -58,6 +58,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -94,6 +94,7 @@ class TimeStepper {
         tau_(Eigen::VectorXd::Zero(world.model().nv)),
         applied_force_(Eigen::VectorXd::Zero(world.model().nv)),
         free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
+        free_velocity_(Eigen::VectorXd::Zero(world.model().nv)),
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
         midpoint_piece_start_(Eigen::VectorXd::Zero(world.model().nv)),
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
@@ -230,6 +231,7 @@ class TimeStepper {
     applied_force_ = tau_ + data_.passive_forces;
     free_acceleration_ = applied_force_ - data_.bias_forces;
     solve_mass_matrix(world_.model(), data_, free_acceleration_);
+    free_velocity_step_ = std::numeric_limits<double>::quiet_NaN();
     return StepStatus::ok;
   }
 
@@ -285,7 +287,12 @@ class TimeStepper {
   }
 
   StepStatus solve(const State& x, double h) {
-    free_velocity(x, h);
+    // v* depends on the mini-step's start and length only: the solves of one mini-step share it.
+    if (h != free_velocity_step_) {
+      free_velocity(x, h);
+      free_velocity_step_ = h;
+    }
+    velocity_next_ = free_velocity_;
     if (problem_.row_count() == 0) return StepStatus::ok;
     problem_.set_free_velocity(velocity_next_, h);
     contact::ContactSolveReport report = solver_.solve(problem_);
@@ -334,15 +341,15 @@ class TimeStepper {
   // step's velocity update is split into up to midpoint_max_pieces midpoint sub-intervals; only
   // if that fails too does the explicit step stand, and it is counted.
   void free_velocity(const State& x, double h) {
-    velocity_next_ = x.v + h * free_acceleration_;
+    free_velocity_ = x.v + h * free_acceleration_;
     if (!turns_fast(x, h)) return;
-    const MidpointSubsteps midpoint = substepped_midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, velocity_next_,
+    const MidpointSubsteps midpoint = substepped_midpoint_velocity(world_.model(), data_, x.v, applied_force_, h, free_velocity_,
                                                                    midpoint_piece_start_, midpoint_max_pieces, 16, midpoint_tolerance);
     statistics_.midpoint_sweeps += midpoint.iterations;
     if (midpoint.pieces > 1) ++statistics_.midpoint_split;
     if (midpoint.converged) return;
     ++statistics_.midpoint_unconverged;
-    velocity_next_ = x.v + h * free_acceleration_;
+    free_velocity_ = x.v + h * free_acceleration_;
   }
 
   // True when some free body turns by more than midpoint_rotation_per_step (rad) within h.
@@ -583,6 +590,8 @@ class TimeStepper {
   Eigen::VectorXd tau_;                   // (nv) actuation; actuate
   Eigen::VectorXd applied_force_;         // (nv) tau + passive; actuate
   Eigen::VectorXd free_acceleration_;     // (nv) M^-1 (tau + passive - bias); actuate
+  Eigen::VectorXd free_velocity_;         // (nv) v* of the mini-step, without contact; free_velocity
+  double free_velocity_step_ = std::numeric_limits<double>::quiet_NaN();  // the h free_velocity_ is for (NaN: none yet this mini-step); solve
   Eigen::VectorXd velocity_next_;         // (nv) v+ ; solve
   Eigen::VectorXd midpoint_piece_start_;  // (nv) velocity at a mid-velocity sub-interval's start; free_velocity
   Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record

@@ -98,6 +98,24 @@ PARTRACE_DECL void ContactProblem::index_trees(const Model& model) {
 
 PARTRACE_DECL void ContactProblem::find_islands() {
   const int trees = static_cast<int>(tree_first_dof_.size());
+  if (trees <= 1) {
+    // One tree (or none): every row in one island, the limits and contacts in their own order.
+    const int islands = row_count() > 0 ? 1 : 0;
+    std::fill_n(limit_island_.begin(), limit_count(), 0);
+    std::fill_n(contact_island_.begin(), contact_count(), 0);
+    std::iota(island_limits_.begin(), island_limits_.begin() + limit_count(), 0);
+    std::iota(island_contacts_.begin(), island_contacts_.begin() + contact_count(), 0);
+    island_limit_offsets_.assign(1, 0);
+    island_contact_offsets_.assign(1, 0);
+    island_row_offsets_.assign(static_cast<std::size_t>(islands) + 1, 0);
+    island_first_dof_.assign(static_cast<std::size_t>(islands), trees == 1 ? tree_first_dof_[0] : nv_);
+    island_end_dof_.assign(static_cast<std::size_t>(islands), trees == 1 ? tree_end_dof_[0] : 0);
+    if (islands == 1) {
+      island_limit_offsets_.push_back(limit_count());
+      island_contact_offsets_.push_back(contact_count());
+    }
+    return;
+  }
   for (int t = 0; t < trees; ++t) {
     tree_parent_[t] = t;
     tree_island_[t] = -1;
