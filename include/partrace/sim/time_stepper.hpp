@@ -194,6 +194,13 @@ class TimeStepper {
     return integrate_and_record(actuation, x, time, h);
   }
 
+  // True when `pair` touched in the last mini-step and now rests within resting_gap touch
+  // distances with a plastic material: its speculative points join the first solve.
+  bool lands_on_speculative_points(int pair) const {
+    return tracker_.mode(pair).touching && pair_distance_[pair] <= resting_gap * world_.settings().touch_distance &&
+           world_.pair_material(pair).restitution == 0.0;
+  }
+
   // True when the velocity found without the speculative contacts would close one of their gaps
   // within h (the time of impact can miss this when a body turns during the step).
   bool violates_speculative_contacts(double h) const {
@@ -270,10 +277,16 @@ class TimeStepper {
       pair_distance_[index] = closest;
       touched_pairs_.push_back(index);
     }
-    // Touching contacts first (see substep).
+    // Touching contacts first (see substep), with the speculative points of a pair that touched
+    // in the last mini-step and rests within resting_gap touch distances without restitution:
+    // earliest_impact lets such a pair land on those points rather than cut the step, so leaving
+    // them to a second solve (violates_speculative_contacts) would only solve twice.
     touching_contacts_ = 0;
     for (int c = 0; c < problem_.contact_count(); ++c) {
-      if (problem_.contacts()[c].distance <= settings.touch_distance) problem_.swap_contacts(c, touching_contacts_++);
+      const contact::ContactConstraint& constraint = problem_.contacts()[c];
+      if (constraint.distance <= settings.touch_distance || lands_on_speculative_points(constraint.pair)) {
+        problem_.swap_contacts(c, touching_contacts_++);
+      }
     }
     for (int dof = 0; dof < model.nv; ++dof) {
       const double position = x.q(model.bodies[model.dof_body[dof]].q_index);
