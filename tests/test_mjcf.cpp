@@ -833,6 +833,14 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
     for (const contact::ContactConstraint& contact : stepper.contact_problem().contacts()) deepest = std::max(deepest, -contact.distance);
   }
   CHECK(stepper.statistics().solver_failures == 0);
+  // Landing and lying, points of the limbs rest 10 to 30 um above the floor, beyond the touch
+  // distance: a pair that touched in the last mini-step brings them into the first solve
+  // (TimeStepper::lands_on_speculative_points) instead of a second solve whenever the first would
+  // close them. Measured 695 contact solves in 713 mini-steps (912 when they waited for a second
+  // solve); 10 % above one solve per mini-step fails.
+  const StepperStatistics& counts = stepper.statistics();
+  MESSAGE("humanoid over 3.5 s: " << counts.contact_solves << " contact solves in " << counts.substeps << " mini-steps");
+  CHECK(counts.contact_solves <= counts.substeps + counts.substeps / 10);
   // Rigid contact: measured 3.4e-5 m deepest (MuJoCo's soft contact sinks 7e-4 m).
   CHECK(deepest < 1e-3);
   // At rest: measured 5e-6 in |v| (rad/s and m/s mixed, every dof).
