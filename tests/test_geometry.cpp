@@ -589,6 +589,47 @@ TEST_CASE("broad phase keeps the candidate pairs whose boxes overlap") {
   CHECK_THROWS_AS(broad.update(scene.collision, std::span<const Transform>(scene.geom_poses).first(3), 0.1), std::invalid_argument);
 }
 
+TEST_CASE("broad phase: sweep and prune over many free bodies lists exactly the overlapping candidates, in candidate order") {
+  // 40 free bodies with a box and a capsule each (80 geoms, some 3,200 candidate pairs, past the
+  // sweep threshold) and a ground plane, scattered in a 2 m cube and moved by up to 5 cm per
+  // update: the sweep's list must equal the one from testing every candidate pair.
+  ModelBuilder builder;
+  const SpatialInertia inertia = solid_sphere(1000.0, 0.05);
+  const int bodies = 40;
+  for (int b = 0; b < bodies; ++b) builder.add_body("body" + std::to_string(b), "world", JointSpec::free("joint" + std::to_string(b)), inertia);
+  const Model model = builder.build();
+  CollisionModel collision(model);
+  collision.add({.name = "ground", .shape = HalfSpace{}});
+  for (int b = 0; b < bodies; ++b) {
+    collision.add({.name = "box" + std::to_string(b), .body = b, .shape = Box::make({0.1, 0.05, 0.08})});
+    collision.add({.name = "rod" + std::to_string(b), .body = b, .X_BG = pose({0.0, 0.0, 0.1}), .shape = Capsule::make(0.03, 0.15)});
+  }
+  collision.finalize();
+  BroadPhase broad(collision);
+  REQUIRE(broad.sweeps());
+  REQUIRE(collision.candidate_pairs().size() > BroadPhase::sweep_pairs_per_geom * collision.geoms().size());
+  UniformDraw draw(7);
+  std::vector<Transform> body_poses(bodies);
+  for (Transform& X : body_poses) X = pose(draw.vector(-1.0, 1.0), draw.rotation());
+  std::vector<Transform> geom_poses(collision.geoms().size());
+  std::size_t overlaps_seen = 0;  // between bodies' geoms
+  for (int update = 0; update < 30; ++update) {
+    for (Transform& X : body_poses) X = pose(X.translation + draw.vector(-0.05, 0.05), draw.rotation());
+    collision.geom_world_poses(body_poses, geom_poses);
+    const double margin = update % 2 == 0 ? 0.0 : 0.2;
+    const std::vector<GeomPair> swept = broad.update(collision, geom_poses, margin);
+    std::vector<GeomPair> every;
+    for (const GeomPair& pair : collision.candidate_pairs()) {
+      if (broad.aabbs()[pair.a].overlaps(broad.aabbs()[pair.b])) every.push_back(pair);
+    }
+    INFO("update " << update);
+    CHECK(swept == every);
+    for (const GeomPair& pair : every) overlaps_seen += pair.a == 0 ? 0 : 1;  // geom 0, the ground, overlaps every box
+  }
+  // Measured 1,817 overlaps between bodies' geoms over the 30 updates: the sweep had work to do.
+  CHECK(overlaps_seen > 1000);
+}
+
 TEST_CASE("collide, signed distance and the broad phase allocate nothing") {
   BallScene scene;
   scene.body_poses[2].translation.z() = 0.09;  // the shin ball 1 cm into the ground

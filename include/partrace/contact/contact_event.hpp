@@ -5,6 +5,7 @@
 
 #include <partrace/math/frames.hpp>
 
+#include <algorithm>
 #include <string_view>
 #include <vector>
 
@@ -53,28 +54,48 @@ struct PairMode {
 };
 
 /// Remembers each pair's mode and turns changes into events. Sized once for the number of
-/// candidate pairs; `update` never allocates.
+/// candidate pairs; never allocates after that. A step costs the pairs reported in it and in the
+/// step before, not every candidate pair (a scene of many bodies has tens of thousands).
 class ContactEventTracker {
  public:
   /// Tracks `pair_count` pairs, all initially apart.
-  explicit ContactEventTracker(int pair_count) : previous_(pair_count), current_(pair_count) {}
+  explicit ContactEventTracker(int pair_count)
+      : previous_(static_cast<std::size_t>(pair_count)), current_(static_cast<std::size_t>(pair_count)), reported_now_(static_cast<std::size_t>(pair_count), 0) {
+    reported_.reserve(static_cast<std::size_t>(pair_count));
+    reported_before_.reserve(static_cast<std::size_t>(pair_count));
+    visited_.reserve(2 * static_cast<std::size_t>(pair_count));
+  }
 
   /// Starts a new step: every pair is assumed apart until `report` says otherwise.
   void begin_step() {
-    for (auto& mode : current_) mode = PairMode{};
+    for (const int pair : reported_) {
+      current_[static_cast<std::size_t>(pair)] = PairMode{};
+      reported_now_[static_cast<std::size_t>(pair)] = 0;
+    }
+    reported_.clear();
   }
   /// Records the mode found for `pair` in this step (call for pairs with contact points).
-  void report(int pair, const PairMode& mode) { current_[pair] = mode; }
+  void report(int pair, const PairMode& mode) {
+    current_[static_cast<std::size_t>(pair)] = mode;
+    if (reported_now_[static_cast<std::size_t>(pair)] != 0) return;
+    reported_now_[static_cast<std::size_t>(pair)] = 1;
+    reported_.push_back(pair);
+  }
 
   /// Compares this step's modes with the previous ones and calls `sink(event)` for every change,
   /// in pair order, stamping them with `time`. `describe(pair, event)` fills the shape and body
   /// fields. Returns the number of events.
   template <typename Describe, typename Sink>
   int finish_step(double time, Describe&& describe, Sink&& sink) {
+    // Only a pair reported now or in the step before can have changed: the others stay apart.
+    visited_.assign(reported_before_.begin(), reported_before_.end());
+    visited_.insert(visited_.end(), reported_.begin(), reported_.end());
+    std::sort(visited_.begin(), visited_.end());
+    visited_.erase(std::unique(visited_.begin(), visited_.end()), visited_.end());
     int count = 0;
-    for (int pair = 0; pair < static_cast<int>(current_.size()); ++pair) {
-      const PairMode& before = previous_[pair];
-      const PairMode& now = current_[pair];
+    for (const int pair : visited_) {
+      const PairMode& before = previous_[static_cast<std::size_t>(pair)];
+      const PairMode& now = current_[static_cast<std::size_t>(pair)];
       auto emit = [&](ContactEventKind kind, const PairMode& mode) {
         ContactEvent event;
         event.time = time;
@@ -94,17 +115,22 @@ class ContactEventTracker {
       } else if (now.touching && before.touching && now.sliding != before.sliding) {
         emit(now.sliding ? ContactEventKind::slip : ContactEventKind::stick, now);
       }
-      previous_[pair] = now;
+      previous_[static_cast<std::size_t>(pair)] = now;
     }
+    reported_before_.assign(reported_.begin(), reported_.end());
     return count;
   }
 
   /// The mode of `pair` after the last finished step.
-  const PairMode& mode(int pair) const { return previous_[pair]; }
+  const PairMode& mode(int pair) const { return previous_[static_cast<std::size_t>(pair)]; }
 
  private:
   std::vector<PairMode> previous_;
   std::vector<PairMode> current_;
+  std::vector<char> reported_now_;     // (pairs) 1 when reported in this step
+  std::vector<int> reported_;          // the pairs reported in this step, in the order reported
+  std::vector<int> reported_before_;   // those of the last finished step: the only ones whose previous_ mode is not apart
+  std::vector<int> visited_;           // finish_step: the two lists merged, ascending
 };
 
 }  // namespace partrace::contact

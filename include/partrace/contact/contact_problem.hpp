@@ -44,6 +44,11 @@
 /// world joins nothing), and with more than one it forms G's blocks within islands only, over
 /// each island's dofs, leaving the rest zero. `island_workspace`, `load_island` and
 /// `store_island` let a solver take each island as a problem of its own (IslandContactSolver).
+/// A row of such a model is nonzero in J and S only over the dofs of its one or two trees (its
+/// *dof span*, from the first tree's first dof to the last one's end): `assemble` clears and
+/// fills only those, and the products with J and S (`set_free_velocity`, `apply`,
+/// `row_velocity`) run over them, so a scene of 22 humanoids (594 dofs, a few hundred rows of 27
+/// dofs each) never touches the dense rows x nv buffers as a whole.
 ///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
@@ -199,7 +204,11 @@ class ContactProblem {
   template <typename Vector>
   void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h, bool with_restitution = true) {
     const int rows = row_count();
-    multiply(free_row_velocity_.head(rows), jacobian_.topRows(rows), free_velocity);
+    if (has_row_dof_spans()) {
+      for (int row = 0; row < rows; ++row) free_row_velocity_(row) = row_velocity(row, free_velocity);
+    } else {
+      multiply(free_row_velocity_.head(rows), jacobian_.topRows(rows), free_velocity);
+    }
     restitution_contacts_ = 0;
     for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
     for (int c = 0; c < contact_count(); ++c) {
@@ -231,9 +240,27 @@ class ContactProblem {
   /// what assemble was given.
   template <typename Vector>
   void apply(const Model& model, const Data& data, Eigen::MatrixBase<Vector>& velocity) {
-    multiply(velocity_change_, scaled_jacobian_.topRows(row_count()).transpose(), impulse_.head(row_count()));
+    if (has_row_dof_spans()) {
+      velocity_change_.setZero();
+      for (int row = 0; row < row_count(); ++row) {
+        const int first = row_first_dof_[row];
+        if (impulse_(row) != 0.0) velocity_change_.segment(first, row_end_dof_[row] - first) += impulse_(row) * scaled_jacobian_.row(row).segment(first, row_end_dof_[row] - first).transpose();
+      }
+    } else {
+      multiply(velocity_change_, scaled_jacobian_.topRows(row_count()).transpose(), impulse_.head(row_count()));
+    }
     unscale_by_inverse_mass_factor(model, data, velocity_change_);
     velocity += velocity_change_;
+  }
+
+  /// The velocity of row `row` (m/s, or rad/s for a limit) at the generalized velocity `v`:
+  /// J.row(row) v, over the row's dof span. Needs assemble.
+  template <typename Vector>
+  double row_velocity(int row, const Eigen::MatrixBase<Vector>& v) const {
+    if (!has_row_dof_spans()) return jacobian_.row(row).dot(v);
+    const int first = row_first_dof_[row];
+    const int span = row_end_dof_[row] - first;
+    return jacobian_.row(row).segment(first, span).dot(v.segment(first, span));
   }
 
   /// Row velocities after the impulses: J v* + G impulse (m/s), for residual checks and events.
@@ -285,6 +312,13 @@ class ContactProblem {
 
   static int limited_dof_count(const Model& model);
 
+  // True for a model of several trees, whose rows keep dof spans (see the file comment).
+  bool has_row_dof_spans() const { return !row_first_dof_.empty(); }
+
+  // Clears J and S over the dof spans of the rows the last assemble filled, and sets each row's
+  // span from its trees for the rows in use.
+  void set_row_dof_spans();
+
   // Turns the tangent pair of every contact about its normal so that t1 points along the
   // contact's free tangential velocity (J v*). The basis change is a rotation R of the two
   // tangent rows: J, S and the row velocities get R from the left, the
@@ -331,6 +365,9 @@ class ContactProblem {
   std::vector<int> loaded_rows_;          // (rows) in an island workspace: the rows of `whole` it holds; load_island
   std::vector<int> tree_row_offsets_;     // (trees + 1) into tree_rows_; tree_delassus
   std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
+  std::vector<int> row_first_dof_;        // (rows; several trees only) first dof of each row's span; set_row_dof_spans
+  std::vector<int> row_end_dof_;          // (rows) one past its last dof
+  int spanned_rows_ = 0;                  // rows whose spans J and S hold; set_row_dof_spans
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of J, then of S; tree_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;

@@ -16,15 +16,20 @@ namespace partrace::geometry {
 
 /// Per-particle broad-phase workspace for one CollisionModel.
 ///
-/// Every candidate pair is tested (the candidate list is already filtered and short for the
-/// robots partrace simulates), so the cost is linear in the number of candidate pairs.
+/// A model with few candidate pairs per geom (a robot's filtered list) has every candidate pair
+/// tested. One with many (a scene of many free bodies, where every shape may meet every other:
+/// 22 humanoids give some 90,000 pairs over 440 geoms) is swept and pruned instead: the geoms are
+/// kept sorted by the lower x bound of their boxes (an insertion sort from the last update's
+/// order, nearly linear while the bodies move a little per step), each geom is tested against the
+/// ones that follow it until their lower bound passes its upper one, and the overlapping pairs
+/// that are candidates are sorted into candidate order. Both give the same list.
 class BroadPhase {
  public:
+  /// Candidate pairs per geom above which `update` sweeps and prunes.
+  static constexpr std::size_t sweep_pairs_per_geom = 8;
+
   /// Sizes the buffers for `model`, which must be finalized (throws std::logic_error otherwise).
-  explicit BroadPhase(const CollisionModel& model)
-      : aabbs_(model.geoms().size()), candidate_count_(model.candidate_pairs().size()) {
-    overlapping_pairs_.reserve(candidate_count_);
-  }
+  explicit BroadPhase(const CollisionModel& model);
 
   /// Computes the world bounding box of every geom from `geom_poses` (X_WG, one per geom, e.g.
   /// from CollisionModel::geom_world_poses), each grown by margin / 2 so that two boxes overlap
@@ -39,7 +44,17 @@ class BroadPhase {
   /// Candidate pairs whose boxes overlapped at the last update(), in candidate order.
   const std::vector<GeomPair>& overlapping_pairs() const { return overlapping_pairs_; }
 
+  /// True when `update` sweeps and prunes rather than testing every candidate pair.
+  bool sweeps() const { return !sweep_order_.empty(); }
+
  private:
+  // Lists the overlapping candidate pairs by sweep and prune (see the class comment).
+  void sweep_and_prune(const std::vector<GeomPair>& candidates);
+  // True when (a, b), a < b, is a candidate pair.
+  bool is_candidate(const std::vector<GeomPair>& candidates, int a, int b) const;
+
+  std::vector<int> sweep_order_;             // (geoms, when sweeping) geoms by ascending lower x bound of their box
+  std::vector<int> first_candidate_;         // (geoms + 1, when sweeping) candidates with first geom g: [first_candidate_[g], first_candidate_[g + 1])
   std::vector<Aabb> aabbs_;                  // (geoms) inflated world boxes; update()
   std::vector<GeomPair> overlapping_pairs_;  // (<= candidate pairs) capacity reserved up front; update()
   std::size_t candidate_count_;              // candidate pairs of the model this was sized for

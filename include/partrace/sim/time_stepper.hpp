@@ -205,9 +205,8 @@ class TimeStepper {
   // within h (the time of impact can miss this when a body turns during the step).
   bool violates_speculative_contacts(double h) const {
     if (touching_contacts_ == problem_.contact_count()) return false;
-    const Eigen::MatrixXd::ConstRowsBlockXpr jacobian = problem_.jacobian();
     for (int c = touching_contacts_; c < problem_.contact_count(); ++c) {
-      const double normal_velocity = jacobian.row(problem_.normal_row(c)).dot(velocity_next_);
+      const double normal_velocity = problem_.row_velocity(problem_.normal_row(c), velocity_next_);
       if (problem_.contacts()[c].distance + h * normal_velocity < 0.0) return true;
     }
     return false;
@@ -391,10 +390,9 @@ class TimeStepper {
     double earliest = h;
     if (fastest == 0.0) return earliest;
     for (const int pair : touched_pairs_) pair_approach_[pair] = std::numeric_limits<double>::infinity();
-    const Eigen::MatrixXd::ConstRowsBlockXpr jacobian = problem_.jacobian();
     for (int c = 0; c < problem_.contact_count(); ++c) {
       double& approach = pair_approach_[problem_.contacts()[c].pair];
-      approach = std::min(approach, jacobian.row(problem_.normal_row(c)).dot(velocity_next_));
+      approach = std::min(approach, problem_.row_velocity(problem_.normal_row(c), velocity_next_));
     }
     for (const geometry::GeomPair& pair : broad_phase_.update(collision, geom_poses_, settings.margin + 2.0 * fastest * h)) {
       const double bound = pair_speed(pair, velocity_next_);

@@ -46,6 +46,8 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
     tree_row_offsets_.resize(trees + 1);
     tree_rows_.resize(2 * static_cast<std::size_t>(rows));  // a contact's rows hang from at most two trees
     tree_scaled_rows_ = decltype(tree_scaled_rows_)::Zero(rows, nv_);
+    row_first_dof_.resize(static_cast<std::size_t>(rows));
+    row_end_dof_.resize(static_cast<std::size_t>(rows));
   }
 }
 
@@ -186,6 +188,35 @@ PARTRACE_DECL void ContactProblem::find_islands() {
   }
 }
 
+PARTRACE_DECL void ContactProblem::set_row_dof_spans() {
+  for (int row = 0; row < spanned_rows_; ++row) {
+    const int first = row_first_dof_[row];
+    jacobian_.row(row).segment(first, row_end_dof_[row] - first).setZero();
+    scaled_jacobian_.row(row).segment(first, row_end_dof_[row] - first).setZero();
+  }
+  for (int l = 0; l < limit_count(); ++l) {
+    const int tree = dof_tree_[limits_[l].dof];
+    row_first_dof_[l] = tree_first_dof_[tree];
+    row_end_dof_[l] = tree_end_dof_[tree];
+  }
+  const auto tree_of = [&](int body) { return body == world_index ? -1 : body_tree_[body]; };
+  for (int c = 0; c < contact_count(); ++c) {
+    int first = nv_;
+    int end = 0;
+    for (const int tree : {tree_of(contacts_[c].body_a), tree_of(contacts_[c].body_b)}) {
+      if (tree < 0) continue;
+      first = std::min(first, tree_first_dof_[tree]);
+      end = std::max(end, tree_end_dof_[tree]);
+    }
+    if (end == 0) first = 0;  // on no tree: an empty span
+    for (int r = 0; r < rows_per_contact; ++r) {
+      row_first_dof_[normal_row(c) + r] = first;
+      row_end_dof_[normal_row(c) + r] = end;
+    }
+  }
+  spanned_rows_ = row_count();
+}
+
 PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data& data) {
   const int rows = row_count();
   const int trees = static_cast<int>(tree_first_dof_.size());
@@ -303,7 +334,11 @@ PARTRACE_DECL void ContactProblem::set_active_contacts(int count) {
 PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data) {
   const int rows = row_count();
   auto J = jacobian_.topRows(rows);
-  J.setZero();
+  if (has_row_dof_spans()) {
+    set_row_dof_spans();
+  } else {
+    J.setZero();
+  }
   for (int l = 0; l < limit_count(); ++l) J(l, limits_[l].dof) = limits_[l].sign;
   for (int c = 0; c < contact_count(); ++c) {
     const ContactConstraint& contact = contacts_[c];
@@ -318,8 +353,7 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   auto S = scaled_jacobian_.topRows(rows);
   find_islands();
   auto G = delassus_.topLeftCorner(rows, rows);
-  if (tree_first_dof_.size() > 1) {
-    S.setZero();
+  if (has_row_dof_spans()) {
     tree_delassus(model, data);
   } else {
     S = J;
@@ -340,7 +374,11 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
     R.segment<rows_per_contact>(first).setConstant(settings_.regularization * own_scale);
   }
   G.diagonal() += R;
-  multiply(velocity_before_.head(rows), J, data.v);
+  if (has_row_dof_spans()) {
+    for (int row = 0; row < rows; ++row) velocity_before_(row) = row_velocity(row, data.v);
+  } else {
+    multiply(velocity_before_.head(rows), J, data.v);
+  }
 }
 
 PARTRACE_DECL double ContactProblem::impulse_work() const {
@@ -423,20 +461,24 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
         along_second(k) = cosine * b - sine * a;
       }
     };
-    if (island_count() > 1) {
-      // Outside its island's dofs and rows the contact's rows of J, S and G are zero (see tree_delassus).
-      const int island = contact_island_[c];
-      const int first_dof = island_first_dof_[island];
-      const int span = std::max(0, island_end_dof_[island] - first_dof);
+    if (has_row_dof_spans()) {
+      // Outside its dof span the contact's rows of J and S are zero.
+      const int first_dof = row_first_dof_[first];
+      const int span = row_end_dof_[first] - first_dof;
       rotate(jacobian_.row(first).segment(first_dof, span), jacobian_.row(second).segment(first_dof, span));
       rotate(scaled_jacobian_.row(first).segment(first_dof, span), scaled_jacobian_.row(second).segment(first_dof, span));
+    } else {
+      rotate(jacobian_.row(first), jacobian_.row(second));
+      rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
+    }
+    if (island_count() > 1) {
+      // Outside its island's rows the contact's rows and columns of G are zero (see tree_delassus).
+      const int island = contact_island_[c];
       const int* island_rows = island_rows_.data() + island_row_offsets_[island];
       const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
       for (int k = 0; k < count; ++k) rotate(delassus_.row(first).segment<1>(island_rows[k]), delassus_.row(second).segment<1>(island_rows[k]));
       for (int k = 0; k < count; ++k) rotate(delassus_.col(first).segment<1>(island_rows[k]), delassus_.col(second).segment<1>(island_rows[k]));
     } else {
-      rotate(jacobian_.row(first), jacobian_.row(second));
-      rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
       rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
       rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
     }
