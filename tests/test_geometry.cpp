@@ -591,8 +591,9 @@ TEST_CASE("broad phase keeps the candidate pairs whose boxes overlap") {
 
 TEST_CASE("broad phase: sweep and prune over many free bodies lists exactly the overlapping candidates, in candidate order") {
   // 40 free bodies with a box and a capsule each (80 geoms, some 3,200 candidate pairs, past the
-  // sweep threshold) and a ground plane, scattered in a 2 m cube and moved by up to 5 cm per
-  // update: the sweep's list must equal the one from testing every candidate pair.
+  // sweep threshold) and a ground plane, scattered in a 2 m cube, moved by up to 5 cm per update
+  // and halfway stretched along y: the sweep's list must equal the one from testing every
+  // candidate pair.
   ModelBuilder builder;
   const SpatialInertia inertia = solid_sphere(1000.0, 0.05);
   const int bodies = 40;
@@ -615,6 +616,9 @@ TEST_CASE("broad phase: sweep and prune over many free bodies lists exactly the 
   std::size_t overlaps_seen = 0;  // between bodies' geoms
   for (int update = 0; update < 30; ++update) {
     for (Transform& X : body_poses) X = pose(X.translation + draw.vector(-0.05, 0.05), draw.rotation());
+    if (update == 15) {
+      for (Transform& X : body_poses) X.translation.y() *= 4.0;  // now spread most along y: the sweep turns to it
+    }
     collision.geom_world_poses(body_poses, geom_poses);
     const double margin = update % 2 == 0 ? 0.0 : 0.2;
     const std::vector<GeomPair> swept = broad.update(collision, geom_poses, margin);
@@ -626,8 +630,8 @@ TEST_CASE("broad phase: sweep and prune over many free bodies lists exactly the 
     CHECK(swept == every);
     for (const GeomPair& pair : every) overlaps_seen += pair.a == 0 ? 0 : 1;  // geom 0, the ground, overlaps every box
   }
-  // Measured 1,817 overlaps between bodies' geoms over the 30 updates: the sweep had work to do.
-  CHECK(overlaps_seen > 1000);
+  MESSAGE("broad phase sweep: " << overlaps_seen << " overlaps between bodies' geoms over 30 updates");
+  CHECK(overlaps_seen > 1000);  // the sweep had work to do
 }
 
 TEST_CASE("collide, signed distance and the broad phase allocate nothing") {

@@ -267,6 +267,19 @@ class ContactProblem {
   template <typename Vector>
   void row_velocity_after(Eigen::MatrixBase<Vector>& out) const {
     const int rows = row_count();
+    if (island_count() > 1) {
+      // G is block diagonal over the islands.
+      for (int island = 0; island < island_count(); ++island) {
+        const int* island_rows = island_rows_.data() + island_row_offsets_[island];
+        const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
+        for (int i = 0; i < count; ++i) {
+          double velocity = free_row_velocity_(island_rows[i]);
+          for (int j = 0; j < count; ++j) velocity += delassus_(island_rows[i], island_rows[j]) * impulse_(island_rows[j]);
+          out(island_rows[i]) = velocity;
+        }
+      }
+      return;
+    }
     multiply(out, delassus_.topLeftCorner(rows, rows), impulse_.head(rows));
     out += free_row_velocity_.head(rows);
   }
@@ -319,6 +332,10 @@ class ContactProblem {
   // span from its trees for the rows in use.
   void set_row_dof_spans();
 
+  // Zeroes G where the last assemble of a many-tree problem wrote it: the diagonal blocks of its
+  // islands (the whole block of its rows when it had one island). Call before find_islands.
+  void clear_island_blocks();
+
   // Turns the tangent pair of every contact about its normal so that t1 points along the
   // contact's free tangential velocity (J v*). The basis change is a rotation R of the two
   // tangent rows: J, S and the row velocities get R from the left, the
@@ -368,6 +385,7 @@ class ContactProblem {
   std::vector<int> row_first_dof_;        // (rows; several trees only) first dof of each row's span; set_row_dof_spans
   std::vector<int> row_end_dof_;          // (rows) one past its last dof
   int spanned_rows_ = 0;                  // rows whose spans J and S hold; set_row_dof_spans
+  int delassus_rows_ = 0;                 // rows of G that tree_delassus filled last; clear_island_blocks
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of J, then of S; tree_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;

@@ -18,11 +18,12 @@ namespace partrace::geometry {
 ///
 /// A model with few candidate pairs per geom (a robot's filtered list) has every candidate pair
 /// tested. One with many (a scene of many free bodies, where every shape may meet every other:
-/// 22 humanoids give some 90,000 pairs over 440 geoms) is swept and pruned instead: the geoms are
-/// kept sorted by the lower x bound of their boxes (an insertion sort from the last update's
-/// order, nearly linear while the bodies move a little per step), each geom is tested against the
-/// ones that follow it until their lower bound passes its upper one, and the overlapping pairs
-/// that are candidates are sorted into candidate order. Both give the same list.
+/// 22 humanoids give some 90,000 pairs over 440 geoms) is swept and pruned instead: along the
+/// axis over which the boxes' centres spread the most, the geoms are kept sorted by the lower
+/// bound of their boxes (an insertion sort from the last update's order, nearly linear while the
+/// bodies move a little per step), each geom is tested against the ones that follow it until
+/// their lower bound passes its upper one, and the overlapping pairs that are candidates are
+/// sorted into candidate order. Both give the same list.
 class BroadPhase {
  public:
   /// Candidate pairs per geom above which `update` sweeps and prunes.
@@ -50,10 +51,13 @@ class BroadPhase {
  private:
   // Lists the overlapping candidate pairs by sweep and prune (see the class comment).
   void sweep_and_prune(const std::vector<GeomPair>& candidates);
+  // The axis (0, 1, 2: x, y, z) along which the finite boxes' centres spread the most.
+  int widest_axis() const;
   // True when (a, b), a < b, is a candidate pair.
   bool is_candidate(const std::vector<GeomPair>& candidates, int a, int b) const;
 
-  std::vector<int> sweep_order_;             // (geoms, when sweeping) geoms by ascending lower x bound of their box
+  int sweep_axis_ = 0;                       // the axis sweep_order_ is sorted along
+  std::vector<int> sweep_order_;             // (geoms, when sweeping) geoms by ascending lower bound of their box along sweep_axis_
   std::vector<int> first_candidate_;         // (geoms + 1, when sweeping) candidates with first geom g: [first_candidate_[g], first_candidate_[g + 1])
   std::vector<Aabb> aabbs_;                  // (geoms) inflated world boxes; update()
   std::vector<GeomPair> overlapping_pairs_;  // (<= candidate pairs) capacity reserved up front; update()

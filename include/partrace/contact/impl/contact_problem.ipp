@@ -220,8 +220,7 @@ PARTRACE_DECL void ContactProblem::set_row_dof_spans() {
 PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data& data) {
   const int rows = row_count();
   const int trees = static_cast<int>(tree_first_dof_.size());
-  auto G = delassus_.topLeftCorner(rows, rows);
-  G.setZero();
+  auto G = delassus_.topLeftCorner(rows, rows);  // zero, but for the diagonal blocks of the last islands: clear_island_blocks
   const auto tree_of = [&](int body) { return body == world_index ? -1 : body_tree_[body]; };
   // Each tree's rows, ascending (a counting sort: limits' rows first, then contacts' in order).
   std::fill(tree_row_offsets_.begin(), tree_row_offsets_.end(), 0);
@@ -255,7 +254,34 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
       for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += scaled.row(i).dot(scaled.row(j));
     }
   }
-  G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  // The lower triangle is filled (each tree's rows ascend); mirror it, within islands when several.
+  if (island_count() > 1) {
+    for (int island = 0; island < island_count(); ++island) {
+      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
+      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
+      for (int j = 0; j < count; ++j) {
+        for (int i = j + 1; i < count; ++i) G(island_rows[j], island_rows[i]) = G(island_rows[i], island_rows[j]);
+      }
+    }
+  } else {
+    G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
+  }
+  delassus_rows_ = rows;
+}
+
+PARTRACE_DECL void ContactProblem::clear_island_blocks() {
+  if (island_count() > 1) {
+    for (int island = 0; island < island_count(); ++island) {
+      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
+      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
+      for (int j = 0; j < count; ++j) {
+        for (int i = 0; i < count; ++i) delassus_(island_rows[i], island_rows[j]) = 0.0;
+      }
+    }
+  } else {
+    delassus_.topLeftCorner(delassus_rows_, delassus_rows_).setZero();
+  }
+  delassus_rows_ = 0;
 }
 
 PARTRACE_DECL void ContactProblem::small_delassus() {
@@ -351,6 +377,7 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
       add_directional_jacobians(model, data, contact.body_a, contact.position, directions, -1.0, contact_rows);
   }
   auto S = scaled_jacobian_.topRows(rows);
+  if (has_row_dof_spans()) clear_island_blocks();  // before find_islands forgets the last islands
   find_islands();
   auto G = delassus_.topLeftCorner(rows, rows);
   if (has_row_dof_spans()) {

@@ -28,21 +28,46 @@ PARTRACE_DECL bool BroadPhase::is_candidate(const std::vector<GeomPair>& candida
   return found != end && found->b == b;
 }
 
+PARTRACE_DECL int BroadPhase::widest_axis() const {
+  // The spread of the finite boxes' centres along each axis (a ground plane's box is infinite).
+  Vector3 sum = Vector3::Zero();
+  Vector3 sum_of_squares = Vector3::Zero();
+  int finite = 0;
+  for (const Aabb& box : aabbs_) {
+    if (!box.min.allFinite() || !box.max.allFinite()) continue;
+    const Vector3 centre = 0.5 * (box.min + box.max);
+    sum += centre;
+    sum_of_squares += centre.cwiseProduct(centre);
+    ++finite;
+  }
+  if (finite == 0) return sweep_axis_;
+  const Vector3 spread = sum_of_squares - sum.cwiseProduct(sum) / static_cast<double>(finite);
+  int axis = 0;
+  spread.maxCoeff(&axis);
+  return axis;
+}
+
 PARTRACE_DECL void BroadPhase::sweep_and_prune(const std::vector<GeomPair>& candidates) {
-  const auto lower_x = [this](int geom) { return aabbs_[static_cast<std::size_t>(geom)].min.x(); };
-  // Insertion sort: the last update's order is nearly right.
-  for (std::size_t i = 1; i < sweep_order_.size(); ++i) {
-    const int geom = sweep_order_[i];
-    const double key = lower_x(geom);
-    std::size_t j = i;
-    for (; j > 0 && lower_x(sweep_order_[j - 1]) > key; --j) sweep_order_[j] = sweep_order_[j - 1];
-    sweep_order_[j] = geom;
+  const int axis = widest_axis();
+  const auto lower = [this, axis](int geom) { return aabbs_[static_cast<std::size_t>(geom)].min(axis); };
+  if (axis != sweep_axis_) {
+    sweep_axis_ = axis;
+    std::sort(sweep_order_.begin(), sweep_order_.end(), [&](int a, int b) { return lower(a) < lower(b); });
+  } else {
+    // Insertion sort: the last update's order is nearly right.
+    for (std::size_t i = 1; i < sweep_order_.size(); ++i) {
+      const int geom = sweep_order_[i];
+      const double key = lower(geom);
+      std::size_t j = i;
+      for (; j > 0 && lower(sweep_order_[j - 1]) > key; --j) sweep_order_[j] = sweep_order_[j - 1];
+      sweep_order_[j] = geom;
+    }
   }
   for (std::size_t i = 0; i < sweep_order_.size(); ++i) {
     const Aabb& box = aabbs_[static_cast<std::size_t>(sweep_order_[i])];
     for (std::size_t j = i + 1; j < sweep_order_.size(); ++j) {
       const Aabb& other = aabbs_[static_cast<std::size_t>(sweep_order_[j])];
-      if (other.min.x() > box.max.x()) break;  // and so are all that follow
+      if (other.min(axis) > box.max(axis)) break;  // and so are all that follow
       if (!box.overlaps(other)) continue;
       const int a = std::min(sweep_order_[i], sweep_order_[j]);
       const int b = std::max(sweep_order_[i], sweep_order_[j]);
