@@ -332,6 +332,11 @@ class ContactProblem {
   // span from its trees for the rows in use.
   void set_row_dof_spans();
 
+  // For a many-tree problem, whose J, S and G are cleared only where they were written: zeroes
+  // the rows of J and S and the rows and columns of G from the highest row used before up to
+  // `rows` (the buffers start uninitialised).
+  void zero_new_rows(int rows);
+
   // Zeroes G where the last assemble of a many-tree problem wrote it: the diagonal blocks of its
   // islands (the whole block of its rows when it had one island). Call before find_islands.
   void clear_island_blocks();
@@ -386,6 +391,7 @@ class ContactProblem {
   std::vector<int> row_end_dof_;          // (rows) one past its last dof
   int spanned_rows_ = 0;                  // rows whose spans J and S hold; set_row_dof_spans
   int delassus_rows_ = 0;                 // rows of G that tree_delassus filled last; clear_island_blocks
+  int zeroed_rows_ = 0;                   // rows of J and S, and of G's leading block, zeroed so far; zero_new_rows
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of J, then of S; tree_delassus
   int active_contacts_ = 0;
   int restitution_contacts_ = 0;

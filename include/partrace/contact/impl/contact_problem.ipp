@@ -16,10 +16,12 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
   remembered_contacts_.reserve(contact_capacity_);
   remembered_limits_.reserve(limit_capacity_);
   const int rows = row_capacity();
-  jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
-  scaled_jacobian_ = Eigen::MatrixXd::Zero(rows, nv_);
+  // Left uninitialised: each assemble zeroes what it uses (see zero_new_rows), so a large capacity
+  // costs address space rather than memory and time.
+  jacobian_.resize(rows, nv_);
+  scaled_jacobian_.resize(rows, nv_);
   velocity_change_ = Eigen::VectorXd::Zero(nv_);
-  delassus_ = Eigen::MatrixXd::Zero(rows, rows);
+  delassus_.resize(rows, rows);
   free_row_velocity_ = Eigen::VectorXd::Zero(rows);
   target_ = Eigen::VectorXd::Zero(rows);
   impulse_ = Eigen::VectorXd::Zero(rows);
@@ -45,7 +47,7 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
     island_rows_.resize(static_cast<std::size_t>(rows));
     tree_row_offsets_.resize(trees + 1);
     tree_rows_.resize(2 * static_cast<std::size_t>(rows));  // a contact's rows hang from at most two trees
-    tree_scaled_rows_ = decltype(tree_scaled_rows_)::Zero(rows, nv_);
+    tree_scaled_rows_.resize(rows, nv_);  // written before it is read; tree_delassus
     row_first_dof_.resize(static_cast<std::size_t>(rows));
     row_end_dof_.resize(static_cast<std::size_t>(rows));
   }
@@ -62,7 +64,7 @@ PARTRACE_DECL ContactProblem::ContactProblem(const ContactProblem& whole, Island
   remembered_contacts_.reserve(contact_capacity_);
   remembered_limits_.reserve(limit_capacity_);
   const int rows = row_capacity();
-  delassus_ = Eigen::MatrixXd::Zero(rows, rows);
+  delassus_.resize(rows, rows);  // load_island writes each island's block before a solver reads it
   free_row_velocity_ = Eigen::VectorXd::Zero(rows);
   target_ = Eigen::VectorXd::Zero(rows);
   impulse_ = Eigen::VectorXd::Zero(rows);
@@ -215,6 +217,17 @@ PARTRACE_DECL void ContactProblem::set_row_dof_spans() {
     }
   }
   spanned_rows_ = row_count();
+  zero_new_rows(spanned_rows_);
+}
+
+PARTRACE_DECL void ContactProblem::zero_new_rows(int rows) {
+  if (rows <= zeroed_rows_) return;
+  const int added = rows - zeroed_rows_;
+  jacobian_.middleRows(zeroed_rows_, added).setZero();
+  scaled_jacobian_.middleRows(zeroed_rows_, added).setZero();
+  delassus_.block(0, zeroed_rows_, rows, added).setZero();
+  delassus_.block(zeroed_rows_, 0, added, zeroed_rows_).setZero();
+  zeroed_rows_ = rows;
 }
 
 PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data& data) {
