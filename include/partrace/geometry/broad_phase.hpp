@@ -18,7 +18,7 @@ namespace partrace::geometry {
 ///
 /// A model with few candidate pairs per geom (a robot's filtered list) has every candidate pair
 /// tested. One with many (a scene of many free bodies, where every shape may meet every other:
-/// 22 humanoids give some 90,000 pairs over 440 geoms) is swept and pruned instead: along the
+/// 22 humanoids give some 87,000 pairs over 420 geoms) is swept and pruned instead: along the
 /// axis over which the boxes' centres spread the most, the geoms are kept sorted by the lower
 /// bound of their boxes (an insertion sort from the last update's order, nearly linear while the
 /// bodies move a little per step), each geom is tested against the ones that follow it until
