@@ -12,6 +12,7 @@
 #include <boost/numeric/odeint/integrate/integrate_const.hpp>
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -295,13 +296,28 @@ TEST_CASE("contact islands: two stacks apart are two islands, each solved as if 
   const State by_lemke = run(whole_problem, both.start, 300);
   CHECK((by_lemke.q - by_islands.q).cwiseAbs().maxCoeff() < 1e-9);
   // G, formed tree by tree, is J M^-1 J^T (from a dense factorisation of M, independently) plus
-  // the regularisation on its diagonal (measured: 5e-16 of its largest entry apart).
-  const contact::ContactProblem& problem = island_solver.contact_problem();
-  const Eigen::MatrixXd J = problem.jacobian();
-  const Eigen::MatrixXd dense = J * island_solver.data().mass_matrix.ldlt().solve(J.transpose());
-  Eigen::MatrixXd formed = problem.delassus();
-  formed.diagonal() -= problem.regularization();
-  CHECK((formed - dense).cwiseAbs().maxCoeff() <= 1e-12 * dense.cwiseAbs().maxCoeff());
+  // the regularisation on its diagonal (measured: 5e-16 of its largest entry apart), at every
+  // step of a fresh run: the upper boxes land, so rows change hands between trees and islands,
+  // and J and G are cleared only where the last step wrote them. A stale entry of J outside its
+  // row's trees, or of G outside its islands' blocks, would show here.
+  TimeStepper<> checked(both.world);
+  State x_checked = both.start;
+  Unactuated passive_checked;
+  double worst = 0.0;
+  int most_rows = 0;
+  for (int k = 0; k < 300; ++k) {
+    REQUIRE(checked.step(passive_checked, x_checked, k * dt, dt) == StepStatus::ok);
+    const contact::ContactProblem& problem = checked.contact_problem();
+    if (problem.row_count() == 0) continue;
+    const Eigen::MatrixXd J = problem.jacobian();
+    const Eigen::MatrixXd dense = J * checked.data().mass_matrix.ldlt().solve(J.transpose());
+    Eigen::MatrixXd formed = problem.delassus();
+    formed.diagonal() -= problem.regularization();
+    worst = std::max(worst, (formed - dense).cwiseAbs().maxCoeff() / dense.cwiseAbs().maxCoeff());
+    most_rows = std::max(most_rows, problem.row_count());
+  }
+  CHECK(worst <= 1e-12);
+  CHECK(most_rows >= 48);  // both stacks' contacts were in play
   // The first stack moves as it does with no second stack: G's blocks are formed and solved
   // apart, so at most rounding differs.
   const State by_itself = run(single, alone.start, 300);

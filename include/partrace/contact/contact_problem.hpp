@@ -48,7 +48,10 @@
 /// *dof span*, from the first tree's first dof to the last one's end): `assemble` clears and
 /// fills only those, and the products with J and S (`set_free_velocity`, `apply`,
 /// `row_velocity`) run over them, so a scene of 22 humanoids (594 dofs, a few hundred rows of 27
-/// dofs each) never touches the dense rows x nv buffers as a whole.
+/// dofs each) never touches the dense rows x nv buffers as a whole. G is likewise cleared only on
+/// the diagonal blocks of the last assemble's islands, and the buffers start uninitialised, each
+/// row zeroed when the contact count first reaches it: a large contact capacity costs address
+/// space, not memory.
 ///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
@@ -243,8 +246,10 @@ class ContactProblem {
     if (has_row_dof_spans()) {
       velocity_change_.setZero();
       for (int row = 0; row < row_count(); ++row) {
+        if (impulse_(row) == 0.0) continue;
         const int first = row_first_dof_[row];
-        if (impulse_(row) != 0.0) velocity_change_.segment(first, row_end_dof_[row] - first) += impulse_(row) * scaled_jacobian_.row(row).segment(first, row_end_dof_[row] - first).transpose();
+        const int span = row_end_dof_[row] - first;
+        velocity_change_.segment(first, span) += impulse_(row) * scaled_jacobian_.row(row).segment(first, span).transpose();
       }
     } else {
       multiply(velocity_change_, scaled_jacobian_.topRows(row_count()).transpose(), impulse_.head(row_count()));
