@@ -67,6 +67,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -206,12 +207,7 @@ class ContactProblem {
   /// sliding velocity (see the file comment). Needs assemble.
   template <typename Vector>
   void set_free_velocity(const Eigen::MatrixBase<Vector>& free_velocity, double h, bool with_restitution = true) {
-    const int rows = row_count();
-    if (has_row_dof_spans()) {
-      for (int row = 0; row < rows; ++row) free_row_velocity_(row) = row_velocity(row, free_velocity);
-    } else {
-      multiply(free_row_velocity_.head(rows), jacobian_.topRows(rows), free_velocity);
-    }
+    multiply_jacobian(free_row_velocity_.head(row_count()), free_velocity);
     restitution_contacts_ = 0;
     for (int l = 0; l < limit_count(); ++l) target_(l) = normal_target(limits_[l].distance, velocity_before_(l), 0.0, h);
     for (int c = 0; c < contact_count(); ++c) {
@@ -275,12 +271,10 @@ class ContactProblem {
     if (island_count() > 1) {
       // G is block diagonal over the islands.
       for (int island = 0; island < island_count(); ++island) {
-        const int* island_rows = island_rows_.data() + island_row_offsets_[island];
-        const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
-        for (int i = 0; i < count; ++i) {
-          double velocity = free_row_velocity_(island_rows[i]);
-          for (int j = 0; j < count; ++j) velocity += delassus_(island_rows[i], island_rows[j]) * impulse_(island_rows[j]);
-          out(island_rows[i]) = velocity;
+        for (const int i : island_rows(island)) {
+          double velocity = free_row_velocity_(i);
+          for (const int j : island_rows(island)) velocity += delassus_(i, j) * impulse_(j);
+          out(i) = velocity;
         }
       }
       return;
@@ -332,6 +326,22 @@ class ContactProblem {
 
   // True for a model of several trees, whose rows keep dof spans (see the file comment).
   bool has_row_dof_spans() const { return !row_first_dof_.empty(); }
+
+  // The rows of island `island`, ascending (find_islands fills them when there are several).
+  std::span<const int> island_rows(int island) const {
+    const int first = island_row_offsets_[island];
+    return {island_rows_.data() + first, static_cast<std::size_t>(island_row_offsets_[island + 1] - first)};
+  }
+
+  // out = J v, over the rows' dof spans for a many-tree problem.
+  template <typename Out, typename Vector>
+  void multiply_jacobian(Out&& out, const Vector& v) const {
+    if (has_row_dof_spans()) {
+      for (int row = 0; row < row_count(); ++row) out(row) = row_velocity(row, v);
+    } else {
+      multiply(out, jacobian_.topRows(row_count()), v);
+    }
+  }
 
   // Clears J and S over the dof spans of the rows the last assemble filled, and sets each row's
   // span from its trees for the rows in use.

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <compare>
 #include <cstdint>
 #include <span>
 #include <sstream>
@@ -40,12 +41,14 @@ struct Geom {
   std::uint32_t mask = 0xffffffff;  ///< bits of the groups this geom collides with
 };
 
-/// Two geoms, by index into `CollisionModel::geoms()`, with `a < b`.
+/// Two geoms, by index into `CollisionModel::geoms()`, with `a < b`. Pairs order by `a`, then
+/// `b`: the order of `CollisionModel::candidate_pairs()`.
 struct GeomPair {
   int a = 0;
   int b = 0;
 
   friend bool operator==(const GeomPair&, const GeomPair&) = default;
+  friend auto operator<=>(const GeomPair&, const GeomPair&) = default;
 };
 
 /// The geoms of a Model and its environment, and the candidate pairs the broad phase examines.

@@ -193,8 +193,9 @@ PARTRACE_DECL void ContactProblem::find_islands() {
 PARTRACE_DECL void ContactProblem::set_row_dof_spans() {
   for (int row = 0; row < spanned_rows_; ++row) {
     const int first = row_first_dof_[row];
-    jacobian_.row(row).segment(first, row_end_dof_[row] - first).setZero();
-    scaled_jacobian_.row(row).segment(first, row_end_dof_[row] - first).setZero();
+    const int span = row_end_dof_[row] - first;
+    jacobian_.row(row).segment(first, span).setZero();
+    scaled_jacobian_.row(row).segment(first, span).setZero();
   }
   for (int l = 0; l < limit_count(); ++l) {
     const int tree = dof_tree_[limits_[l].dof];
@@ -270,10 +271,9 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
   // The lower triangle is filled (each tree's rows ascend); mirror it, within islands when several.
   if (island_count() > 1) {
     for (int island = 0; island < island_count(); ++island) {
-      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
-      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
-      for (int j = 0; j < count; ++j) {
-        for (int i = j + 1; i < count; ++i) G(island_rows[j], island_rows[i]) = G(island_rows[i], island_rows[j]);
+      const std::span<const int> rows_of_island = island_rows(island);
+      for (std::size_t j = 0; j < rows_of_island.size(); ++j) {
+        for (std::size_t i = j + 1; i < rows_of_island.size(); ++i) G(rows_of_island[j], rows_of_island[i]) = G(rows_of_island[i], rows_of_island[j]);
       }
     }
   } else {
@@ -285,10 +285,8 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
 PARTRACE_DECL void ContactProblem::clear_island_blocks() {
   if (island_count() > 1) {
     for (int island = 0; island < island_count(); ++island) {
-      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
-      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
-      for (int j = 0; j < count; ++j) {
-        for (int i = 0; i < count; ++i) delassus_(island_rows[i], island_rows[j]) = 0.0;
+      for (const int j : island_rows(island)) {
+        for (const int i : island_rows(island)) delassus_(i, j) = 0.0;
       }
     }
   } else {
@@ -414,11 +412,7 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
     R.segment<rows_per_contact>(first).setConstant(settings_.regularization * own_scale);
   }
   G.diagonal() += R;
-  if (has_row_dof_spans()) {
-    for (int row = 0; row < rows; ++row) velocity_before_(row) = row_velocity(row, data.v);
-  } else {
-    multiply(velocity_before_.head(rows), J, data.v);
-  }
+  multiply_jacobian(velocity_before_.head(rows), data.v);
 }
 
 PARTRACE_DECL double ContactProblem::impulse_work() const {
@@ -513,11 +507,9 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
     }
     if (island_count() > 1) {
       // Outside its island's rows the contact's rows and columns of G are zero (see tree_delassus).
-      const int island = contact_island_[c];
-      const int* island_rows = island_rows_.data() + island_row_offsets_[island];
-      const int count = island_row_offsets_[island + 1] - island_row_offsets_[island];
-      for (int k = 0; k < count; ++k) rotate(delassus_.row(first).segment<1>(island_rows[k]), delassus_.row(second).segment<1>(island_rows[k]));
-      for (int k = 0; k < count; ++k) rotate(delassus_.col(first).segment<1>(island_rows[k]), delassus_.col(second).segment<1>(island_rows[k]));
+      const std::span<const int> rows_of_island = island_rows(contact_island_[c]);
+      for (const int row : rows_of_island) rotate(delassus_.row(first).segment<1>(row), delassus_.row(second).segment<1>(row));
+      for (const int row : rows_of_island) rotate(delassus_.col(first).segment<1>(row), delassus_.col(second).segment<1>(row));
     } else {
       rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
       rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));

@@ -74,8 +74,7 @@ PARTRACE_DECL void BroadPhase::sweep_and_prune(const std::vector<GeomPair>& cand
       if (is_candidate(candidates, a, b)) overlapping_pairs_.push_back({a, b});
     }
   }
-  std::sort(overlapping_pairs_.begin(), overlapping_pairs_.end(),
-            [](const GeomPair& x, const GeomPair& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  std::sort(overlapping_pairs_.begin(), overlapping_pairs_.end());  // into candidate order
 }
 
 PARTRACE_DECL const std::vector<GeomPair>& BroadPhase::update(const CollisionModel& model, std::span<const Transform> geom_poses,

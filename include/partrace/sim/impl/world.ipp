@@ -42,9 +42,7 @@ PARTRACE_DECL void World::set_pair_material(std::string_view a, std::string_view
 PARTRACE_DECL int World::pair_index(int a, int b) const {
   const geometry::GeomPair key = a < b ? geometry::GeomPair{a, b} : geometry::GeomPair{b, a};
   const auto& pairs = collision_.candidate_pairs();
-  const auto found = std::lower_bound(pairs.begin(), pairs.end(), key, [](const geometry::GeomPair& x, const geometry::GeomPair& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
+  const auto found = std::lower_bound(pairs.begin(), pairs.end(), key);
   return found != pairs.end() && *found == key ? static_cast<int>(found - pairs.begin()) : -1;
 }
 
