@@ -2,8 +2,13 @@
 // flight, for passive-walker particles (each searches its own walking cycle, then walks). Prints
 // one JSON object per line:
 //
-//   {"threads", "particles", "duration", "wall_s", "particles_per_second", "mean_simulated_s", "steps_per_second"}   (per thread count)
-//   {"parallel_efficiency"}                                   rate(2 threads) / (2 rate(1 thread))
+//   {"threads", "repetition", "particles", "duration", "wall_s", "particles_per_second", "mean_simulated_s", "steps_per_second"}
+//   {"parallel_efficiency", "parallel_efficiency_spread", "repetitions"}
+//
+// The one-thread and two-thread runs alternate (1, 2, 1, 2, ...; --repetitions pairs), so that a
+// drift of the machine's speed, which on a shared VM can be tens of percent over minutes, falls on
+// both alike: each pair gives rate(2 threads) / (2 rate(1 thread)), and the median over the pairs
+// is reported with their spread [lowest, highest].
 //   {"particles_in_flight", "peak_bytes_per_particle", "trace_bytes_per_particle", "peak_bytes_per_particle_without_trace"}
 //
 // Memory: the process's resident high-water mark (VmHWM, /proc/self/status) above its resident
@@ -11,7 +16,7 @@
 // it includes their traces, whose size is printed beside it and taken off in the last figure
 // (issue 14's target: at most 256 KiB per particle in flight, its trace aside).
 //
-//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration UNITS] [--help]
+//   build/release/benchmarks/ensemble_scaling [--particles N] [--duration UNITS] [--repetitions R] [--help]
 
 #include <partrace/partrace.hpp>
 #include <partrace/robots/walker/walker.hpp>
@@ -26,6 +31,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace {
 
@@ -64,8 +70,8 @@ double trace_bytes(const Trace& trace) {
                              sizeof(TraceEvent) * trace.events.size());
 }
 
-/// Particles per second of `ensemble` on `threads` threads; prints its JSON line.
-double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, double duration, double time_step) {
+/// Particles per second of `ensemble` on `threads` threads in its `repetition`-th run; prints its JSON line.
+double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, int repetition, double duration, double time_step) {
   Execution execution;
   execution.threads = threads;
   const auto start = std::chrono::steady_clock::now();
@@ -75,9 +81,9 @@ double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, doubl
   for (const Trace& trace : traces) simulated += trace.end_time;
   const double rate = static_cast<double>(traces.size()) / wall;
   std::printf(
-      "{\"threads\": %d, \"particles\": %zu, \"duration\": %g, \"wall_s\": %.3f, \"particles_per_second\": %.2f, "
+      "{\"threads\": %d, \"repetition\": %d, \"particles\": %zu, \"duration\": %g, \"wall_s\": %.3f, \"particles_per_second\": %.2f, "
       "\"mean_simulated_s\": %.3f, \"steps_per_second\": %.0f}\n",
-      threads, traces.size(), duration, wall, rate, simulated / static_cast<double>(traces.size()), simulated / time_step / wall);
+      threads, repetition, traces.size(), duration, wall, rate, simulated / static_cast<double>(traces.size()), simulated / time_step / wall);
   std::fflush(stdout);
   return rate;
 }
@@ -87,7 +93,10 @@ double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, doubl
 int main(int argc, char** argv) {
   std::size_t particles = 40;
   double duration = 10.0;  // time units (sqrt(l/g)) per particle
-  const char* usage = "usage: ensemble_scaling [--particles N (>= 2, default 40)] [--duration UNITS (> 0, default 10)] [--help]\n";
+  int repetitions = 3;     // alternating pairs of one-thread and two-thread runs
+  const char* usage =
+      "usage: ensemble_scaling [--particles N (>= 2, default 40)] [--duration UNITS (> 0, default 10)] [--repetitions R (>= 1, default 3)] "
+      "[--help]\n";
   for (int i = 1; i < argc; ++i) {
     const std::string_view option = argv[i];
     if (option == "--help") {
@@ -102,6 +111,9 @@ int main(int argc, char** argv) {
     } else if (option == "--duration" && i + 1 < argc) {
       const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), duration);
       good = error == std::errc() && end == value.data() + value.size() && std::isfinite(duration) && duration > 0.0;
+    } else if (option == "--repetitions" && i + 1 < argc) {
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), repetitions);
+      good = error == std::errc() && end == value.data() + value.size() && repetitions >= 1;
     }
     if (!good) {
       std::fprintf(stderr, "ensemble_scaling: bad option or value at '%s'\n%s", argv[i], usage);
@@ -122,9 +134,17 @@ int main(int argc, char** argv) {
 
     const Ensemble<WalkerParticle> ensemble = make_ensemble(particles, duration);
     const double time_step = ensemble.groups().front().particle.options().time_step;
-    const double one_thread = measure_rate(ensemble, 1, duration, time_step);
-    const double two_threads = measure_rate(ensemble, 2, duration, time_step);
-    std::printf("{\"parallel_efficiency\": %.3f}\n", two_threads / (2.0 * one_thread));
+    std::vector<double> efficiencies;
+    for (int repetition = 0; repetition < repetitions; ++repetition) {
+      const double one_thread = measure_rate(ensemble, 1, repetition, duration, time_step);
+      const double two_threads = measure_rate(ensemble, 2, repetition, duration, time_step);
+      efficiencies.push_back(two_threads / (2.0 * one_thread));
+    }
+    std::sort(efficiencies.begin(), efficiencies.end());
+    const std::size_t middle = efficiencies.size() / 2;
+    const double median = efficiencies.size() % 2 == 1 ? efficiencies[middle] : 0.5 * (efficiencies[middle - 1] + efficiencies[middle]);
+    std::printf("{\"parallel_efficiency\": %.3f, \"parallel_efficiency_spread\": [%.3f, %.3f], \"repetitions\": %d}\n", median,
+                efficiencies.front(), efficiencies.back(), repetitions);
     const double per_particle = std::max(0.0, peak - resident_before) / in_flight;
     std::printf(
         "{\"particles_in_flight\": %d, \"peak_bytes_per_particle\": %.0f, \"trace_bytes_per_particle\": %.0f, "

@@ -39,6 +39,7 @@
 #include <partrace/multibody/configuration.hpp>
 #include <partrace/multibody/forward_dynamics.hpp>
 #include <partrace/multibody/midpoint_velocity.hpp>
+#include <partrace/sim/pair_mode_recorder.hpp>
 #include <partrace/sim/state.hpp>
 #include <partrace/sim/step_status.hpp>
 #include <partrace/sim/stepper_statistics.hpp>
@@ -83,14 +84,12 @@ class TimeStepper {
         solver_(problem_),
         broad_phase_(world.collision()),
         time_of_impact_(world.model()),
-        tracker_(static_cast<int>(world.collision().candidate_pairs().size())),
+        modes_(static_cast<int>(world.collision().candidate_pairs().size()), problem_.row_capacity()),
         geom_poses_(world.collision().geom_count()),
         geom_speed_(world.collision().geom_count(), 0.0),
         twist_(world.model().bodies.size(), Vector6::Zero()),
         pair_distance_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
         pair_approach_(world.collision().candidate_pairs().size(), std::numeric_limits<double>::infinity()),
-        pair_modes_(world.collision().candidate_pairs().size()),
-        pair_strongest_(world.collision().candidate_pairs().size(), -std::numeric_limits<double>::infinity()),
         tau_(Eigen::VectorXd::Zero(world.model().nv)),
         applied_force_(Eigen::VectorXd::Zero(world.model().nv)),
         free_acceleration_(Eigen::VectorXd::Zero(world.model().nv)),
@@ -98,7 +97,6 @@ class TimeStepper {
         velocity_next_(Eigen::VectorXd::Zero(world.model().nv)),
         midpoint_piece_start_(Eigen::VectorXd::Zero(world.model().nv)),
         q_next_(Eigen::VectorXd::Zero(world.model().nq)),
-        row_velocity_(Eigen::VectorXd::Zero(problem_.row_capacity())),
         elastic_impulse_(Eigen::VectorXd::Zero(problem_.row_capacity())) {
     touched_pairs_.reserve(world.collision().candidate_pairs().size());
     step_normal_impulse_.assign(static_cast<std::size_t>(world.collision().geom_count()), 0.0);
@@ -158,7 +156,7 @@ class TimeStepper {
   const StepperStatistics& statistics() const { return statistics_; }           ///< counters
   const std::string& failure_detail() const { return failure_detail_; }         ///< what the last failure was about
   /// The contact mode of candidate pair `pair` after the last mini-step.
-  const contact::PairMode& pair_mode(int pair) const { return tracker_.mode(pair); }
+  const contact::PairMode& pair_mode(int pair) const { return modes_.mode(pair); }
 
  private:
   template <typename System>
@@ -197,7 +195,7 @@ class TimeStepper {
   // True when `pair` touched in the last mini-step and now rests within resting_gap touch
   // distances with a plastic material: its speculative points join the first solve.
   bool lands_on_speculative_points(int pair) const {
-    return tracker_.mode(pair).touching && pair_distance_[pair] <= resting_gap * world_.settings().touch_distance &&
+    return modes_.mode(pair).touching && pair_distance_[pair] <= resting_gap * world_.settings().touch_distance &&
            world_.pair_material(pair).restitution == 0.0;
   }
 
@@ -491,10 +489,10 @@ class TimeStepper {
     if (!q_next_.allFinite() || !velocity_next_.allFinite()) {
       return fail(StepStatus::non_finite_state, "the step produced a non-finite state");
     }
-    record_modes(h);
+    modes_.record(problem_, touched_pairs_, world_.settings(), h);
     const auto& pairs = world_.collision().candidate_pairs();
     const auto& geoms = world_.collision().geoms();
-    statistics_.events += tracker_.finish_step(
+    statistics_.events += modes_.finish_step(
         time,
         [&](int pair, contact::ContactEvent& event) {
           event.geom_a = pairs[pair].a;
@@ -515,44 +513,6 @@ class TimeStepper {
     }
     ++statistics_.substeps;
     return StepStatus::ok;
-  }
-
-  // Summarises each pair's contact points into a mode for the event tracker.
-  void record_modes(double h) {
-    const contact::ContactSettings& settings = world_.settings();
-    tracker_.begin_step();
-    auto row_velocity = row_velocity_.head(problem_.row_count());
-    if (problem_.row_count() > 0) problem_.row_velocity_after(row_velocity);
-    const auto impulse = std::as_const(problem_).impulse();
-    const auto& contacts = problem_.contacts();
-    for (const int pair : touched_pairs_) {
-      pair_modes_[pair] = contact::PairMode{};
-      pair_strongest_[pair] = -std::numeric_limits<double>::infinity();
-    }
-    for (int c = 0; c < problem_.contact_count(); ++c) {
-      const int row = problem_.normal_row(c);
-      const contact::ContactConstraint& point = contacts[c];
-      contact::PairMode& mode = pair_modes_[point.pair];
-      const double normal_impulse = std::max(impulse(row), 0.0);
-      const bool loaded = normal_impulse > settings.impulse_threshold;
-      // Touching: carrying load, or within the touch distance now and still at the end of the step.
-      if (loaded || std::max(point.distance, point.distance + h * row_velocity(row)) <= settings.touch_distance) mode.touching = true;
-      const int tangent = problem_.tangent_row(c);
-      const double slip_squared = row_velocity(tangent) * row_velocity(tangent) + row_velocity(tangent + 1) * row_velocity(tangent + 1);
-      if (loaded && slip_squared > settings.slip_speed * settings.slip_speed) mode.sliding = true;
-      // The point: impulse-weighted once loaded; the strongest (or, unloaded, the deepest) sets the normal.
-      const double strength = loaded ? normal_impulse : -1.0 - point.distance;
-      if (strength > pair_strongest_[point.pair]) {
-        pair_strongest_[point.pair] = strength;
-        mode.normal = point.normal;
-        if (mode.impulse == 0.0) mode.point = point.position;
-      }
-      if (loaded) {
-        mode.point = (mode.point * mode.impulse + point.position * normal_impulse) / (mode.impulse + normal_impulse);
-        mode.impulse += normal_impulse;
-      }
-    }
-    for (const int pair : touched_pairs_) tracker_.report(pair, pair_modes_[pair]);
   }
 
   StepStatus fail(StepStatus status, std::string detail) {
@@ -587,16 +547,14 @@ class TimeStepper {
   geometry::BroadPhase broad_phase_;
   geometry::ContactManifold manifold_;
   geometry::TimeOfImpact time_of_impact_;
-  contact::ContactEventTracker tracker_;
+  PairModeRecorder modes_;
   std::vector<Transform> geom_poses_;     // (geoms) X_WG; collide
   std::vector<double> geom_speed_;        // (geoms) speed bounds along v+, m/s; earliest_impact
   std::vector<Vector6> twist_;            // (bodies) body twists along v+, body frame; earliest_impact
   std::vector<double> pair_distance_;     // (candidate pairs) closest contact distance this mini-step, m; collide
   std::vector<int> touched_pairs_;        // pairs with contact points this mini-step; collide
   std::vector<double> pair_approach_;     // (candidate pairs) least normal velocity of the pair's points along v+, m/s; earliest_impact
-  std::vector<contact::PairMode> pair_modes_;  // (candidate pairs) mode summary; record_modes
   std::vector<double> step_normal_impulse_;  // (geoms) normal impulse over the current step's mini-steps, N s
-  std::vector<double> pair_strongest_;    // (candidate pairs) strength of the point setting the normal; record_modes
   int touching_contacts_ = 0;             // contacts within the touch distance, ordered first; collide
   Eigen::VectorXd tau_;                   // (nv) actuation; actuate
   Eigen::VectorXd applied_force_;         // (nv) tau + passive; actuate
@@ -606,7 +564,6 @@ class TimeStepper {
   Eigen::VectorXd velocity_next_;         // (nv) v+ ; solve
   Eigen::VectorXd midpoint_piece_start_;  // (nv) velocity at a mid-velocity sub-interval's start; free_velocity
   Eigen::VectorXd q_next_;                // (nq) configuration after the mini-step; integrate_and_record
-  Eigen::VectorXd row_velocity_;          // (rows) constraint-row velocities after the impulses; record_modes
   Eigen::VectorXd elastic_impulse_;       // (rows) the elastic answer while an impact is solved again inelastically; solve
   StepperStatistics statistics_;
   std::string failure_detail_;
