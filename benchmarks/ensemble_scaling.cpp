@@ -2,13 +2,16 @@
 // flight, for passive-walker particles (each searches its own walking cycle, then walks). Prints
 // one JSON object per line:
 //
-//   {"threads", "repetition", "particles", "duration", "wall_s", "particles_per_second", "mean_simulated_s", "steps_per_second"}
+//   {"threads", "repetition", "particles", "duration", "wall_s", "cpu_s", "busy", "particles_per_second", "mean_simulated_s", "steps_per_second"}
 //   {"parallel_efficiency", "parallel_efficiency_spread", "repetitions"}
 //
 // The one-thread and two-thread runs alternate (1, 2, 1, 2, ...; --repetitions pairs), so that a
 // drift of the machine's speed, which on a shared VM can be tens of percent over minutes, falls on
 // both alike: each pair gives rate(2 threads) / (2 rate(1 thread)), and the median over the pairs
-// is reported with their spread [lowest, highest].
+// is reported with their spread [lowest, highest]. `cpu_s` is the process's user and system time
+// in the run and `busy` = cpu_s / (threads wall_s), the share of the threads' time spent working:
+// below 1 where a thread waits (the ensemble's last particles), while a two-thread cpu_s above the
+// one-thread one is work that running side by side added (shared caches, memory).
 //   {"particles_in_flight", "peak_bytes_per_particle", "trace_bytes_per_particle", "peak_bytes_per_particle_without_trace"}
 //
 // Memory: the process's resident high-water mark (VmHWM, /proc/self/status) above its resident
@@ -31,6 +34,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <sys/resource.h>
 #include <vector>
 
 namespace {
@@ -64,6 +68,14 @@ double status_bytes(const std::string& field) {
   throw std::runtime_error("ensemble_scaling: /proc/self/status has no " + field);
 }
 
+/// User plus system CPU time of the process so far (s).
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 /// Bytes held by the telemetry, events and final state of `trace`.
 double trace_bytes(const Trace& trace) {
   return static_cast<double>(sizeof(double) * (trace.telemetry.times.size() + trace.telemetry.values.size() + trace.final_state.size()) +
@@ -74,16 +86,18 @@ double trace_bytes(const Trace& trace) {
 double measure_rate(const Ensemble<WalkerParticle>& ensemble, int threads, int repetition, double duration, double time_step) {
   Execution execution;
   execution.threads = threads;
+  const double cpu_before = process_cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Trace> traces = ensemble.run(execution);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = process_cpu_seconds() - cpu_before;
   double simulated = 0.0;  // time units, over all particles: a walker that falls ends early
   for (const Trace& trace : traces) simulated += trace.end_time;
   const double rate = static_cast<double>(traces.size()) / wall;
   std::printf(
-      "{\"threads\": %d, \"repetition\": %d, \"particles\": %zu, \"duration\": %g, \"wall_s\": %.3f, \"particles_per_second\": %.2f, "
+      "{\"threads\": %d, \"repetition\": %d, \"particles\": %zu, \"duration\": %g, \"wall_s\": %.3f, \"cpu_s\": %.3f, \"busy\": %.3f, \"particles_per_second\": %.2f, "
       "\"mean_simulated_s\": %.3f, \"steps_per_second\": %.0f}\n",
-      threads, repetition, traces.size(), duration, wall, rate, simulated / static_cast<double>(traces.size()), simulated / time_step / wall);
+      threads, repetition, traces.size(), duration, wall, cpu, cpu / (threads * wall), rate, simulated / static_cast<double>(traces.size()), simulated / time_step / wall);
   std::fflush(stdout);
   return rate;
 }
