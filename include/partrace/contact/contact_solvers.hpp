@@ -196,18 +196,23 @@ class PgsContactSolver {
     return false;
   }
 
-  // The active-set solve with the modes read off the current impulses, then with every loaded
-  // contact sticking (see the class comment).
+  // The active-set solve with the modes read off the current impulses, then, if some contact
+  // slid in those modes, with every loaded contact sticking (see the class comment); when none
+  // slid the two are the same system. Over 800 steps of MuJoCo's humanoid, 59 of 1105 first
+  // solves failed with every contact sticking already.
   template <typename Offset>
   bool active_set_solves(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
-    return active_set_solve(problem, b, stopping_impulse, residual, false) || active_set_solve(problem, b, stopping_impulse, residual, true);
+    bool some_slid = false;
+    return active_set_solve(problem, b, stopping_impulse, residual, false, some_slid) ||
+           (some_slid && active_set_solve(problem, b, stopping_impulse, residual, true, some_slid));
   }
 
   // One active-set solve from the current impulses (every loaded contact taken as sticking when
   // `all_stick`); on success they hold its answer and `residual` its residual, else they are left
-  // as they were.
+  // as they were. `some_slid` says whether a contact slid in the modes solved for.
   template <typename Offset>
-  bool active_set_solve(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual, bool all_stick) {
+  bool active_set_solve(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual, bool all_stick,
+                        bool& some_slid) {
     const int rows = problem.active_row_count();
     const int nl = problem.limit_count();
     const int nc = problem.active_contact_count();
@@ -281,6 +286,7 @@ class PgsContactSolver {
       }
     };
     read_modes(false);
+    some_slid = sliding;
     if (sliding) read_modes(true);
     if (!(sliding ? solve_in_place(A, y) : solve_held_rows(G, held, y))) return false;
     auto guess = guess_.head(rows);
