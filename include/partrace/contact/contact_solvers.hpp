@@ -199,12 +199,55 @@ class PgsContactSolver {
   // The active-set solve with the modes read off the current impulses, then, if some contact
   // slid in those modes, with every loaded contact sticking (see the class comment); when none
   // slid the two are the same system. Over 800 steps of MuJoCo's humanoid, 59 of 1105 first
-  // solves failed with every contact sticking already.
+  // solves failed with every contact sticking already. A problem of more than
+  // iterated_mode_rows rows then iterates on the modes (iterate_modes).
   template <typename Offset>
   bool active_set_solves(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
     bool some_slid = false;
-    return active_set_solve(problem, b, stopping_impulse, residual, false, some_slid) ||
-           (some_slid && active_set_solve(problem, b, stopping_impulse, residual, true, some_slid));
+    if (active_set_solve(problem, b, stopping_impulse, residual, false, some_slid)) return true;
+    const int rows = problem.active_row_count();
+    const bool iterate = rows > iterated_mode_rows;
+    if (iterate) mode_answer_.head(rows) = mode_rhs_.head(rows);
+    if (some_slid && active_set_solve(problem, b, stopping_impulse, residual, true, some_slid)) return true;
+    return iterate && iterate_modes(problem, b, stopping_impulse, residual);
+  }
+
+  // Up to mode_iterations active-set solves, each with the modes read off the last one's answer
+  // (in mode_answer_) made admissible: a negative normal impulse is zero (the contact apart),
+  // unless its row is approaching, when it is held (loaded by a token impulse); a friction outside
+  // its polygon is projected onto it (the contact slides at that vertex or edge). On the 21-box
+  // pyramid, whose ~450 rows the sweeps had to settle on every step, this answered every solve of
+  // its first 30 steps with the exact complementarity answer, none by sweeps. On failure the
+  // impulses are left as they were.
+  template <typename Offset>
+  bool iterate_modes(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
+    const int rows = problem.active_row_count();
+    const auto G = problem.active_delassus();
+    auto x = problem.impulse().head(rows);
+    auto before = before_iteration_.head(rows);
+    before = x;
+    auto answer = mode_answer_.head(rows);
+    bool some_slid = false;
+    for (int iteration = 0; iteration < mode_iterations && answer.allFinite(); ++iteration) {
+      for (int l = 0; l < problem.limit_count(); ++l) {
+        if (answer(l) <= 0.0) answer(l) = G.col(l).dot(answer) + b(l) < 0.0 ? token_impulse * stopping_impulse : 0.0;
+      }
+      for (int c = 0; c < problem.active_contact_count(); ++c) {
+        const int row = problem.normal_row(c);
+        const int tangent = problem.tangent_row(c);
+        if (answer(row) <= 0.0) {
+          answer(row) = G.col(row).dot(answer) + b(row) < 0.0 ? token_impulse * stopping_impulse : 0.0;
+          answer.segment<2>(tangent).setZero();
+        } else {
+          answer.segment<2>(tangent) = polygon_.project(answer.segment<2>(tangent), problem.contacts()[c].friction * answer(row));
+        }
+      }
+      x = answer;
+      if (active_set_solve(problem, b, stopping_impulse, residual, false, some_slid)) return true;
+      answer = mode_rhs_.head(rows);  // the inadmissible answer, for the next modes
+    }
+    x = before;
+    return false;
   }
 
   // One active-set solve from the current impulses (every loaded contact taken as sticking when
@@ -416,10 +459,21 @@ class PgsContactSolver {
   // Relative tolerance of reading a contact's mode off a guess, and of the polygon test of an
   // active-set answer (whose sliding friction lies on the polygon up to rounding).
   static constexpr double mode_slack = 1e-9;
+  // Rows above which a failed active-set solve iterates on its modes (iterate_modes), and its
+  // iterations. Smaller problems keep to the sweeps: on MuJoCo's humanoid (26 to 32 rows) the
+  // iteration cut the sweeps from 5171 to 1625 and Lemke's fallbacks from 23 to 6 in 800 steps,
+  // which would change the robot experiments' results, not yet checked against them.
+  static constexpr int iterated_mode_rows = 96;
+  static constexpr int mode_iterations = 6;
+  // Normal impulse, relative to the problem's stopping impulse, that marks an approaching contact
+  // as held when the modes are read off an answer.
+  static constexpr double token_impulse = 1e-9;
 
   Eigen::MatrixXd mode_matrix_;                  // (rows x rows) the active-set system, factorised in place
   Eigen::VectorXd mode_rhs_;                     // (rows) its right-hand side, then its solution
   Eigen::VectorXd guess_;                        // (rows) the impulses before an active-set solve
+  Eigen::VectorXd mode_answer_;                  // (rows) the last inadmissible active-set answer; iterate_modes
+  Eigen::VectorXd before_iteration_;             // (rows) the impulses before iterate_modes
   std::vector<int> held_rows_;                   // (rows) the rows an active-set solve holds still, ascending
 };
 

@@ -141,6 +141,8 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       mode_matrix_(Eigen::MatrixXd::Zero(problem.row_capacity(), problem.row_capacity())),
       mode_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
       guess_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      mode_answer_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      before_iteration_(Eigen::VectorXd::Zero(problem.row_capacity())),
       held_rows_(static_cast<std::size_t>(problem.row_capacity())) {
   if (options_.max_sweeps < 1)
     throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
