@@ -931,3 +931,40 @@ TEST_CASE("mjcf: comparisons with MuJoCo") { MESSAGE("skipped: MuJoCo is not ins
 #endif
 
 }  // namespace test_mjcf
+
+namespace test_mjcf {
+
+// The 21-box pyramid of benchmarks/mujoco/box_pyramid.xml: one island of ~450 rows, statically
+// indeterminate, whose steps the sweeps could not settle (each fell back to the tolerant sweeps).
+// With the active-set solve iterating on its modes (PgsContactSolver::iterate_modes) every solve
+// is answered without a fallback, the boxes stay put, and the ground carries the pyramid's
+// weight: over a step the normal impulse on the ground is m g dt, to 1 %.
+TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight on the ground") {
+  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
+  contact::ContactSettings settings;
+  settings.max_contacts = 384;
+  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  TimeStepper<> stepper(imported.world);
+  const Eigen::VectorXd start = description.default_qpos();
+  State x{start, Eigen::VectorXd::Zero(description.nv())};
+  Unactuated passive;
+  const double dt = description.timestep;
+  const int ground = imported.world.collision().geom_index("ground");
+  std::vector<double> impulse(static_cast<std::size_t>(imported.world.collision().geom_count()));
+  double mass = 0.0;
+  for (const Body& body : imported.world.model().bodies) mass += body.inertia.mass();
+  const long steps = 150;
+  for (long k = 0; k < steps; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+  stepper.normal_impulse_per_geom(impulse);
+  const double weight_impulse = mass * imported.world.model().gravity.norm() * dt;
+  INFO("fallbacks " << stepper.statistics().solver_fallbacks << " of " << stepper.statistics().contact_solves << " solves; ground impulse "
+                    << impulse[static_cast<std::size_t>(ground)] << " N s against m g dt " << weight_impulse);
+  CHECK(stepper.statistics().solver_fallbacks == 0);
+  CHECK(std::abs(impulse[static_cast<std::size_t>(ground)] - weight_impulse) <= 0.01 * weight_impulse);
+  for (const Body& body : imported.world.model().bodies) {
+    const Eigen::Vector3d moved = x.q.segment<3>(body.q_index) - start.segment<3>(body.q_index);
+    CHECK(moved.norm() < 1e-3);
+  }
+}
+
+}  // namespace test_mjcf
