@@ -50,8 +50,13 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
 /// std::runtime_error if the matrix is not positive definite (a degenerate model).
 inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data) {
   Eigen::MatrixXd& H = data.mass_matrix_factor;
-  // Only entries (k, ancestor of k) are ever non-zero; copy the lower triangle.
-  H.triangularView<Eigen::Lower>() = data.mass_matrix.triangularView<Eigen::Lower>();
+  // Only the entries (k, k) and (k, ancestor of k) of either matrix are ever non-zero, so only
+  // they are copied: the rest of the lower triangle (most of it for a model of many trees, such
+  // as 22 humanoids, whose dense copy cost 8 % of a step) stays zero from Data's construction.
+  for (int k = 0; k < model.nv; ++k) {
+    H(k, k) = data.mass_matrix(k, k);
+    for (int i = model.dof_parent[k]; i != -1; i = model.dof_parent[i]) H(k, i) = data.mass_matrix(k, i);
+  }
   for (int k = model.nv - 1; k >= 0; --k) {
     const double pivot = H(k, k);
     if (!(pivot > 0.0) || !std::isfinite(pivot)) {
