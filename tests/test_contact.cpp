@@ -596,6 +596,15 @@ TEST_CASE("bad contact settings and materials throw naming the field") {
   CHECK_THROWS_WITH_AS(ball.world.set_pair_material("ball", "table", {0.5, 0.0}), doctest::Contains("table"), std::invalid_argument);
   ball.world.set_pair_material("ball", "ground", {0.9, 0.3});
   CHECK(ball.world.pair_material(0).friction == 0.9);
+  // By candidate pair index: the same pair, the same checks, and an index out of range named.
+  const int pair = ball.world.pair_index(ball.world.collision().geom_index("ball"), ball.world.collision().geom_index("ground"));
+  REQUIRE(pair == 0);
+  ball.world.set_pair_material(pair, {0.4, 0.2});
+  CHECK(ball.world.pair_material(0).friction == 0.4);
+  CHECK(ball.world.pair_material(0).restitution == 0.2);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material(pair, {0.5, 1.5}), doctest::Contains("'ball', 'ground'"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material(1, {0.5, 0.0}), doctest::Contains("pair index 1"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(ball.world.set_pair_material(-1, {0.5, 0.0}), doctest::Contains("pair index -1"), std::invalid_argument);
 }
 
 TEST_CASE("the step loop allocates nothing") {

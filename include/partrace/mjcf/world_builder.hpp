@@ -197,10 +197,10 @@ inline ImportedWorld build_world(const ModelDescription& description, const cont
   // MuJoCo's pair friction: the larger of the two (World's rule), none when both are frictionless
   // (condim 1); an explicit pair's own friction.
   const auto& candidates = world.collision().candidate_pairs();
-  for (const geometry::GeomPair& pair : candidates) {
-    const GeomDescription& ga = description.geoms[pair.a];
-    const GeomDescription& gb = description.geoms[pair.b];
-    if (std::max(ga.condim, gb.condim) == 1) world.set_pair_material(ga.name, gb.name, {0.0, 0.0});
+  for (std::size_t index = 0; index < candidates.size(); ++index) {
+    const GeomDescription& ga = description.geoms[candidates[index].a];
+    const GeomDescription& gb = description.geoms[candidates[index].b];
+    if (std::max(ga.condim, gb.condim) == 1) world.set_pair_material(static_cast<int>(index), {0.0, 0.0});
   }
   for (const ContactPairDescription& pair : description.contact_pairs) {
     world.set_pair_material(description.geoms[pair.geom_a].name, description.geoms[pair.geom_b].name,

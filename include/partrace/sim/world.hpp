@@ -36,6 +36,12 @@ class World {
   /// out of range.
   void set_pair_material(std::string_view a, std::string_view b, const geometry::Material& material);
 
+  /// Overrides friction and restitution for candidate pair `index` (of
+  /// collision().candidate_pairs(), as pair_index gives it): the same without the two name
+  /// look-ups, for a loader setting many pairs (22 humanoids: thousands). Throws
+  /// std::invalid_argument if the index or the material is out of range.
+  void set_pair_material(int index, const geometry::Material& material);
+
   /// Friction and restitution of candidate pair `index`.
   const geometry::Material& pair_material(int index) const { return pair_materials_[index]; }
 

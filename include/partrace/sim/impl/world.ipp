@@ -27,16 +27,30 @@ PARTRACE_DECL World::World(Model model, geometry::CollisionModel collision, cont
 }
 
 PARTRACE_DECL void World::set_pair_material(std::string_view a, std::string_view b, const geometry::Material& material) {
-  const std::string who = "World::set_pair_material('" + std::string(a) + "', '" + std::string(b) + "')";
+  const int index = pair_index(collision_.geom_index(a), collision_.geom_index(b));
+  if (index < 0) {
+    throw std::invalid_argument("World::set_pair_material('" + std::string(a) + "', '" + std::string(b) +
+                                "'): these geoms never collide (same body, joined, filtered or excluded)");
+  }
+  set_pair_material(index, material);
+}
+
+PARTRACE_DECL void World::set_pair_material(int index, const geometry::Material& material) {
+  const auto who = [&] {
+    const geometry::GeomPair& pair = collision_.candidate_pairs()[static_cast<std::size_t>(index)];
+    return "World::set_pair_material('" + geom_name(pair.a) + "', '" + geom_name(pair.b) + "')";
+  };
+  if (index < 0 || index >= static_cast<int>(pair_materials_.size())) {
+    throw std::invalid_argument("World::set_pair_material: pair index " + std::to_string(index) + " out of range; the world has " +
+                                std::to_string(pair_materials_.size()) + " candidate pairs");
+  }
   if (!(std::isfinite(material.friction) && material.friction >= 0.0)) {
-    throw std::invalid_argument(who + ": friction must be finite and >= 0, got " + std::to_string(material.friction));
+    throw std::invalid_argument(who() + ": friction must be finite and >= 0, got " + std::to_string(material.friction));
   }
   if (!(material.restitution >= 0.0 && material.restitution <= 1.0)) {
-    throw std::invalid_argument(who + ": restitution must be in [0, 1], got " + std::to_string(material.restitution));
+    throw std::invalid_argument(who() + ": restitution must be in [0, 1], got " + std::to_string(material.restitution));
   }
-  const int index = pair_index(collision_.geom_index(a), collision_.geom_index(b));
-  if (index < 0) throw std::invalid_argument(who + ": these geoms never collide (same body, joined, filtered or excluded)");
-  pair_materials_[index] = material;
+  pair_materials_[static_cast<std::size_t>(index)] = material;
 }
 
 PARTRACE_DECL int World::pair_index(int a, int b) const {
