@@ -5,6 +5,7 @@
 #include <partrace/multibody/data.hpp>
 
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 namespace partrace {
@@ -55,17 +56,25 @@ inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data)
   // as 22 humanoids, whose dense copy cost 8 % of a step) stays zero from Data's construction.
   for (int k = 0; k < model.nv; ++k) {
     H(k, k) = data.mass_matrix(k, k);
-    for (int i = model.dof_parent[k]; i != -1; i = model.dof_parent[i]) H(k, i) = data.mass_matrix(k, i);
+    for (const int i : model.ancestors_of_dof(k)) H(k, i) = data.mass_matrix(k, i);
   }
+  // Row k's entries lie one column (stride) apart; the ancestors of ancestor i of k are the rest
+  // of k's list after i.
+  const Eigen::Index stride = H.outerStride();
   for (int k = model.nv - 1; k >= 0; --k) {
     const double pivot = H(k, k);
     if (!(pivot > 0.0) || !std::isfinite(pivot)) {
       throw std::runtime_error("factor_mass_matrix: the mass matrix is not positive definite at dof " + std::to_string(k));
     }
-    for (int i = model.dof_parent[k]; i != -1; i = model.dof_parent[i]) {
-      const double ratio = H(k, i) / pivot;
-      for (int j = i; j != -1; j = model.dof_parent[j]) H(i, j) -= ratio * H(k, j);
-      H(k, i) = ratio;
+    const std::span<const int> ancestors = model.ancestors_of_dof(k);
+    double* const row_k = H.data() + k;
+    for (std::size_t m = 0; m < ancestors.size(); ++m) {
+      const int i = ancestors[m];
+      const double ratio = row_k[i * stride] / pivot;
+      double* const row_i = H.data() + i;
+      row_i[i * stride] -= ratio * row_k[i * stride];
+      for (std::size_t n = m + 1; n < ancestors.size(); ++n) row_i[ancestors[n] * stride] -= ratio * row_k[ancestors[n] * stride];
+      row_k[i * stride] = ratio;
     }
   }
   return H;
@@ -84,20 +93,20 @@ void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<D
     // A vector: scalar loops, without the per-row block expressions of the matrix case.
     for (int i = model.nv - 1; i >= 0; --i) {
       const double xi = x(i);
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x(j) -= H(i, j) * xi;
+      for (const int j : model.ancestors_of_dof(i)) x(j) -= H(i, j) * xi;
     }
     for (int i = 0; i < model.nv; ++i) {
       double xi = x(i) / H(i, i);
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) xi -= H(i, j) * x(j);
+      for (const int j : model.ancestors_of_dof(i)) xi -= H(i, j) * x(j);
       x(i) = xi;
     }
   } else {
     for (int i = model.nv - 1; i >= 0; --i) {
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(j) -= H(i, j) * x.row(i);
+      for (const int j : model.ancestors_of_dof(i)) x.row(j) -= H(i, j) * x.row(i);
     }
     for (int i = 0; i < model.nv; ++i) x.row(i) /= H(i, i);
     for (int i = 0; i < model.nv; ++i) {
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) x.row(i) -= H(i, j) * x.row(j);
+      for (const int j : model.ancestors_of_dof(i)) x.row(i) -= H(i, j) * x.row(j);
     }
   }
 }
@@ -122,7 +131,7 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
     const auto column = [&](int dof) { return entries + (dof - first_dof) * stride; };
     for (int i = end_dof - 1; i >= first_dof; --i) {
       const double* column_i = column(i);
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) {
+      for (const int j : model.ancestors_of_dof(i)) {
         const double factor = H(i, j);
         double* column_j = column(j);
         for (Eigen::Index r = 0; r < rows; ++r) column_j[r] -= factor * column_i[r];
@@ -135,7 +144,7 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
     }
   } else {
     for (int i = end_dof - 1; i >= first_dof; --i) {
-      for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);
+      for (const int j : model.ancestors_of_dof(i)) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);
     }
     for (int i = first_dof; i < end_dof; ++i) A.col(i - first_dof) *= 1.0 / std::sqrt(H(i, i));
   }
@@ -165,7 +174,7 @@ void unscale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen:
   for (int i = 0; i < model.nv; ++i) x(i) /= std::sqrt(H(i, i));
   for (int i = 0; i < model.nv; ++i) {
     double xi = x(i);
-    for (int j = model.dof_parent[i]; j != -1; j = model.dof_parent[j]) xi -= H(i, j) * x(j);
+    for (const int j : model.ancestors_of_dof(i)) xi -= H(i, j) * x(j);
     x(i) = xi;
   }
 }

@@ -6,6 +6,7 @@
 #include <partrace/math/inertia.hpp>
 #include <partrace/multibody/joint.hpp>
 
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -40,6 +41,12 @@ class Model {
   int nv = 0;                              ///< size of the velocity vector v (degrees of freedom)
   Vector3 gravity{0.0, 0.0, -standard_gravity};  ///< gravitational acceleration in the world, m/s^2
   std::vector<int> dof_parent;             ///< per dof: the previous dof on the path to the root, or -1
+  /// Every dof's ancestors (dof_parent followed to the root), nearest first, dof k's at
+  /// [dof_ancestor_offsets[k], dof_ancestor_offsets[k + 1]): the tree-sparse loops of the mass
+  /// matrix read their indices from here, independently, instead of following dof_parent one
+  /// dependent load at a time.
+  std::vector<int> dof_ancestors;
+  std::vector<int> dof_ancestor_offsets;   ///< (nv + 1) where each dof's list starts in dof_ancestors
   std::vector<int> dof_body;               ///< per dof: the body whose joint owns it
   Eigen::VectorXd lower_limit;             ///< per dof position limit (rad or m; -inf if none; free joints: -inf)
   Eigen::VectorXd upper_limit;             ///< per dof position limit (rad or m; +inf if none)
@@ -48,6 +55,11 @@ class Model {
   Eigen::VectorXd stiffness;               ///< per dof joint spring stiffness (N m/rad or N/m; 0 for free joints)
   Eigen::VectorXd spring_reference;        ///< per dof spring rest position (rad or m)
   std::vector<int> dof_q_index;            ///< per dof: its configuration coordinate (revolute, prismatic) or -1 (free)
+
+  /// The ancestor dofs of dof `k`, nearest first (see dof_ancestors).
+  std::span<const int> ancestors_of_dof(int k) const {
+    return {dof_ancestors.data() + dof_ancestor_offsets[k], dof_ancestors.data() + dof_ancestor_offsets[k + 1]};
+  }
 
   /// Number of bodies (the world not counted).
   int body_count() const { return static_cast<int>(bodies.size()); }

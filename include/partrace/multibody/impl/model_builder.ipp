@@ -183,6 +183,12 @@ PARTRACE_DECL void ModelBuilder::fill_dof_tables(Model& model, const std::vector
       previous = dof;
     }
   }
+  model.dof_ancestors.clear();
+  model.dof_ancestor_offsets.assign(1, 0);
+  for (int dof = 0; dof < model.nv; ++dof) {
+    for (int a = model.dof_parent[dof]; a != -1; a = model.dof_parent[a]) model.dof_ancestors.push_back(a);
+    model.dof_ancestor_offsets.push_back(static_cast<int>(model.dof_ancestors.size()));
+  }
 }
 
 PARTRACE_DECL void ModelBuilder::validate_massless_links(const Model& model) {
