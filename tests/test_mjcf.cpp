@@ -841,6 +841,11 @@ TEST_CASE("mjcf: MuJoCo's humanoid dropped at its own 5 ms step lands, falls and
   const StepperStatistics& counts = stepper.statistics();
   MESSAGE("humanoid over 3.5 s: " << counts.contact_solves << " contact solves in " << counts.substeps << " mini-steps");
   CHECK(counts.contact_solves <= counts.substeps + counts.substeps / 10);
+  // The quick solver's last try at the end of its sweeps iterates on the modes
+  // (PgsContactSolver::active_set_solves) before it hands a solve to Lemke: measured 5 of the 695
+  // solves handed on (23 when that try did not iterate).
+  MESSAGE("humanoid over 3.5 s: " << counts.solver_fallbacks << " solves answered by the fallback solvers");
+  CHECK(counts.solver_fallbacks <= 10);
   // Rigid contact: measured 3.4e-5 m deepest (MuJoCo's soft contact sinks 7e-4 m).
   CHECK(deepest < 1e-3);
   // At rest: measured 5e-6 in |v| (rad/s and m/s mixed, every dof).

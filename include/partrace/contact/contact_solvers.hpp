@@ -135,6 +135,9 @@ class LemkeContactSolver {
 /// sweeps 8, 16, 32, ...; when the modes read off the guess fail, the same solve with every loaded
 /// contact sticking is tried too (the friction of redundant contacts, a box's corners, is spread
 /// arbitrarily by the sweeps, some of it onto the polygon's edge, when the box as a whole sticks).
+/// When that fails too on a large problem, or on the last try before the sweep budget runs out
+/// (where the solver would otherwise hand the problem to its fallback), the modes are iterated:
+/// read off each failed answer made admissible and solved again (iterate_modes).
 class PgsContactSolver {
  public:
   /// Settings: sweeps and the acceptance tolerance (relative).
@@ -187,7 +190,9 @@ class PgsContactSolver {
         x.segment<2>(tangent) = friction;
       }
       ++sweeps;
-      if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual)) return true;
+      if (sweeps >= 8 && (sweeps & (sweeps - 1)) == 0 && active_set_solves(problem, b, stopping_impulse, residual, sweeps == budget)) {
+        return true;
+      }
       if (largest_change > accepted()) continue;
       residual = natural_map_residual(problem, x, b);
       if (residual <= accepted()) return true;
@@ -200,13 +205,14 @@ class PgsContactSolver {
   // slid in those modes, with every loaded contact sticking (see the class comment); when none
   // slid the two are the same system. Over 800 steps of MuJoCo's humanoid, 59 of 1105 first
   // solves failed with every contact sticking already. A problem of more than
-  // iterated_mode_rows rows then iterates on the modes (iterate_modes).
+  // iterated_mode_rows rows, or any problem on its `last_attempt` (the try at the end of the
+  // sweep budget), then iterates on the modes (iterate_modes).
   template <typename Offset>
-  bool active_set_solves(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
+  bool active_set_solves(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual, bool last_attempt = false) {
     bool some_slid = false;
     if (active_set_solve(problem, b, stopping_impulse, residual, false, some_slid)) return true;
     const int rows = problem.active_row_count();
-    const bool iterate = rows > iterated_mode_rows;
+    const bool iterate = rows > iterated_mode_rows || last_attempt;
     if (iterate) mode_answer_.head(rows) = mode_rhs_.head(rows);
     if (some_slid && active_set_solve(problem, b, stopping_impulse, residual, true, some_slid)) return true;
     return iterate && iterate_modes(problem, b, stopping_impulse, residual);
@@ -459,10 +465,12 @@ class PgsContactSolver {
   // Relative tolerance of reading a contact's mode off a guess, and of the polygon test of an
   // active-set answer (whose sliding friction lies on the polygon up to rounding).
   static constexpr double mode_slack = 1e-9;
-  // Rows above which a failed active-set solve iterates on its modes (iterate_modes), and its
-  // iterations. Smaller problems keep to the sweeps: on MuJoCo's humanoid (26 to 32 rows) the
-  // iteration cut the sweeps from 5171 to 1625 and Lemke's fallbacks from 23 to 6 in 800 steps,
-  // which would change the robot experiments' results, not yet checked against them.
+  // Rows above which every failed active-set solve iterates on its modes (iterate_modes), and its
+  // iterations. Smaller problems iterate only on the last try of the sweep budget: on MuJoCo's
+  // humanoid (26 to 32 rows) iterating on every try cut the sweeps from 5171 to 1463 and Lemke's
+  // fallbacks from 23 to 5 in 800 steps but cost as much as it saved; on the last try alone it
+  // takes the same 5 fallbacks at 5 % fewer instructions in the whole step (callgrind), and the
+  // robot experiments keep their findings.
   static constexpr int iterated_mode_rows = 96;
   static constexpr int mode_iterations = 6;
   // Normal impulse, relative to the problem's stopping impulse, that marks an approaching contact
