@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace test_multibody {
@@ -245,6 +246,23 @@ TEST_CASE("the mass matrix is symmetric positive definite and RNEA equals M a + 
       solve_mass_matrix(model, data, x);
       CHECK((x - M.llt().solve(a)).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + x.cwiseAbs().maxCoeff()));
     }
+  }
+}
+
+TEST_CASE("each dof's ancestor list is its dof_parent chain, and Data refuses a model without the lists") {
+  for (const Model& model : test_trees()) {
+    CAPTURE(model.nv);
+    REQUIRE(model.dof_ancestor_offsets.size() == static_cast<std::size_t>(model.nv) + 1);
+    for (int k = 0; k < model.nv; ++k) {
+      std::vector<int> chain;
+      for (int a = model.dof_parent[k]; a != -1; a = model.dof_parent[a]) chain.push_back(a);
+      const std::span<const int> listed = model.ancestors_of_dof(k);
+      CHECK(std::vector<int>(listed.begin(), listed.end()) == chain);
+    }
+    Model stripped = model;
+    stripped.dof_ancestors.clear();
+    stripped.dof_ancestor_offsets.clear();
+    CHECK_THROWS_WITH_AS(Data{stripped}, doctest::Contains("dof_ancestors"), std::invalid_argument);
   }
 }
 

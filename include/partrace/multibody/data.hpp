@@ -5,6 +5,8 @@
 
 #include <partrace/multibody/model.hpp>
 
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace partrace {
@@ -32,7 +34,15 @@ struct Data {
         passive_forces(Eigen::VectorXd::Zero(model.nv)),
         midpoint_v(Eigen::VectorXd::Zero(model.nv)),
         midpoint_velocity(model.body_count(), Vector6::Zero()),
-        midpoint_velocity_product(model.body_count(), Vector6::Zero()) {}
+        midpoint_velocity_product(model.body_count(), Vector6::Zero()) {
+    // The tree-sparse algorithms read each dof's ancestors from the model's lists; a Model not
+    // made by ModelBuilder may lack them, and would be factored as if its dofs had no ancestors.
+    if (model.dof_ancestor_offsets.size() != static_cast<std::size_t>(model.nv) + 1 ||
+        model.dof_ancestors.size() != static_cast<std::size_t>(model.dof_ancestor_offsets.back())) {
+      throw std::invalid_argument("Data: the model's dof_ancestors are not filled (" + std::to_string(model.dof_ancestor_offsets.size()) +
+                                  " offsets for " + std::to_string(model.nv) + " dofs); make the Model with ModelBuilder");
+    }
+  }
 
   Eigen::VectorXd q;                        ///< (nq) configuration, copied by forward_kinematics
   Eigen::VectorXd v;                        ///< (nv) velocity, copied by forward_kinematics
