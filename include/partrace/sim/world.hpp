@@ -38,8 +38,8 @@ class World {
 
   /// Overrides friction and restitution for candidate pair `index` (of
   /// collision().candidate_pairs(), as pair_index gives it): the same without the two name
-  /// look-ups, for a loader setting many pairs (22 humanoids: thousands). Throws
-  /// std::invalid_argument if the index or the material is out of range.
+  /// look-ups, for a loader setting many pairs. Throws std::invalid_argument if the index or the
+  /// material is out of range.
   void set_pair_material(int index, const geometry::Material& material);
 
   /// Friction and restitution of candidate pair `index`.
