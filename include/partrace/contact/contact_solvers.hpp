@@ -135,9 +135,8 @@ class LemkeContactSolver {
 /// sweeps 8, 16, 32, ...; when the modes read off the guess fail, the same solve with every loaded
 /// contact sticking is tried too (the friction of redundant contacts, a box's corners, is spread
 /// arbitrarily by the sweeps, some of it onto the polygon's edge, when the box as a whole sticks).
-/// When that fails too on a large problem, or on the last try before the sweep budget runs out
-/// (where the solver would otherwise hand the problem to its fallback), the modes are iterated:
-/// read off each failed answer made admissible and solved again (iterate_modes).
+/// When that fails too on a large problem, or on the sweep budget's last try, the modes are
+/// iterated: read off each failed answer made admissible and solved again (iterate_modes).
 class PgsContactSolver {
  public:
   /// Settings: sweeps and the acceptance tolerance (relative).
@@ -466,11 +465,8 @@ class PgsContactSolver {
   // active-set answer (whose sliding friction lies on the polygon up to rounding).
   static constexpr double mode_slack = 1e-9;
   // Rows above which every failed active-set solve iterates on its modes (iterate_modes), and its
-  // iterations. Smaller problems iterate only on the last try of the sweep budget: on MuJoCo's
-  // humanoid (26 to 32 rows) iterating on every try cut the sweeps from 5171 to 1463 and Lemke's
-  // fallbacks from 23 to 5 in 800 steps but cost as much as it saved; on the last try alone it
-  // takes the same 5 fallbacks at 5 % fewer instructions in the whole step (callgrind), and the
-  // robot experiments keep their findings.
+  // iterations; smaller problems iterate only on the sweep budget's last try, which on MuJoCo's
+  // humanoid saves as much as iterating on every try does, at less cost (see the README).
   static constexpr int iterated_mode_rows = 96;
   static constexpr int mode_iterations = 6;
   // Normal impulse, relative to the problem's stopping impulse, that marks an approaching contact
