@@ -91,6 +91,13 @@ inline constexpr int rows_per_contact = 3;
 /// that point's impulse as a warm start (see ContactProblem::warm_start).
 inline constexpr double warm_start_radius = 1e-2;
 
+/// The dofs [first, end) of a model.
+struct DofRange {
+  int first = 0;
+  int end = 0;
+  int size() const { return end - first; }  ///< dofs in the range
+};
+
 /// One contact point between two bodies (either may be the world) as a constraint.
 struct ContactConstraint {
   int pair = -1;                      ///< index of the collision model's candidate pair
@@ -123,6 +130,8 @@ class ContactProblem {
   /// geometry can produce when that is fewer than max_contacts.
   ContactProblem(const Model& model, const ContactSettings& settings, int contact_capacity);
 
+  /// Dofs of the model the problem was made for (0 for an island workspace).
+  int dof_count() const { return nv_; }
   /// Most rows the problem can hold: rows_per_contact per contact plus two per limited dof.
   int row_capacity() const { return rows_per_contact * contact_capacity_ + limit_capacity_; }
   /// Most joint-limit rows the problem can hold.
@@ -159,6 +168,24 @@ class ContactProblem {
   auto jacobian() const { return jacobian_.topRows(row_count()); }
   /// (rows x nv) S = J L^-1 D^-1/2, with G = S S^T (see the file comment); filled by assemble.
   auto scaled_jacobian() const { return scaled_jacobian_.topRows(row_count()); }
+  /// The dofs in which the active rows of S can be nonzero: a workspace's loaded island's, a
+  /// whole problem's one island's, else the model's. Needs assemble (or load_island).
+  DofRange solver_dofs() const {
+    if (source_ != nullptr) return island_dofs_;
+    if (island_count() == 1) return {island_first_dof_[0], island_end_dof_[0]};
+    return {0, nv_};
+  }
+  /// The dofs outside which row `row` of S is zero (within solver_dofs()).
+  DofRange row_dofs(int row) const {
+    if (source_ != nullptr) return source_->row_dofs(loaded_rows_[row]);
+    if (!has_row_dof_spans()) return {0, nv_};
+    return {row_first_dof_[row], row_end_dof_[row]};
+  }
+  /// Entry (row, dof) of S = J L^-1 D^-1/2; a workspace reads it from the problem its island was
+  /// loaded from, which must still be there.
+  double scaled_entry(int row, int dof) const {
+    return source_ != nullptr ? source_->scaled_jacobian_(loaded_rows_[row], dof) : scaled_jacobian_(row, dof);
+  }
   /// (rows x rows) Delassus operator J M^-1 J^T, regularised; filled by assemble.
   auto delassus() const { return delassus_.topLeftCorner(row_count(), row_count()); }
   /// (rows) the regularisation added to each row's diagonal entry of the Delassus operator (see
@@ -194,8 +221,9 @@ class ContactProblem {
 
   /// Makes this workspace island `island` of `whole`: its limits and active contacts, in their
   /// order in `whole`, all active, with their blocks of every row quantity and `whole`'s
-  /// remembered impulses (so `warm_start` finds the same ones). False when the island has no
-  /// active row. Never allocates.
+  /// remembered impulses (so `warm_start` finds the same ones), and S read from `whole`
+  /// (scaled_entry), which must outlive the solve. False when the island has no active row.
+  /// Never allocates.
   bool load_island(const ContactProblem& whole, int island);
 
   /// Writes this workspace's impulses into the rows of `whole` that the last load_island took.
@@ -400,6 +428,8 @@ class ContactProblem {
   std::vector<int> island_row_offsets_;   // (islands + 1) into island_rows_
   std::vector<int> island_rows_;          // (rows) the rows of each island, island by island; find_islands
   std::vector<int> loaded_rows_;          // (rows) in an island workspace: the rows of `whole` it holds; load_island
+  const ContactProblem* source_ = nullptr;  // in an island workspace: the `whole` of the last load_island
+  DofRange island_dofs_;                  // in an island workspace: the dofs of that island
   std::vector<int> tree_row_offsets_;     // (trees + 1) into tree_rows_; tree_delassus
   std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
   std::vector<int> row_first_dof_;        // (rows; several trees only) first dof of each row's span; set_row_dof_spans

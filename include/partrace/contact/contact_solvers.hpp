@@ -336,7 +336,7 @@ class PgsContactSolver {
     read_modes(false);
     some_slid = sliding;
     if (sliding) read_modes(true);
-    if (!(sliding ? solve_in_place(A, y) : solve_held_rows(G, held, y))) return false;
+    if (!(sliding ? solve_in_place(A, y) : solve_held_rows(problem, held, y))) return false;
     auto guess = guess_.head(rows);
     guess = x;
     x = y;
@@ -358,10 +358,13 @@ class PgsContactSolver {
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
   // held rows' block of G (G_HH x_H = -b_H) is symmetric positive definite, G being regularised,
   // so it is solved by Cholesky (cholesky_in_place: a sixth of the work of the LU of the
-  // whole system). On entry `y` holds -b on the `held` rows listed in held_rows_; on return, the
-  // whole answer. False when the factorisation fails.
-  template <typename Delassus, typename Vector>
-  bool solve_held_rows(const Delassus& G, int held, Vector& y) {
+  // whole system), or in the dofs when that costs less (solve_held_rows_in_dofs). On entry `y`
+  // holds -b on the `held` rows listed in held_rows_ and zero elsewhere; on return, the whole
+  // answer. False when the factorisation fails.
+  template <typename Vector>
+  bool solve_held_rows(const ContactProblem& problem, int held, Vector& y) {
+    if (dofs_cost_less(problem, held)) return solve_held_rows_in_dofs(problem, held, y);
+    const auto G = problem.active_delassus();
     auto block = mode_matrix_.topLeftCorner(held, held);
     for (int j = 0; j < held; ++j) {
       for (int i = j; i < held; ++i) block(i, j) = G(held_rows_[i], held_rows_[j]);  // the lower triangle, all the factorisation reads
@@ -379,6 +382,98 @@ class PgsContactSolver {
       y(row--) = value;
     }
     for (; row >= 0; --row) y(row) = 0.0;
+    return true;
+  }
+
+  // True when the held rows' system costs less than half as many multiply-adds solved in the
+  // dofs (the rows' outer products, a factorisation of the dofs) as by the Cholesky factor of
+  // their block of G (held^3 / 6), and every held row is regularised (its weight 1 / R_ii there).
+  // That is so when the held rows far outnumber the dofs they move: the boxes of a stack or a
+  // pyramid, resting on redundant corners (a 21-box pyramid holds 430 rows on 126 dofs), not a
+  // robot's few feet on its tree.
+  bool dofs_cost_less(const ContactProblem& problem, int held) const {
+    const double rows = held;
+    const double dense = rows * rows * rows / 6.0;
+    const double dofs = problem.solver_dofs().size();
+    double in_dofs = dofs * dofs * dofs / 6.0;
+    for (int i = 0; i < held && 2.0 * in_dofs < dense; ++i) {
+      const int row = held_rows_[i];
+      if (!(problem.regularization()(row) > 0.0)) return false;
+      const double span = problem.row_dofs(row).size();
+      in_dofs += 0.5 * span * span + 2.0 * span;
+    }
+    return 2.0 * in_dofs < dense;
+  }
+
+  // The held rows' system solved in the dofs: with S = J L^-1 D^-1/2, so that G = S S^T + R (R
+  // the diagonal regularisation), Woodbury's identity gives G_HH^-1 c = R_H^-1 (c - S_H u) with
+  // (I + S_H^T R_H^-1 S_H) u = S_H^T R_H^-1 c, a symmetric positive definite system in the
+  // solver's dofs. The identity subtracts nearly equal velocities (R is 1e-6 of G), which costs
+  // it about six digits (measured on the pyramid: 2e-9 relative), and a redundant corner's normal
+  // impulse near zero could come out negative, so one step of iterative refinement against G
+  // itself follows, with the same factors. y as in solve_held_rows; false when the factorisation
+  // fails.
+  template <typename Vector>
+  bool solve_held_rows_in_dofs(const ContactProblem& problem, int held, Vector& y) {
+    const DofRange dofs = problem.solver_dofs();
+    const auto G = problem.active_delassus();
+    const auto R = problem.regularization();
+    auto K = dof_matrix_.topLeftCorner(dofs.size(), dofs.size());
+    auto u = dof_vector_.head(dofs.size());
+    // Row `row`'s nonzero entries of S and their dofs (relative to dofs.first), ascending.
+    const auto gather = [&](int row) {
+      const DofRange span = problem.row_dofs(row);
+      int count = 0;
+      for (int dof = span.first; dof < span.end; ++dof) {
+        const double entry = problem.scaled_entry(row, dof);
+        if (entry == 0.0) continue;
+        row_entry_dofs_[count] = dof - dofs.first;
+        row_entries_(count++) = entry;
+      }
+      return count;
+    };
+    K.setZero();
+    K.diagonal().setOnes();
+    for (int i = 0; i < held; ++i) {
+      const int row = held_rows_[i];
+      const int count = gather(row);
+      const double weight = 1.0 / R(row);
+      for (int p = 0; p < count; ++p) {
+        const double weighted = weight * row_entries_(p);
+        auto column = K.col(row_entry_dofs_[p]);
+        for (int q = p; q < count; ++q) column(row_entry_dofs_[q]) += weighted * row_entries_(q);
+      }
+    }
+    if (!cholesky_in_place(K)) return false;
+    // z = G_HH^-1 c on the held rows, by the identity.
+    const auto solve = [&](const auto& c, auto& z) {
+      u.setZero();
+      for (int i = 0; i < held; ++i) {
+        const int row = held_rows_[i];
+        const int count = gather(row);
+        const double load = c(row) / R(row);
+        for (int p = 0; p < count; ++p) u(row_entry_dofs_[p]) += load * row_entries_(p);
+      }
+      K.template triangularView<Eigen::Lower>().solveInPlace(u);
+      K.template triangularView<Eigen::Lower>().transpose().solveInPlace(u);
+      for (int i = 0; i < held; ++i) {
+        const int row = held_rows_[i];
+        const int count = gather(row);
+        double moved = 0.0;
+        for (int p = 0; p < count; ++p) moved += row_entries_(p) * u(row_entry_dofs_[p]);
+        z(row) = (c(row) - moved) / R(row);
+      }
+    };
+    auto c = held_rhs_.head(y.size());
+    auto correction = held_correction_.head(y.size());
+    c = y;
+    solve(c, y);
+    for (int i = 0; i < held; ++i) {
+      const int row = held_rows_[i];
+      c(row) -= G.col(row).dot(y);  // y is zero off the held rows
+    }
+    solve(c, correction);
+    for (int i = 0; i < held; ++i) y(held_rows_[i]) += correction(held_rows_[i]);
     return true;
   }
 
@@ -479,6 +574,12 @@ class PgsContactSolver {
   Eigen::VectorXd mode_answer_;                  // (rows) the last inadmissible active-set answer; iterate_modes
   Eigen::VectorXd before_iteration_;             // (rows) the impulses before iterate_modes
   std::vector<int> held_rows_;                   // (rows) the rows an active-set solve holds still, ascending
+  Eigen::MatrixXd dof_matrix_;                   // (nv x nv) I + S_H^T R_H^-1 S_H, factorised in place; solve_held_rows_in_dofs
+  Eigen::VectorXd dof_vector_;                   // (nv) its right-hand side, then its solution
+  Eigen::VectorXd held_rhs_;                     // (rows) the held rows' right-hand side, then its residual
+  Eigen::VectorXd held_correction_;              // (rows) the refinement's correction
+  std::vector<int> row_entry_dofs_;              // (nv) the dofs of one row's nonzero entries of S
+  Eigen::VectorXd row_entries_;                  // (nv) those entries
 };
 
 /// Tries `Primary`; if its answer fails the check, runs `Secondary` and reports `fell_back`.

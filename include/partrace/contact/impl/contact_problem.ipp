@@ -332,6 +332,8 @@ PARTRACE_DECL bool ContactProblem::load_island(const ContactProblem& whole, int 
     for (int r = 0; r < rows_per_contact; ++r) loaded_rows_[rows++] = whole.normal_row(c) + r;
   }
   active_contacts_ = contact_count();
+  source_ = &whole;
+  island_dofs_ = {whole.island_first_dof_[island], whole.island_end_dof_[island]};
   if (rows == 0) return false;
   remembered_contacts_ = whole.remembered_contacts_;
   remembered_limits_ = whole.remembered_limits_;

@@ -143,7 +143,13 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       guess_(Eigen::VectorXd::Zero(problem.row_capacity())),
       mode_answer_(Eigen::VectorXd::Zero(problem.row_capacity())),
       before_iteration_(Eigen::VectorXd::Zero(problem.row_capacity())),
-      held_rows_(static_cast<std::size_t>(problem.row_capacity())) {
+      held_rows_(static_cast<std::size_t>(problem.row_capacity())),
+      dof_matrix_(problem.dof_count(), problem.dof_count()),  // left uninitialised: each use clears its corner
+      dof_vector_(problem.dof_count()),
+      held_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      held_correction_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      row_entry_dofs_(static_cast<std::size_t>(problem.dof_count())),
+      row_entries_(problem.dof_count()) {
   if (options_.max_sweeps < 1)
     throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
   if (options_.cold_restart_sweeps < 0) {
