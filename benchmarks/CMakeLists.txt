@@ -6,14 +6,17 @@ foreach(source ${partrace_benchmark_sources})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
 
-# rtf loads its MJCF scenes (benchmarks/mujoco/*.xml, and MuJoCo's humanoid samples from the
-# libmujoco-samples package) into partrace when the MJCF layer is built, and runs every scene in
+# rtf and dynamics load their MJCF files (benchmarks/mujoco/*.xml, and MuJoCo's humanoid samples
+# from the libmujoco-samples package) into partrace when the MJCF layer is built, and run each in
 # MuJoCo too when it is installed.
-target_compile_definitions(rtf PRIVATE PARTRACE_BENCHMARK_MJCF="${CMAKE_CURRENT_SOURCE_DIR}/mujoco")
-if(TARGET partrace::mjcf)
-  target_link_libraries(rtf PRIVATE partrace::mjcf)
-  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MJCF PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
-endif()
+set(partrace_mujoco_benchmarks rtf dynamics)
+foreach(benchmark ${partrace_mujoco_benchmarks})
+  target_compile_definitions(${benchmark} PRIVATE PARTRACE_BENCHMARK_MJCF="${CMAKE_CURRENT_SOURCE_DIR}/mujoco")
+  if(TARGET partrace::mjcf)
+    target_link_libraries(${benchmark} PRIVATE partrace::mjcf)
+    target_compile_definitions(${benchmark} PRIVATE PARTRACE_WITH_MJCF PARTRACE_MUJOCO_MODEL_DIR="${partrace_mujoco_model_dir}")
+  endif()
+endforeach()
 find_package(mujoco QUIET)
 if(mujoco_FOUND)
   # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r among its include directories, which
@@ -26,6 +29,8 @@ if(mujoco_FOUND)
     endif()
   endforeach()
   set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_existing_include_dirs}")
-  target_link_libraries(rtf PRIVATE mujoco::mujoco)
-  target_compile_definitions(rtf PRIVATE PARTRACE_WITH_MUJOCO)
+  foreach(benchmark ${partrace_mujoco_benchmarks})
+    target_link_libraries(${benchmark} PRIVATE mujoco::mujoco)
+    target_compile_definitions(${benchmark} PRIVATE PARTRACE_WITH_MUJOCO)
+  endforeach()
 endif()
