@@ -78,6 +78,33 @@ TEST_CASE("isotropic friction: a block slides straight downhill at g (sin - mu c
   }
 }
 
+TEST_CASE("a sliding block's solves are each one active-set solve on its sliding modes, and it slows at mu g") {
+  // The box of box_on_ground (mu 0.5) thrown at 2 m/s along a heading off the world axes: each of
+  // its four corners slides, its friction on the edge of its polygon opposite the slip (the
+  // tangents turn with the slip), and the active-set solve from the warm start answers every step
+  // with those modes (solve_sliding_modes: four normal impulses and one unknown along each edge),
+  // so no sweep runs after the landing. While it slides its speed falls by mu g per second.
+  const World world = box_on_ground();
+  State x = State::neutral(world.model());
+  const double heading = 0.7;
+  place_free_body(world.model(), x, 0, Vector3(0, 0, 0.05), Quaternion::Identity(),
+                  spatial(Vector3::Zero(), Vector3(2.0 * std::cos(heading), 2.0 * std::sin(heading), 0.0)));
+  TimeStepper<> stepper(world);
+  Unactuated passive;
+  const double dt = 1e-3;
+  for (int k = 0; k < 20; ++k) REQUIRE(stepper.step(passive, x, k * dt, dt) == StepStatus::ok);
+  const StepperStatistics landed = stepper.statistics();
+  const double speed_before = x.v.tail<3>().head<2>().norm();
+  const int steps = 200;
+  for (int k = 0; k < steps; ++k) REQUIRE(stepper.step(passive, x, 0.02 + k * dt, dt) == StepStatus::ok);
+  const double speed_after = x.v.tail<3>().head<2>().norm();
+  CHECK(stepper.contact_problem().contact_count() == 4);
+  CHECK(stepper.statistics().solver_iterations == landed.solver_iterations);
+  CHECK(stepper.statistics().solver_fallbacks == landed.solver_fallbacks);
+  CHECK(stepper.statistics().contact_solves - landed.contact_solves >= steps);
+  CHECK((speed_before - speed_after) / (steps * dt) == doctest::Approx(0.5 * standard_gravity).epsilon(1e-9));
+}
+
 TEST_CASE("isotropic friction: a block thrown on a plane stops after v^2 / (2 mu g) on its line whatever its heading") {
   int k = 0;
   for (const double heading : {0.0, 0.4, 0.785, 1.3, 2.2, 3.0, 4.4}) {

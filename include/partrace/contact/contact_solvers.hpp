@@ -129,7 +129,8 @@ class LemkeContactSolver {
 /// at a polygon vertex: friction mu lambda_n times that vertex; sliding along an edge: friction on
 /// the edge's line and zero velocity along it; a loaded limit: zero velocity), solves that square
 /// linear system (by Cholesky on the held rows when no contact slides, whose block of G is
-/// symmetric positive definite, else by Gaussian elimination with partial pivoting), and keeps the answer only if every
+/// symmetric positive definite, else by Gaussian elimination with partial pivoting on its
+/// unknowns alone: no apart contact's, a sliding contact's friction tied to its normal impulse), and keeps the answer only if every
 /// normal impulse is >= 0, every friction lies in its polygon and the natural-map residual passes.
 /// It is tried on the warm start (so an unchanged contact set costs one factorisation) and after
 /// sweeps 8, 16, 32, ...; when the modes read off the guess fail, the same solve with every loaded
@@ -264,79 +265,67 @@ class PgsContactSolver {
     const int rows = problem.active_row_count();
     const int nl = problem.limit_count();
     const int nc = problem.active_contact_count();
-    const auto G = problem.active_delassus();
     auto x = problem.impulse().head(rows);
-    auto A = mode_matrix_.topLeftCorner(rows, rows);
     auto y = mode_rhs_.head(rows);
     int held = 0;          // rows held still, listed in held_rows_ (ascending)
+    int unknowns = 0;      // unknowns of the system when a contact slides, in mode_unknowns_
     bool sliding = false;  // some contact slides (a vertex or edge mode)
-    // Reads the modes off x and writes y; with `build`, the whole system's matrix A as well (only
-    // needed when a contact slides: otherwise solve_held_rows takes G's block directly).
-    const auto read_modes = [&](bool build) {
+    // Reads the modes off x: the held rows (with y = -b on them) and, with `list_unknowns` (only
+    // needed when a contact slides: otherwise solve_held_rows takes G's block directly), the
+    // unknowns of the system solve_sliding_modes solves.
+    const auto read_modes = [&](bool list_unknowns) {
       held = 0;
+      unknowns = 0;
       sliding = false;
-      if (build) A.setZero();
       y.setZero();
       const auto hold_still = [&](int row) {  // zero velocity on `row`: G x = -b there
-        if (build) A.row(row) = G.row(row);
         y(row) = -b(row);
         held_rows_[held++] = row;
-      };
-      const auto unknown_zero = [&](int row) {
-        if (build) A(row, row) = 1.0;
+        if (list_unknowns) mode_unknowns_[unknowns++] = ModeUnknown::held(row);
       };
       for (int l = 0; l < nl; ++l) {
-        if (x(l) > 0.0) {
-          hold_still(l);
-        } else {
-          unknown_zero(l);
-        }
+        if (x(l) > 0.0) hold_still(l);
       }
       for (int c = 0; c < nc; ++c) {
         const int row = problem.normal_row(c);
         const int tangent = problem.tangent_row(c);
         const double friction = problem.contacts()[c].friction;
-        if (!(x(row) > 0.0) || friction == 0.0) {
-          if (x(row) > 0.0) {
-            hold_still(row);
-          } else {
-            unknown_zero(row);
-          }
-          unknown_zero(tangent);
-          unknown_zero(tangent + 1);
+        if (!(x(row) > 0.0)) continue;  // apart: all three impulses zero
+        if (friction == 0.0) {
+          hold_still(row);
           continue;
         }
-        hold_still(row);
         const FrictionPolygon::Place place =
             all_stick ? FrictionPolygon::Place{} : polygon_.place(x.segment<2>(tangent), friction * x(row), mode_slack);
         if (place.kind == FrictionPolygon::Place::inside) {
+          hold_still(row);
           hold_still(tangent);
           hold_still(tangent + 1);
           continue;
         }
         sliding = true;
-        if (!build) continue;
+        y(row) = -b(row);
+        held_rows_[held++] = row;
+        if (!list_unknowns) continue;
         if (place.kind == FrictionPolygon::Place::vertex) {
-          const Eigen::Vector2d& vertex = polygon_.vertex(place.index);
-          A(tangent, tangent) = 1.0;
-          A(tangent, row) = -friction * vertex.x();
-          A(tangent + 1, tangent + 1) = 1.0;
-          A(tangent + 1, row) = -friction * vertex.y();
+          // The friction is mu lambda_n at the vertex: the normal impulse carries it along.
+          const Eigen::Vector2d at = friction * polygon_.vertex(place.index);
+          mode_unknowns_[unknowns++] = {{row, tangent, tangent + 1}, {1.0, at.x(), at.y()}, 3, {row, 0}, {1.0, 0.0}, 1};
         } else {
+          // On the edge: mu lambda_n times the apothem along its outward normal, plus one unknown
+          // along the edge, whose condition is zero velocity along it.
           const Eigen::Vector2d& outward = polygon_.outward_normal(place.index);
           const Eigen::Vector2d along(-outward.y(), outward.x());
-          A(tangent, tangent) = outward.x();
-          A(tangent, tangent + 1) = outward.y();
-          A(tangent, row) = -friction * polygon_.apothem();
-          A.row(tangent + 1) = along.x() * G.row(tangent) + along.y() * G.row(tangent + 1);
-          y(tangent + 1) = -(along.x() * b(tangent) + along.y() * b(tangent + 1));
+          const Eigen::Vector2d at = friction * polygon_.apothem() * outward;
+          mode_unknowns_[unknowns++] = {{row, tangent, tangent + 1}, {1.0, at.x(), at.y()}, 3, {row, 0}, {1.0, 0.0}, 1};
+          mode_unknowns_[unknowns++] = {{tangent, tangent + 1, 0}, {along.x(), along.y(), 0.0}, 2, {tangent, tangent + 1}, {along.x(), along.y()}, 2};
         }
       }
     };
     read_modes(false);
     some_slid = sliding;
     if (sliding) read_modes(true);
-    if (!(sliding ? solve_in_place(A, y) : solve_held_rows(problem, held, y))) return false;
+    if (!(sliding ? solve_sliding_modes(problem, b, unknowns, y) : solve_held_rows(problem, held, y))) return false;
     auto guess = guess_.head(rows);
     guess = x;
     x = y;
@@ -353,6 +342,66 @@ class PgsContactSolver {
     }
     x = guess;
     return false;
+  }
+
+  // One unknown of the active-set system when some contact slides: the impulses it moves (up to
+  // three rows, with their coefficients) and the velocity condition it answers (a row, or a
+  // combination of two).
+  struct ModeUnknown {
+    std::array<int, 3> rows{};
+    std::array<double, 3> weights{};
+    int row_count = 0;
+    std::array<int, 2> condition_rows{};
+    std::array<double, 2> condition_weights{};
+    int condition_count = 0;
+    bool held_row = false;  // made by held(): one row, weight 1, its own condition
+
+    // A held row's impulse, answering that row's zero velocity.
+    static ModeUnknown held(int row) { return {{row, 0, 0}, {1.0, 0.0, 0.0}, 1, {row, 0}, {1.0, 0.0}, 1, true}; }
+  };
+
+  // The active-set system when some contact slides, over its `unknowns` unknowns alone (in
+  // mode_unknowns_): an apart contact's impulses are zero, a contact sliding at a vertex has its
+  // friction tied to its normal impulse, one sliding along an edge keeps one unknown along it. Row
+  // e, column u of the m x m system is the condition of unknown e applied to G times the impulses
+  // of unknown u; it is solved by Gaussian elimination with partial pivoting (solve_in_place) and
+  // the impulses written into `y` (every row). False when that system is singular.
+  template <typename Offset, typename Vector>
+  bool solve_sliding_modes(const ContactProblem& problem, const Offset& b, int unknowns, Vector& y) {
+    const auto G = problem.active_delassus();
+    auto A = mode_matrix_.topLeftCorner(unknowns, unknowns);
+    auto z = held_rhs_.head(unknowns);
+    for (int u = 0; u < unknowns; ++u) {
+      const ModeUnknown& column = mode_unknowns_[u];
+      const auto G_column = G.col(column.rows[0]);
+      for (int e = 0; e < unknowns; ++e) {
+        const ModeUnknown& condition = mode_unknowns_[e];
+        if (condition.held_row && column.held_row) {  // most entries: G's own
+          A(e, u) = G_column(condition.condition_rows[0]);
+          continue;
+        }
+        double entry = 0.0;
+        for (int p = 0; p < condition.condition_count; ++p) {
+          double moved = 0.0;
+          for (int q = 0; q < column.row_count; ++q) moved += G(condition.condition_rows[p], column.rows[q]) * column.weights[q];
+          entry += condition.condition_weights[p] * moved;
+        }
+        A(e, u) = entry;
+      }
+    }
+    for (int e = 0; e < unknowns; ++e) {
+      const ModeUnknown& condition = mode_unknowns_[e];
+      double offset = 0.0;
+      for (int p = 0; p < condition.condition_count; ++p) offset += condition.condition_weights[p] * b(condition.condition_rows[p]);
+      z(e) = -offset;
+    }
+    if (!solve_in_place(A, z)) return false;
+    y.setZero();
+    for (int u = 0; u < unknowns; ++u) {
+      const ModeUnknown& column = mode_unknowns_[u];
+      for (int q = 0; q < column.row_count; ++q) y(column.rows[q]) += column.weights[q] * z(u);
+    }
+    return true;
   }
 
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
@@ -574,6 +623,7 @@ class PgsContactSolver {
   Eigen::VectorXd mode_answer_;                  // (rows) the last inadmissible active-set answer; iterate_modes
   Eigen::VectorXd before_iteration_;             // (rows) the impulses before iterate_modes
   std::vector<int> held_rows_;                   // (rows) the rows an active-set solve holds still, ascending
+  std::vector<ModeUnknown> mode_unknowns_;       // (rows) the unknowns of a sliding mode's system; solve_sliding_modes
   Eigen::MatrixXd dof_matrix_;                   // (nv x nv) I + S_H^T R_H^-1 S_H, factorised in place; solve_held_rows_in_dofs
   Eigen::VectorXd dof_vector_;                   // (nv) its right-hand side, then its solution
   Eigen::VectorXd held_rhs_;                     // (rows) the held rows' right-hand side, then its residual

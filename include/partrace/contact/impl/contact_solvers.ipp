@@ -144,6 +144,7 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       mode_answer_(Eigen::VectorXd::Zero(problem.row_capacity())),
       before_iteration_(Eigen::VectorXd::Zero(problem.row_capacity())),
       held_rows_(static_cast<std::size_t>(problem.row_capacity())),
+      mode_unknowns_(static_cast<std::size_t>(problem.row_capacity())),
       dof_matrix_(problem.dof_count(), problem.dof_count()),  // left uninitialised: each use clears its corner
       dof_vector_(problem.dof_count()),
       held_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
