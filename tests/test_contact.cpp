@@ -277,45 +277,26 @@ TEST_CASE("the fast solver answers a resting stack as Lemke does, from its warm 
   CHECK(fast.statistics().contact_solves - settled.contact_solves >= 200);
 }
 
-TEST_CASE("a resting stack's held rows, twice its dofs, are answered exactly: G x + b = 0 on every one") {
+TEST_CASE("a resting stack's active-set answer is exact: G x + b = 0 on every held row") {
   // The four-box stack of scene 7 (24 dofs, four corners on each face): at rest every loaded
-  // contact sticks, the fast solver answers from its warm start with the active-set solve,
-  // and with that many held rows per dof it solves them in the dofs (Woodbury's identity and one
-  // refinement, PgsContactSolver). Its answer must be the held rows' exact solution: checked here
-  // on the problem's own G and b, row by row, against the scale of the terms that cancel.
+  // contact sticks, and the fast solver answers from its warm start with the active-set solve,
+  // whose answer must be the held rows' exact solution, checked on the problem's own G and b.
   const FourBoxStack stack = four_box_stack();
-  const World& world = stack.world;
-  TimeStepper<> stepper(world);
+  TimeStepper<> stepper(stack.world);
   State x = stack.start;
   Unactuated passive;
   const double dt = 1e-3;
   for (int k = 0; k < 300; ++k) REQUIRE(stepper.step(passive, x, k * dt, dt) == StepStatus::ok);
-  const contact::ContactProblem& problem = stepper.contact_problem();
   double worst = 0.0;
-  int fewest_held = problem.row_capacity();
+  int fewest_held = stepper.contact_problem().row_capacity();
   for (int k = 0; k < 50; ++k) {
     REQUIRE(stepper.step(passive, x, 0.3 + k * dt, dt) == StepStatus::ok);
-    const int rows = problem.active_row_count();
-    const auto G = problem.active_delassus();
-    const Eigen::VectorXd impulse = problem.impulse().head(rows);
-    int held = 0;
-    for (int c = 0; c < problem.active_contact_count(); ++c) {
-      const int row = problem.normal_row(c);
-      if (!(impulse(row) > 0.0)) continue;
-      const int tangent = problem.tangent_row(c);
-      REQUIRE(impulse.segment<2>(tangent).norm() < 0.9 * problem.contacts()[c].friction * impulse(row));  // sticking, well inside
-      for (const int r : {row, tangent, tangent + 1}) {
-        const double target = r == row ? problem.target()(r) : 0.0;
-        const double velocity = G.row(r).dot(impulse) + problem.free_row_velocity()(r) - target;
-        const double scale = (G.row(r).cwiseAbs() * impulse.cwiseAbs()).sum() + std::abs(problem.free_row_velocity()(r)) + std::abs(target);
-        worst = std::max(worst, std::abs(velocity) / scale);
-      }
-      held += 3;
-    }
-    fewest_held = std::min(fewest_held, held);
+    const HeldRowsError error = held_rows_error(stepper.contact_problem());
+    REQUIRE_FALSE(error.sliding);
+    worst = std::max(worst, error.worst);
+    fewest_held = std::min(fewest_held, error.held);
   }
-  CAPTURE(fewest_held);
-  CHECK(fewest_held >= 2 * world.model().nv);
+  CHECK(fewest_held >= 2 * stack.world.model().nv);
   CHECK(worst <= 1e-13);
   CHECK(stepper.statistics().solver_fallbacks == 0);
 }

@@ -5,6 +5,8 @@
 // off). Then every refused feature and malformed file of the bad-input table, each with its error.
 // The MuJoCo cases skip with a message when MuJoCo is not installed (PARTRACE_WITH_MUJOCO unset).
 
+#include "fixtures/contact_scenes.hpp"
+
 #include <partrace/mjcf.hpp>
 #include <partrace/sampling/normal.hpp>
 #include <partrace/sampling/runtime_fields.hpp>
@@ -970,6 +972,23 @@ TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight 
     const Eigen::Vector3d moved = x.q.segment<3>(body.q_index) - start.segment<3>(body.q_index);
     CHECK(moved.norm() < 1e-3);
   }
+  // With three and more held rows per dof the active-set solve works in the dofs (Woodbury's
+  // identity, PgsContactSolver::solve_held_rows_in_dofs), which alone leaves 2e-9 of the scale of
+  // the cancelling terms on the held rows; its refinement step brings that to rounding.
+  double worst = 0.0;
+  int fewest_held = stepper.contact_problem().row_capacity();
+  int checked = 0;
+  for (long k = 0; k < 20; ++k) {
+    REQUIRE(stepper.step(passive, x, static_cast<double>(steps + k) * dt, dt) == StepStatus::ok);
+    const test::HeldRowsError error = test::held_rows_error(stepper.contact_problem());
+    if (error.sliding) continue;
+    ++checked;
+    worst = std::max(worst, error.worst);
+    fewest_held = std::min(fewest_held, error.held);
+  }
+  CHECK(checked >= 10);
+  CHECK(fewest_held >= 3 * description.nv());
+  CHECK(worst <= 1e-13);
 }
 
 }  // namespace test_mjcf

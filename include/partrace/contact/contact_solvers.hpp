@@ -434,24 +434,26 @@ class PgsContactSolver {
     return true;
   }
 
-  // True when the held rows' system costs less than half as many multiply-adds solved in the
-  // dofs (the rows' outer products, a factorisation of the dofs) as by the Cholesky factor of
-  // their block of G (held^3 / 6), and every held row is regularised (its weight 1 / R_ii there).
-  // That is so when the held rows far outnumber the dofs they move: the boxes of a stack or a
-  // pyramid, resting on redundant corners (a 21-box pyramid holds 430 rows on 126 dofs), not a
-  // robot's few feet on its tree.
+  // True when the held rows' system solved in the dofs takes fewer than an eighth of the
+  // multiply-adds (the rows' outer products, a factorisation of the dofs) of the Cholesky factor
+  // of their block of G (held^3 / 6), and every held row is regularised (its weight 1 / R_ii
+  // there). The eighth pays for the dof route's strided reads of S, its two passes and its
+  // refinement: at a third (the four-box stack, 48 rows on 24 dofs) it made the step 10 % slower.
+  // That is so when the held rows far outnumber the dofs they move: a pyramid of boxes resting on
+  // redundant corners (21 boxes: 430 rows on 126 dofs, an eighteenth), not a robot's few feet on
+  // its tree.
   bool dofs_cost_less(const ContactProblem& problem, int held) const {
     const double rows = held;
     const double dense = rows * rows * rows / 6.0;
     const double dofs = problem.solver_dofs().size();
     double in_dofs = dofs * dofs * dofs / 6.0;
-    for (int i = 0; i < held && 2.0 * in_dofs < dense; ++i) {
+    for (int i = 0; i < held && dofs_cost_share * in_dofs < dense; ++i) {
       const int row = held_rows_[i];
       if (!(problem.regularization()(row) > 0.0)) return false;
       const double span = problem.row_dofs(row).size();
       in_dofs += 0.5 * span * span + 2.0 * span;
     }
-    return 2.0 * in_dofs < dense;
+    return dofs_cost_share * in_dofs < dense;
   }
 
   // The held rows' system solved in the dofs: with S = J L^-1 D^-1/2, so that G = S S^T + R (R
@@ -613,6 +615,8 @@ class PgsContactSolver {
   // humanoid saves as much as iterating on every try does, at less cost (see the README).
   static constexpr int iterated_mode_rows = 96;
   static constexpr int mode_iterations = 6;
+  // How many times fewer multiply-adds the dof route must take than the dense Cholesky (dofs_cost_less).
+  static constexpr double dofs_cost_share = 8.0;
   // Normal impulse, relative to the problem's stopping impulse, that marks an approaching contact
   // as held when the modes are read off an answer.
   static constexpr double token_impulse = 1e-9;
