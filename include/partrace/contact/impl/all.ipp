@@ -9,7 +9,9 @@
 
 #include <partrace/contact/impl/contact_problem.ipp>
 #include <partrace/contact/impl/contact_settings.ipp>
+#include <partrace/contact/impl/contact_solve_report.ipp>
 #include <partrace/contact/impl/contact_solvers.ipp>
 #include <partrace/contact/impl/friction_cone.ipp>
 #include <partrace/contact/impl/lcp.ipp>
 #include <partrace/contact/impl/lemke.ipp>
+#include <partrace/contact/impl/pgs_contact_solver.ipp>
