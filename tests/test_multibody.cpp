@@ -249,6 +249,32 @@ TEST_CASE("the mass matrix is symmetric positive definite and RNEA equals M a + 
   }
 }
 
+TEST_CASE("S = A L^-1 D^-1/2 gives S S^T = A M^-1 A^T, the same to the bit whether A is stored by rows or by columns") {
+  std::mt19937_64 random(12);
+  for (const Model& model : test_trees()) {
+    CAPTURE(model.nv);
+    Data data(model);
+    forward_kinematics(model, data, random_configuration(model, random), random_vector(model.nv, random));
+    const Eigen::MatrixXd M = mass_matrix(model, data);
+    factor_mass_matrix(model, data);
+    // Rows like a contact's: nonzero on one dof and its ancestors, zero elsewhere, and one dense row.
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(4, model.nv);
+    for (int r = 0; r < 3; ++r) {
+      const int deepest = model.nv - 1 - r * (model.nv / 3);
+      A(r, deepest) = random_vector(1, random)(0);
+      for (const int ancestor : model.ancestors_of_dof(deepest)) A(r, ancestor) = random_vector(1, random)(0);
+    }
+    A.row(3) = random_vector(model.nv, random).transpose();
+    Eigen::MatrixXd by_columns = A;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> by_rows = A;
+    scale_by_inverse_mass_factor(model, data, by_columns);
+    scale_by_inverse_mass_factor(model, data, by_rows);
+    CHECK((by_columns - Eigen::MatrixXd(by_rows)).cwiseAbs().maxCoeff() == 0.0);
+    const Eigen::MatrixXd expected = A * M.llt().solve(A.transpose());
+    CHECK((by_columns * by_columns.transpose() - expected).cwiseAbs().maxCoeff() < 1e-10 * (1.0 + expected.cwiseAbs().maxCoeff()));
+  }
+}
+
 TEST_CASE("each dof's ancestor list is its dof_parent chain, and Data refuses a model without the lists") {
   for (const Model& model : test_trees()) {
     CAPTURE(model.nv);

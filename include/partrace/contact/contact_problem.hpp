@@ -11,7 +11,8 @@
 ///
 /// With the tree-sparse factors M = L^T D L, the problem keeps S = J L^-1 D^-1/2 (column
 /// operations along the tree, no dense solve) and forms G = S S^T as a symmetric rank update;
-/// M^-1 J^T impulse is L^-1 D^-1/2 S^T impulse, so M^-1 J^T itself is never formed.
+/// M^-1 J^T impulse is L^-1 D^-1/2 S^T impulse, so M^-1 J^T itself is never formed. J and S are
+/// stored row by row, as every product with them runs along rows.
 ///
 /// Friction model: Coulomb's cone |f_t| <= mu f_n, which the solvers approximate by a polyhedron
 /// of ContactSettings::friction_edges edges in the (t1, t2) basis. To keep that approximation
@@ -90,6 +91,9 @@ inline constexpr int rows_per_contact = 3;
 /// Farthest (m) a contact point may have moved since the last accepted solve and still inherit
 /// that point's impulse as a warm start (see ContactProblem::warm_start).
 inline constexpr double warm_start_radius = 1e-2;
+
+/// A dense matrix stored row by row (the constraint Jacobians).
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// The dofs [first, end) of a model.
 struct DofRange {
@@ -267,16 +271,12 @@ class ContactProblem {
   /// what assemble was given.
   template <typename Vector>
   void apply(const Model& model, const Data& data, Eigen::MatrixBase<Vector>& velocity) {
-    if (has_row_dof_spans()) {
-      velocity_change_.setZero();
-      for (int row = 0; row < row_count(); ++row) {
-        if (impulse_(row) == 0.0) continue;
-        const int first = row_first_dof_[row];
-        const int span = row_end_dof_[row] - first;
-        velocity_change_.segment(first, span) += impulse_(row) * scaled_jacobian_.row(row).segment(first, span).transpose();
-      }
-    } else {
-      multiply(velocity_change_, scaled_jacobian_.topRows(row_count()).transpose(), impulse_.head(row_count()));
+    // S^T impulse, row by row over each row's dof span (a row of zero impulse adds nothing).
+    velocity_change_.setZero();
+    for (int row = 0; row < row_count(); ++row) {
+      if (impulse_(row) == 0.0) continue;
+      const DofRange dofs = row_dofs(row);
+      velocity_change_.segment(dofs.first, dofs.size()) += impulse_(row) * scaled_jacobian_.row(row).segment(dofs.first, dofs.size()).transpose();
     }
     unscale_by_inverse_mass_factor(model, data, velocity_change_);
     velocity += velocity_change_;
@@ -286,10 +286,13 @@ class ContactProblem {
   /// J.row(row) v, over the row's dof span. Needs assemble.
   template <typename Vector>
   double row_velocity(int row, const Eigen::MatrixBase<Vector>& v) const {
-    if (!has_row_dof_spans()) return jacobian_.row(row).dot(v);
-    const int first = row_first_dof_[row];
-    const int span = row_end_dof_[row] - first;
-    return jacobian_.row(row).segment(first, span).dot(v.segment(first, span));
+    // A sum in dof order, as the products of Eigen's column-major kernels take it (so a model's
+    // results do not depend on how J is stored).
+    const DofRange dofs = row_dofs(row);
+    const double* entries = jacobian_.row(row).data();
+    double velocity = 0.0;
+    for (int dof = dofs.first; dof < dofs.end; ++dof) velocity += entries[dof] * v(dof);
+    return velocity;
   }
 
   /// Row velocities after the impulses: J v* + G impulse (m/s), for residual checks and events.
@@ -336,7 +339,7 @@ class ContactProblem {
   void small_delassus();
 
   // Rows up to which small_delassus is used rather than Eigen's blocked rank update, and the
-  // products with J, S and G are taken coefficient by coefficient (multiply).
+  // products with G are taken coefficient by coefficient (multiply).
   static constexpr int small_delassus_rows = 24;
 
   // out = matrix * vector: for a problem of few rows by coefficients, which costs less than
@@ -361,14 +364,10 @@ class ContactProblem {
     return {island_rows_.data() + first, static_cast<std::size_t>(island_row_offsets_[island + 1] - first)};
   }
 
-  // out = J v, over the rows' dof spans for a many-tree problem.
+  // out = J v, each row over its dof span (row_dofs).
   template <typename Out, typename Vector>
   void multiply_jacobian(Out&& out, const Vector& v) const {
-    if (has_row_dof_spans()) {
-      for (int row = 0; row < row_count(); ++row) out(row) = row_velocity(row, v);
-    } else {
-      multiply(out, jacobian_.topRows(row_count()), v);
-    }
+    for (int row = 0; row < row_count(); ++row) out(row) = row_velocity(row, v);
   }
 
   // Clears J and S over the dof spans of the rows the last assemble filled, and sets each row's
@@ -446,8 +445,11 @@ class ContactProblem {
   std::vector<LimitConstraint> limits_;
   std::vector<RememberedContact> remembered_contacts_;
   std::vector<RememberedLimit> remembered_limits_;
-  Eigen::MatrixXd jacobian_;
-  Eigen::MatrixXd scaled_jacobian_;
+  // J and S row by row: every product with them (J v, S^T impulse, the rows' turns, a tree's
+  // gathered rows, the solvers' reads of S) runs along rows, which stored by columns of the
+  // rows' whole capacity were a cache line apart per entry.
+  RowMajorMatrix jacobian_;
+  RowMajorMatrix scaled_jacobian_;
   Eigen::VectorXd velocity_change_;
   Eigen::MatrixXd delassus_;
   Eigen::VectorXd free_row_velocity_;

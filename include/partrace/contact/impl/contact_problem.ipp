@@ -301,13 +301,14 @@ PARTRACE_DECL void ContactProblem::small_delassus() {
   G.setZero();
   const Eigen::Index stride = delassus_.outerStride();
   double* const g = delassus_.data();
+  const Eigen::Index row_stride = scaled_jacobian_.outerStride();
   for (Eigen::Index k = 0; k < scaled_jacobian_.cols(); ++k) {
-    const double* column = scaled_jacobian_.col(k).data();
+    const double* column = scaled_jacobian_.data() + k;  // S(i, k) at column[i * row_stride]
     for (int j = 0; j < rows; ++j) {
-      const double entry = column[j];
+      const double entry = column[j * row_stride];
       if (entry == 0.0) continue;
       double* g_column = g + j * stride;
-      for (int i = j; i < rows; ++i) g_column[i] += entry * column[i];
+      for (int i = j; i < rows; ++i) g_column[i] += entry * column[i * row_stride];
     }
   }
   for (int j = 0; j < rows; ++j) {
