@@ -370,6 +370,10 @@ class ContactProblem {
     for (int row = 0; row < row_count(); ++row) out(row) = row_velocity(row, v);
   }
 
+  // Turns the rows and columns of G of contact `contact`'s tangents by the angle of (cosine,
+  // sine), as its tangents t1, t2 turn, within its island's rows.
+  void turn_delassus_rows_and_columns(int contact, double cosine, double sine);
+
   // Clears J and S over the dof spans of the rows the last assemble filled, and sets each row's
   // span from its trees for the rows in use.
   void set_row_dof_spans();

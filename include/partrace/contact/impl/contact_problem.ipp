@@ -480,8 +480,42 @@ PARTRACE_DECL int ContactProblem::limited_dof_count(const Model& model) {
   return count;
 }
 
+PARTRACE_DECL void ContactProblem::turn_delassus_rows_and_columns(int contact, double cosine, double sine) {
+  const int first = tangent_row(contact);
+  const int second = first + 1;
+  double* const column_first = delassus_.col(first).data();
+  double* const column_second = delassus_.col(second).data();
+  double* const entries = delassus_.data();
+  const Eigen::Index stride = delassus_.outerStride();
+  // The two rows' own 2 x 2 block: turned as rows, then as columns.
+  const double row_first_at_first = cosine * column_first[first] + sine * column_first[second];
+  const double row_second_at_first = cosine * column_first[second] - sine * column_first[first];
+  const double row_first_at_second = cosine * column_second[first] + sine * column_second[second];
+  const double row_second_at_second = cosine * column_second[second] - sine * column_second[first];
+  column_first[first] = cosine * row_first_at_first + sine * row_first_at_second;
+  column_second[first] = cosine * row_first_at_second - sine * row_first_at_first;
+  column_first[second] = cosine * row_second_at_first + sine * row_second_at_second;
+  column_second[second] = cosine * row_second_at_second - sine * row_second_at_first;
+  // Elsewhere G is symmetric (each turn keeps it so), so a turned row holds the turned column's
+  // numbers: the columns are turned along their entries and copied into the rows.
+  const auto turn = [&](int k) {
+    if (k == first || k == second) return;
+    const double a = column_first[k];
+    const double b = column_second[k];
+    column_first[k] = cosine * a + sine * b;
+    column_second[k] = cosine * b - sine * a;
+    entries[k * stride + first] = column_first[k];
+    entries[k * stride + second] = column_second[k];
+  };
+  if (island_count() > 1) {
+    // Outside its island's rows the contact's rows and columns of G are zero (see tree_delassus).
+    for (const int k : island_rows(contact_island_[contact])) turn(k);
+  } else {
+    for (int k = 0; k < row_count(); ++k) turn(k);
+  }
+}
+
 PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
-  const int rows = row_count();
   for (int c = 0; c < contact_count(); ++c) {
     const int first = tangent_row(c);
     const int second = first + 1;
@@ -508,15 +542,7 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
       rotate(jacobian_.row(first), jacobian_.row(second));
       rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
     }
-    if (island_count() > 1) {
-      // Outside its island's rows the contact's rows and columns of G are zero (see tree_delassus).
-      const std::span<const int> rows_of_island = island_rows(contact_island_[c]);
-      for (const int row : rows_of_island) rotate(delassus_.row(first).segment<1>(row), delassus_.row(second).segment<1>(row));
-      for (const int row : rows_of_island) rotate(delassus_.col(first).segment<1>(row), delassus_.col(second).segment<1>(row));
-    } else {
-      rotate(delassus_.row(first).head(rows), delassus_.row(second).head(rows));
-      rotate(delassus_.col(first).head(rows), delassus_.col(second).head(rows));
-    }
+    turn_delassus_rows_and_columns(c, cosine, sine);
     rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
     rotate(velocity_before_.segment<1>(first), velocity_before_.segment<1>(second));
     ContactConstraint& contact = contacts_[c];
