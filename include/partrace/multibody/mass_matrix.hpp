@@ -10,17 +10,6 @@
 
 namespace partrace {
 
-namespace detail {
-
-/// to[r] -= factor * from[r] for r < count, where the two ranges do not overlap (two columns of
-/// one matrix): told so, the compiler needs no run-time overlap check, which for the few rows of
-/// a contact problem cost more than the arithmetic.
-inline void subtract_multiple(double* __restrict to, const double* __restrict from, double factor, Eigen::Index count) {
-  for (Eigen::Index r = 0; r < count; ++r) to[r] -= factor * from[r];
-}
-
-}  // namespace detail
-
 /// Composite-rigid-body algorithm: fills `data.mass_matrix` (nv x nv, symmetric, armature on the
 /// diagonal) and `data.composite_inertia`. Needs the poses from forward_kinematics.
 inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
@@ -142,7 +131,11 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
     const auto column = [&](int dof) { return entries + (dof - first_dof) * stride; };
     for (int i = end_dof - 1; i >= first_dof; --i) {
       const double* column_i = column(i);
-      for (const int j : model.ancestors_of_dof(i)) detail::subtract_multiple(column(j), column_i, H(i, j), rows);
+      for (const int j : model.ancestors_of_dof(i)) {
+        const double factor = H(i, j);
+        double* column_j = column(j);
+        for (Eigen::Index r = 0; r < rows; ++r) column_j[r] -= factor * column_i[r];
+      }
     }
     for (int i = first_dof; i < end_dof; ++i) {
       const double scale = 1.0 / std::sqrt(H(i, i));
@@ -150,10 +143,10 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
       for (Eigen::Index r = 0; r < rows; ++r) column_i[r] *= scale;
     }
   } else if constexpr (Derived::InnerStrideAtCompileTime == 1 && Derived::IsRowMajor) {
-    // Contiguous rows (a tree's gathered rows of J): each row takes the column operations on its
-    // own entries, in the same order as column by column (an entry's updates come from the dofs
-    // below it, last first, each final by then), so the result is the same to the bit while the
-    // work stays within one row instead of striding across all of them.
+    // Contiguous rows (a contact problem's S, a tree's gathered rows): each row takes the column
+    // operations on its own entries, in the same order as column by column (an entry's updates
+    // come from the dofs below it, last first, each final by then), so the result is the same to
+    // the bit while the work stays within one row instead of striding across all of them.
     const Eigen::Index stride = A.outerStride();
     for (Eigen::Index r = 0; r < A.rows(); ++r) {
       double* const row = A.derived().data() + r * stride;  // dof k at row[k - first_dof]

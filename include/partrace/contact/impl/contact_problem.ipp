@@ -532,16 +532,10 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
         along_second(k) = cosine * b - sine * a;
       }
     };
-    if (has_row_dof_spans()) {
-      // Outside its dof span the contact's rows of J and S are zero.
-      const int first_dof = row_first_dof_[first];
-      const int span = row_end_dof_[first] - first_dof;
-      rotate(jacobian_.row(first).segment(first_dof, span), jacobian_.row(second).segment(first_dof, span));
-      rotate(scaled_jacobian_.row(first).segment(first_dof, span), scaled_jacobian_.row(second).segment(first_dof, span));
-    } else {
-      rotate(jacobian_.row(first), jacobian_.row(second));
-      rotate(scaled_jacobian_.row(first), scaled_jacobian_.row(second));
-    }
+    // Outside its dof span the contact's rows of J and S are zero.
+    const DofRange dofs = row_dofs(first);
+    rotate(jacobian_.row(first).segment(dofs.first, dofs.size()), jacobian_.row(second).segment(dofs.first, dofs.size()));
+    rotate(scaled_jacobian_.row(first).segment(dofs.first, dofs.size()), scaled_jacobian_.row(second).segment(dofs.first, dofs.size()));
     turn_delassus_rows_and_columns(c, cosine, sine);
     rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
     rotate(velocity_before_.segment<1>(first), velocity_before_.segment<1>(second));
