@@ -5,6 +5,7 @@
 // off). Then every refused feature and malformed file of the bad-input table, each with its error.
 // The MuJoCo cases skip with a message when MuJoCo is not installed (PARTRACE_WITH_MUJOCO unset).
 
+#include "allocation_counter.hpp"
 #include "fixtures/contact_scenes.hpp"
 
 #include <partrace/mjcf.hpp>
@@ -989,6 +990,56 @@ TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight 
   CHECK(checked >= 10);
   CHECK(fewest_held >= 3 * description.nv());
   CHECK(worst <= 1e-13);
+}
+
+// The pyramid's one island of ~450 rows on 126 dofs is solved without forming G: the solvers
+// take its products through S (ContactProblem::multiply_delassus) and its diagonal blocks from
+// each contact's own block. Both are checked against J M^-1 J^T from a dense factorisation of
+// the mass matrix (independently of the tree-sparse S), plus the regularisation; G formed on
+// demand afterwards is the same operator; and the steps that never form it allocate nothing.
+TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and S's products are J M^-1 J^T's") {
+  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
+  contact::ContactSettings settings;
+  settings.max_contacts = 384;
+  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  Unactuated passive;
+  const double dt = description.timestep;
+  for (long k = 0; k < 30; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+  {
+    const test::AllocationCounter allocations;
+    for (long k = 30; k < 40; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+    CHECK(allocations.count() == 0);
+  }
+  const contact::ContactProblem& problem = stepper.contact_problem();
+  REQUIRE(problem.island_count() == 1);
+  REQUIRE(problem.row_count() >= 400);
+  CHECK_FALSE(problem.delassus_formed());
+  const Eigen::MatrixXd J = problem.jacobian();
+  Eigen::MatrixXd dense = J * stepper.data().mass_matrix.ldlt().solve(J.transpose());
+  dense.diagonal() += problem.regularization();
+  const double scale = dense.cwiseAbs().maxCoeff();
+  const int rows = problem.row_count();
+  Eigen::VectorXd impulse = problem.impulse();
+  REQUIRE(impulse.cwiseAbs().maxCoeff() > 0.0);
+  Eigen::VectorXd through_s(rows);
+  Eigen::VectorXd dofs(problem.dof_count());
+  problem.multiply_delassus(impulse, through_s, dofs);
+  const Eigen::VectorXd expected = dense * impulse;
+  CHECK((through_s - expected).cwiseAbs().maxCoeff() <= 1e-12 * scale * impulse.cwiseAbs().sum());
+  double worst_diagonal = 0.0;
+  for (int row = 0; row < rows; ++row) worst_diagonal = std::max(worst_diagonal, std::abs(problem.delassus_diagonal(row) - dense(row, row)));
+  double worst_block = 0.0;
+  for (int c = 0; c < problem.contact_count(); ++c) {
+    const int tangent = problem.tangent_row(c);
+    worst_block = std::max(worst_block, (problem.tangent_block(c) - dense.block<2, 2>(tangent, tangent)).cwiseAbs().maxCoeff());
+  }
+  CHECK(worst_diagonal <= 1e-12 * scale);
+  CHECK(worst_block <= 1e-12 * scale);
+  const Eigen::MatrixXd formed = problem.delassus();
+  CHECK(problem.delassus_formed());
+  CHECK((formed - dense).cwiseAbs().maxCoeff() <= 1e-12 * scale);
 }
 
 }  // namespace test_mjcf

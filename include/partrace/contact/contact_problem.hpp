@@ -54,6 +54,16 @@
 /// row zeroed when the contact count first reaches it: a large contact capacity costs address
 /// space, not memory.
 ///
+/// A large single island of several trees (a pile of boxes: at least `matrix_free_rows` rows,
+/// each nonzero over one or two trees' dofs) is not given G at all: `assemble` keeps S and each
+/// contact's own 3 x 3 block (each limit's diagonal entry), and the solvers take G's products
+/// through S, G x = S (S^T x) + R x (`multiply_delassus`, `scaled_row_dot`, `add_scaled_row`),
+/// which costs each row's span twice instead of all rows: on the 21-box pyramid (444 rows on
+/// 126 dofs) a product is a fortieth of the dense one, and forming G, turning its rows with the
+/// tangents and clearing it were half of every step. Anything that asks for G itself
+/// (`delassus()`, `active_delassus()`: a dense active-set system, Lemke) gets it formed then,
+/// from the same S (`delassus_formed()` says whether it has been).
+///
 /// Only the first `active_contact_count()` contacts take part in a solve (the solvers see the
 /// leading block of rows); the others keep zero impulse. The stepper puts touching contacts first
 /// and activates the speculative ones only when it needs them.
@@ -67,6 +77,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <span>
 #include <stdexcept>
@@ -185,18 +196,75 @@ class ContactProblem {
     if (!has_row_dof_spans()) return {0, nv_};
     return {row_first_dof_[row], row_end_dof_[row]};
   }
+  /// The dofs of row `row`'s one or two trees, ascending (the second empty for one tree), outside
+  /// which its row of S is zero; for a one-tree model, all dofs.
+  std::array<DofRange, 2> row_tree_dofs(int row) const {
+    if (source_ != nullptr) return source_->row_tree_dofs(loaded_rows_[row]);
+    if (!has_row_dof_spans()) return {DofRange{0, nv_}, DofRange{}};
+    return {row_tree_spans_[2 * static_cast<std::size_t>(row)], row_tree_spans_[2 * static_cast<std::size_t>(row) + 1]};
+  }
   /// Entry (row, dof) of S = J L^-1 D^-1/2; a workspace reads it from the problem its island was
   /// loaded from, which must still be there.
   double scaled_entry(int row, int dof) const {
     return source_ != nullptr ? source_->scaled_jacobian_(loaded_rows_[row], dof) : scaled_jacobian_(row, dof);
   }
-  /// (rows x rows) Delassus operator J M^-1 J^T, regularised; filled by assemble.
-  auto delassus() const { return delassus_.topLeftCorner(row_count(), row_count()); }
+  /// S.row(row) w over the row's trees' dofs (w: one entry per dof).
+  template <typename Dofs>
+  double scaled_row_dot(int row, const Dofs& w) const {
+    const double* entries = scaled_row_data(row);
+    double sum = 0.0;
+    for (const DofRange& dofs : row_tree_dofs(row)) {
+      for (int dof = dofs.first; dof < dofs.end; ++dof) sum += entries[dof] * w(dof);
+    }
+    return sum;
+  }
+  /// w += factor S.row(row)^T over the row's trees' dofs.
+  template <typename Dofs>
+  void add_scaled_row(int row, double factor, Dofs& w) const {
+    const double* entries = scaled_row_data(row);
+    for (const DofRange& dofs : row_tree_dofs(row)) {
+      for (int dof = dofs.first; dof < dofs.end; ++dof) w(dof) += factor * entries[dof];
+    }
+  }
+  /// out = G x over the first x.size() rows, through S: S (S^T x) + R x, with `dofs` (nv) as
+  /// scratch. Needs the rows past x.size() out of the product (inactive, or of other islands).
+  template <typename Impulse, typename Out, typename Dofs>
+  void multiply_delassus(const Impulse& x, Out&& out, Dofs&& dofs) const {
+    dofs.setZero();
+    for (int row = 0; row < x.size(); ++row) {
+      if (x(row) != 0.0) add_scaled_row(row, x(row), dofs);
+    }
+    for (int row = 0; row < x.size(); ++row) out(row) = scaled_row_dot(row, dofs) + regularization_(row) * x(row);
+  }
+  /// False when the last assemble left G unformed (see the file comment) and nothing has asked
+  /// for it since: solvers then take its products through S (multiply_delassus).
+  bool delassus_formed() const { return delassus_formed_; }
+  /// G(row, row), regularised, formed or not.
+  double delassus_diagonal(int row) const {
+    if (delassus_formed_) return delassus_(row, row);
+    if (row < limit_count()) return limit_diagonal_(row);
+    return own_blocks_[static_cast<std::size_t>((row - limit_count()) / rows_per_contact)].diagonal()((row - limit_count()) % rows_per_contact);
+  }
+  /// The 2 x 2 block of G on contact c's tangent rows, regularised, formed or not.
+  Eigen::Matrix2d tangent_block(int c) const {
+    if (delassus_formed_) return delassus_.block<2, 2>(tangent_row(c), tangent_row(c));
+    return own_blocks_[static_cast<std::size_t>(c)].bottomRightCorner<2, 2>();
+  }
+  /// (rows x rows) Delassus operator J M^-1 J^T, regularised; filled by assemble (or formed here
+  /// when assemble left it to products through S).
+  auto delassus() const {
+    form_delassus();
+    return delassus_.topLeftCorner(row_count(), row_count());
+  }
   /// (rows) the regularisation added to each row's diagonal entry of the Delassus operator (see
   /// the file comment); G minus this diagonal is the rigid model's J M^-1 J^T.
   auto regularization() const { return regularization_.head(row_count()); }
-  /// The active rows' block of the Delassus operator, what solvers work on.
-  auto active_delassus() const { return delassus_.topLeftCorner(active_row_count(), active_row_count()); }
+  /// The active rows' block of the Delassus operator, what solvers work on (formed here when
+  /// assemble left it to products through S).
+  auto active_delassus() const {
+    form_delassus();
+    return delassus_.topLeftCorner(active_row_count(), active_row_count());
+  }
   /// (rows) J v*: the row velocities without constraint impulses; filled by set_free_velocity.
   auto free_row_velocity() const { return free_row_velocity_.head(row_count()); }
   /// (rows) for normal and limit rows the least admissible velocity after the step (m/s or
@@ -299,6 +367,11 @@ class ContactProblem {
   template <typename Vector>
   void row_velocity_after(Eigen::MatrixBase<Vector>& out) const {
     const int rows = row_count();
+    if (!delassus_formed_) {
+      multiply_delassus(impulse_.head(rows), out, product_dofs_);
+      out += free_row_velocity_.head(rows);
+      return;
+    }
     if (island_count() > 1) {
       // G is block diagonal over the islands.
       for (int island = 0; island < island_count(); ++island) {
@@ -341,6 +414,27 @@ class ContactProblem {
   // Rows up to which small_delassus is used rather than Eigen's blocked rank update, and the
   // products with G are taken coefficient by coefficient (multiply).
   static constexpr int small_delassus_rows = 24;
+
+  // Rows from which a single island of several trees leaves G unformed (see the file comment):
+  // below them forming it costs little (the four-box stack's 48 rows) and its dense products
+  // are quick.
+  static constexpr int matrix_free_rows = 96;
+
+  // Forms G from S when assemble left it unformed: the tree_delassus sums over each tree's rows
+  // of the (turned) S, plus the regularisation.
+  void form_delassus() const;
+
+  // Contact c's own 3 x 3 block and each limit's diagonal entry of G from S, unregularised, tree
+  // by tree (for a problem whose G assemble leaves unformed).
+  void own_delassus_blocks();
+
+  // Turns contact c's own block (rows and columns of its tangents) as its tangents turn.
+  void turn_own_block(int contact, double cosine, double sine);
+
+  // The first entry of row `row` of S (a workspace's from its source), dof k at [k].
+  const double* scaled_row_data(int row) const {
+    return source_ != nullptr ? source_->scaled_jacobian_.row(loaded_rows_[row]).data() : scaled_jacobian_.row(row).data();
+  }
 
   // out = matrix * vector: for a problem of few rows by coefficients, which costs less than
   // setting up Eigen's blocked matrix-vector kernel; else by that kernel.
@@ -437,8 +531,15 @@ class ContactProblem {
   std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
   std::vector<int> row_first_dof_;        // (rows; several trees only) first dof of each row's span; set_row_dof_spans
   std::vector<int> row_end_dof_;          // (rows) one past its last dof
+  std::vector<DofRange> row_tree_spans_;  // (2 rows) each row's trees' dofs, ascending (the second empty for one tree); set_row_dof_spans
   int spanned_rows_ = 0;                  // rows whose spans J and S hold; set_row_dof_spans
-  int delassus_rows_ = 0;                 // rows of G that tree_delassus filled last; clear_island_blocks
+  mutable int delassus_rows_ = 0;         // rows of G that tree_delassus or form_delassus filled last; clear_island_blocks
+  bool matrix_free_ = false;              // the last assemble left G to products through S (see the file comment)
+  mutable bool delassus_formed_ = true;   // G holds the last assemble's operator (false while matrix_free_ and not asked for)
+  std::vector<Eigen::Matrix3d> own_blocks_;  // (contacts; several trees only) each contact's own block of G, while matrix_free_
+  Eigen::VectorXd limit_diagonal_;        // (limits; several trees only) each limit's diagonal entry of G, while matrix_free_
+  mutable Eigen::VectorXd product_dofs_;  // (nv; several trees only) S^T x of multiply_delassus in row_velocity_after and impulse_work
+  mutable Eigen::VectorXd product_rows_;  // (rows; several trees only) G x of impulse_work
   int zeroed_rows_ = 0;                   // rows of J and S, and of G's leading block, zeroed so far; zero_new_rows
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> tree_scaled_rows_;  // (rows x nv) one tree's rows of J, then of S; tree_delassus
   int active_contacts_ = 0;
@@ -455,7 +556,7 @@ class ContactProblem {
   RowMajorMatrix jacobian_;
   RowMajorMatrix scaled_jacobian_;
   Eigen::VectorXd velocity_change_;
-  Eigen::MatrixXd delassus_;
+  mutable Eigen::MatrixXd delassus_;  // mutable: formed on first access when assemble left it unformed
   Eigen::VectorXd free_row_velocity_;
   Eigen::VectorXd target_;
   Eigen::VectorXd impulse_;

@@ -76,31 +76,57 @@ class PgsContactSolver {
   // many ran.
   template <typename Offset>
   bool run_sweeps(ContactProblem& problem, const Offset& b, double stopping_impulse, int budget, int& sweeps, double& residual) {
+    if (problem.delassus_formed()) {
+      const auto G = problem.active_delassus();
+      // G is symmetric, so a row's product with x is read down its (contiguous) column.
+      const auto x = problem.impulse().head(problem.active_row_count());
+      return sweep(problem, b, stopping_impulse, budget, sweeps, residual, [&](int row) { return G.col(row).dot(x); }, [](int, double) {});
+    }
+    // Through S: w = S^T x kept up to date as x changes, so a row's product is S_i w + R_i x_i.
+    const auto x = problem.impulse().head(problem.active_row_count());
+    const auto R = problem.regularization();
+    auto w = sweep_dofs_.head(problem.dof_count());
+    w.setZero();
+    for (int row = 0; row < x.size(); ++row) {
+      if (x(row) != 0.0) problem.add_scaled_row(row, x(row), w);
+    }
+    return sweep(
+        problem, b, stopping_impulse, budget, sweeps, residual, [&](int row) { return problem.scaled_row_dot(row, w) + R(row) * x(row); },
+        [&](int row, double change) { problem.add_scaled_row(row, change, w); });
+  }
+
+  // run_sweeps with G's row products from `product` (row -> G.row(row) x) and `moved` told of
+  // every change of an impulse (row, new minus old).
+  template <typename Offset, typename Product, typename Moved>
+  bool sweep(ContactProblem& problem, const Offset& b, double stopping_impulse, int budget, int& sweeps, double& residual,
+             const Product& product, const Moved& moved) {
     const int nl = problem.limit_count();
     const int nc = problem.active_contact_count();
-    const auto G = problem.active_delassus();
     auto x = problem.impulse().head(problem.active_row_count());
-    // G is symmetric, so a row's product with x is read down its (contiguous) column.
-    const auto row_velocity = [&](int row) { return G.col(row).dot(x) + b(row); };
+    const auto row_velocity = [&](int row) { return product(row) + b(row); };
     const auto accepted = [&] { return options_.tolerance * std::max(stopping_impulse, x.cwiseAbs().maxCoeff()); };
     residual = std::numeric_limits<double>::infinity();
     for (sweeps = 0; sweeps < budget;) {
       double largest_change = 0.0;
       for (int row = 0; row < nl; ++row) {
-        const double updated = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
+        const double updated = std::max(0.0, x(row) - row_velocity(row) / problem.delassus_diagonal(row));
         largest_change = std::max(largest_change, std::abs(updated - x(row)));
+        moved(row, updated - x(row));
         x(row) = updated;
       }
       for (int c = 0; c < nc; ++c) {
         const int row = problem.normal_row(c);
         const int tangent = problem.tangent_row(c);
-        const double normal = std::max(0.0, x(row) - row_velocity(row) / G(row, row));
+        const double normal = std::max(0.0, x(row) - row_velocity(row) / problem.delassus_diagonal(row));
         largest_change = std::max(largest_change, std::abs(normal - x(row)));
+        moved(row, normal - x(row));
         x(row) = normal;
         const Eigen::Vector2d tangent_velocity(row_velocity(tangent), row_velocity(tangent + 1));
         const Eigen::Vector2d unconstrained = x.segment<2>(tangent) - inverse_blocks_[c] * tangent_velocity;
-        const Eigen::Vector2d friction = friction_subproblem(G.block<2, 2>(tangent, tangent), unconstrained, problem.contacts()[c].friction * normal);
+        const Eigen::Vector2d friction = friction_subproblem(problem.tangent_block(c), unconstrained, problem.contacts()[c].friction * normal);
         largest_change = std::max(largest_change, (friction - x.segment<2>(tangent)).cwiseAbs().maxCoeff());
+        moved(tangent, friction(0) - x(tangent));
+        moved(tangent + 1, friction(1) - x(tangent + 1));
         x.segment<2>(tangent) = friction;
       }
       ++sweeps;
@@ -142,24 +168,42 @@ class PgsContactSolver {
   template <typename Offset>
   bool iterate_modes(ContactProblem& problem, const Offset& b, double stopping_impulse, double& residual) {
     const int rows = problem.active_row_count();
-    const auto G = problem.active_delassus();
     auto x = problem.impulse().head(rows);
     auto before = before_iteration_.head(rows);
     before = x;
     auto answer = mode_answer_.head(rows);
+    const auto R = problem.regularization();
+    auto w = product_dofs_.head(problem.dof_count());  // S^T answer, when G is unformed
+    // G.row(row) answer, as answer changes row by row.
+    const auto product = [&](int row) {
+      return problem.delassus_formed() ? problem.active_delassus().col(row).dot(answer) : problem.scaled_row_dot(row, w) + R(row) * answer(row);
+    };
+    const auto set = [&](int row, double value) {
+      if (!problem.delassus_formed()) problem.add_scaled_row(row, value - answer(row), w);
+      answer(row) = value;
+    };
     bool some_slid = false;
     for (int iteration = 0; iteration < mode_iterations && answer.allFinite(); ++iteration) {
+      if (!problem.delassus_formed()) {
+        w.setZero();
+        for (int row = 0; row < rows; ++row) {
+          if (answer(row) != 0.0) problem.add_scaled_row(row, answer(row), w);
+        }
+      }
       for (int l = 0; l < problem.limit_count(); ++l) {
-        if (answer(l) <= 0.0) answer(l) = G.col(l).dot(answer) + b(l) < 0.0 ? token_impulse * stopping_impulse : 0.0;
+        if (answer(l) <= 0.0) set(l, product(l) + b(l) < 0.0 ? token_impulse * stopping_impulse : 0.0);
       }
       for (int c = 0; c < problem.active_contact_count(); ++c) {
         const int row = problem.normal_row(c);
         const int tangent = problem.tangent_row(c);
         if (answer(row) <= 0.0) {
-          answer(row) = G.col(row).dot(answer) + b(row) < 0.0 ? token_impulse * stopping_impulse : 0.0;
-          answer.segment<2>(tangent).setZero();
+          set(row, product(row) + b(row) < 0.0 ? token_impulse * stopping_impulse : 0.0);
+          set(tangent, 0.0);
+          set(tangent + 1, 0.0);
         } else {
-          answer.segment<2>(tangent) = polygon_.project(answer.segment<2>(tangent), problem.contacts()[c].friction * answer(row));
+          const Eigen::Vector2d projected = polygon_.project(answer.segment<2>(tangent), problem.contacts()[c].friction * answer(row));
+          set(tangent, projected(0));
+          set(tangent + 1, projected(1));
         }
       }
       x = answer;
@@ -381,19 +425,19 @@ class PgsContactSolver {
   template <typename Vector>
   bool solve_held_rows_in_dofs(const ContactProblem& problem, int held, Vector& y) {
     const DofRange dofs = problem.solver_dofs();
-    const auto G = problem.active_delassus();
     const auto R = problem.regularization();
     auto K = dof_matrix_.topLeftCorner(dofs.size(), dofs.size());
     auto u = dof_vector_.head(dofs.size());
     // Row `row`'s nonzero entries of S and their dofs (relative to dofs.first), ascending.
     const auto gather = [&](int row) {
-      const DofRange span = problem.row_dofs(row);
       int count = 0;
-      for (int dof = span.first; dof < span.end; ++dof) {
-        const double entry = problem.scaled_entry(row, dof);
-        if (entry == 0.0) continue;
-        row_entry_dofs_[count] = dof - dofs.first;
-        row_entries_(count++) = entry;
+      for (const DofRange& span : problem.row_tree_dofs(row)) {
+        for (int dof = span.first; dof < span.end; ++dof) {
+          const double entry = problem.scaled_entry(row, dof);
+          if (entry == 0.0) continue;
+          row_entry_dofs_[count] = dof - dofs.first;
+          row_entries_(count++) = entry;
+        }
       }
       return count;
     };
@@ -433,9 +477,16 @@ class PgsContactSolver {
     auto correction = held_correction_.head(y.size());
     c = y;
     solve(c, y);
-    for (int i = 0; i < held; ++i) {
-      const int row = held_rows_[i];
-      c(row) -= G.col(row).dot(y);  // y is zero off the held rows
+    if (problem.delassus_formed()) {
+      const auto G = problem.active_delassus();
+      for (int i = 0; i < held; ++i) {
+        const int row = held_rows_[i];
+        c(row) -= G.col(row).dot(y);  // y is zero off the held rows
+      }
+    } else {
+      auto product = product_.head(y.size());
+      problem.multiply_delassus(y, product, product_dofs_.head(problem.dof_count()));
+      for (int i = 0; i < held; ++i) c(held_rows_[i]) -= product(held_rows_[i]);
     }
     solve(c, correction);
     for (int i = 0; i < held; ++i) y(held_rows_[i]) += correction(held_rows_[i]);
@@ -495,21 +546,35 @@ class PgsContactSolver {
 
   template <typename Impulse, typename Offset>
   double natural_map_residual(const ContactProblem& problem, const Impulse& x, const Offset& b) const {
-    const auto G = problem.active_delassus();
-    const auto R = problem.regularization();
+    if (problem.delassus_formed()) {
+      const auto G = problem.active_delassus();
+      const auto R = problem.regularization();
+      return rigid_natural_map_residual(problem, x, [&](int row) { return G.col(row).dot(x) - R(row) * x(row) + b(row); });
+    }
+    // Through S: (G - R) x = S (S^T x).
+    auto w = product_dofs_.head(problem.dof_count());
+    w.setZero();
+    for (int row = 0; row < x.size(); ++row) {
+      if (x(row) != 0.0) problem.add_scaled_row(row, x(row), w);
+    }
+    return rigid_natural_map_residual(problem, x, [&](int row) { return problem.scaled_row_dot(row, w) + b(row); });
+  }
+
+  // natural_map_residual with the rigid model's row velocities from `rigid_velocity` (row -> r_row).
+  template <typename Impulse, typename RigidVelocity>
+  double rigid_natural_map_residual(const ContactProblem& problem, const Impulse& x, const RigidVelocity& rigid_velocity) const {
     const int nl = problem.limit_count();
     const int nc = problem.active_contact_count();
-    const auto rigid_velocity = [&](int row) { return G.col(row).dot(x) - R(row) * x(row) + b(row); };
     double worst = 0.0;
     for (int row = 0; row < nl; ++row) {
-      worst = std::max(worst, std::abs(x(row) - std::max(0.0, x(row) - rigid_velocity(row) / G(row, row))));
+      worst = std::max(worst, std::abs(x(row) - std::max(0.0, x(row) - rigid_velocity(row) / problem.delassus_diagonal(row))));
     }
     for (int c = 0; c < nc; ++c) {
       const int row = problem.normal_row(c);
       const int tangent = problem.tangent_row(c);
-      const double normal = x(row) - std::max(0.0, x(row) - rigid_velocity(row) / G(row, row));
+      const double normal = x(row) - std::max(0.0, x(row) - rigid_velocity(row) / problem.delassus_diagonal(row));
       const Eigen::Vector2d r(rigid_velocity(tangent), rigid_velocity(tangent + 1));
-      const double scale = 0.5 * (G(tangent, tangent) + G(tangent + 1, tangent + 1));
+      const double scale = 0.5 * (problem.delassus_diagonal(tangent) + problem.delassus_diagonal(tangent + 1));
       const Eigen::Vector2d f = x.template segment<2>(tangent);
       const Eigen::Vector2d friction = f - polygon_.project(f - r / scale, problem.contacts()[c].friction * x(row));
       worst = std::max({worst, std::abs(normal), friction.cwiseAbs().maxCoeff()});
@@ -548,6 +613,10 @@ class PgsContactSolver {
   Eigen::VectorXd held_correction_;              // (rows) the refinement's correction
   std::vector<int> row_entry_dofs_;              // (nv) the dofs of one row's nonzero entries of S
   Eigen::VectorXd row_entries_;                  // (nv) those entries
+  // Scratch of G's products through S when the problem leaves G unformed (ContactProblem::multiply_delassus).
+  mutable Eigen::VectorXd product_dofs_;         // (nv) S^T x
+  Eigen::VectorXd sweep_dofs_;                   // (nv) S^T x of the sweeps' impulses, kept up to date by each row's update
+  Eigen::VectorXd product_;                      // (rows) G y of the dof route's refinement
 };
 
 }  // namespace partrace::contact

@@ -50,6 +50,11 @@ PARTRACE_DECL ContactProblem::ContactProblem(const Model& model, const ContactSe
     tree_scaled_rows_.resize(rows, nv_);  // written before it is read; tree_delassus
     row_first_dof_.resize(static_cast<std::size_t>(rows));
     row_end_dof_.resize(static_cast<std::size_t>(rows));
+    row_tree_spans_.resize(2 * static_cast<std::size_t>(rows));
+    own_blocks_.resize(static_cast<std::size_t>(contact_capacity_));
+    limit_diagonal_ = Eigen::VectorXd::Zero(limit_capacity_);
+    product_dofs_ = Eigen::VectorXd::Zero(nv_);
+    product_rows_ = Eigen::VectorXd::Zero(rows);
   }
 }
 
@@ -197,24 +202,36 @@ PARTRACE_DECL void ContactProblem::set_row_dof_spans() {
     jacobian_.row(row).segment(first, span).setZero();
     scaled_jacobian_.row(row).segment(first, span).setZero();
   }
+  const auto tree_dofs = [&](int tree) { return tree < 0 ? DofRange{} : DofRange{tree_first_dof_[tree], tree_end_dof_[tree]}; };
   for (int l = 0; l < limit_count(); ++l) {
     const int tree = dof_tree_[limits_[l].dof];
     row_first_dof_[l] = tree_first_dof_[tree];
     row_end_dof_[l] = tree_end_dof_[tree];
+    row_tree_spans_[2 * static_cast<std::size_t>(l)] = tree_dofs(tree);
+    row_tree_spans_[2 * static_cast<std::size_t>(l) + 1] = DofRange{};
   }
   const auto tree_of = [&](int body) { return body == world_index ? -1 : body_tree_[body]; };
   for (int c = 0; c < contact_count(); ++c) {
     int first = nv_;
     int end = 0;
-    for (const int tree : {tree_of(contacts_[c].body_a), tree_of(contacts_[c].body_b)}) {
+    int a = tree_of(contacts_[c].body_a);
+    int b = tree_of(contacts_[c].body_b);
+    for (const int tree : {a, b}) {
       if (tree < 0) continue;
       first = std::min(first, tree_first_dof_[tree]);
       end = std::max(end, tree_end_dof_[tree]);
     }
     if (end == 0) first = 0;  // on no tree: an empty span
+    // The trees' spans ascending, the second empty when the contact hangs from one tree.
+    if (a < 0 || a == b) std::swap(a, b);
+    if (b == a) b = -1;
+    if (b >= 0 && tree_first_dof_[b] < tree_first_dof_[a]) std::swap(a, b);
     for (int r = 0; r < rows_per_contact; ++r) {
-      row_first_dof_[normal_row(c) + r] = first;
-      row_end_dof_[normal_row(c) + r] = end;
+      const int row = normal_row(c) + r;
+      row_first_dof_[row] = first;
+      row_end_dof_[row] = end;
+      row_tree_spans_[2 * static_cast<std::size_t>(row)] = tree_dofs(a);
+      row_tree_spans_[2 * static_cast<std::size_t>(row) + 1] = tree_dofs(b);
     }
   }
   spanned_rows_ = row_count();
@@ -264,10 +281,12 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
     for (int i = 0; i < count; ++i) scaled.row(i) = jacobian_.row(tree_rows[i]).segment(first_dof, span);
     scale_tree_by_inverse_mass_factor(model, data, first_dof, scaled);
     for (int i = 0; i < count; ++i) scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span) = scaled.row(i);
+    if (matrix_free_) continue;  // G left to products through S
     for (int i = 0; i < count; ++i) {
       for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += scaled.row(i).dot(scaled.row(j));
     }
   }
+  if (matrix_free_) return;
   // The lower triangle is filled (each tree's rows ascend); mirror it, within islands when several.
   if (island_count() > 1) {
     for (int island = 0; island < island_count(); ++island) {
@@ -280,6 +299,50 @@ PARTRACE_DECL void ContactProblem::tree_delassus(const Model& model, const Data&
     G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
   }
   delassus_rows_ = rows;
+}
+
+PARTRACE_DECL void ContactProblem::form_delassus() const {
+  if (delassus_formed_) return;
+  const int rows = row_count();
+  auto G = delassus_.topLeftCorner(rows, rows);  // zero: cleared as in tree_delassus
+  const int trees = static_cast<int>(tree_first_dof_.size());
+  for (int t = 0; t < trees; ++t) {
+    const int first_dof = tree_first_dof_[t];
+    const int span = tree_end_dof_[t] - first_dof;
+    const int* tree_rows = tree_rows_.data() + tree_row_offsets_[t];
+    const int count = tree_row_offsets_[t + 1] - tree_row_offsets_[t];
+    for (int i = 0; i < count; ++i) {
+      const auto row_i = scaled_jacobian_.row(tree_rows[i]).segment(first_dof, span);
+      for (int j = 0; j <= i; ++j) G(tree_rows[i], tree_rows[j]) += row_i.dot(scaled_jacobian_.row(tree_rows[j]).segment(first_dof, span));
+    }
+  }
+  G.triangularView<Eigen::StrictlyUpper>() = G.transpose();  // one island
+  G.diagonal() += regularization_.head(rows);
+  delassus_rows_ = rows;
+  delassus_formed_ = true;
+}
+
+PARTRACE_DECL void ContactProblem::own_delassus_blocks() {
+  const auto dot = [&](int i, int j) {
+    double sum = 0.0;
+    for (const DofRange& dofs : row_tree_dofs(i)) sum += scaled_jacobian_.row(i).segment(dofs.first, dofs.size()).dot(scaled_jacobian_.row(j).segment(dofs.first, dofs.size()));
+    return sum;
+  };
+  for (int l = 0; l < limit_count(); ++l) limit_diagonal_(l) = dot(l, l);
+  for (int c = 0; c < contact_count(); ++c) {
+    Eigen::Matrix3d& block = own_blocks_[static_cast<std::size_t>(c)];
+    const int first = normal_row(c);
+    for (int i = 0; i < rows_per_contact; ++i) {
+      for (int j = 0; j <= i; ++j) block(i, j) = block(j, i) = dot(first + i, first + j);
+    }
+  }
+}
+
+PARTRACE_DECL void ContactProblem::turn_own_block(int contact, double cosine, double sine) {
+  Eigen::Matrix3d turn = Eigen::Matrix3d::Identity();
+  turn.bottomRightCorner<2, 2>() << cosine, sine, -sine, cosine;
+  Eigen::Matrix3d& block = own_blocks_[static_cast<std::size_t>(contact)];
+  block = (turn * block * turn.transpose()).eval();
 }
 
 PARTRACE_DECL void ContactProblem::clear_island_blocks() {
@@ -393,7 +456,26 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
   auto S = scaled_jacobian_.topRows(rows);
   if (has_row_dof_spans()) clear_island_blocks();  // before find_islands forgets the last islands
   find_islands();
+  matrix_free_ = has_row_dof_spans() && island_count() == 1 && rows >= matrix_free_rows;
+  delassus_formed_ = !matrix_free_;
   auto G = delassus_.topLeftCorner(rows, rows);
+  auto R = regularization_.head(rows);
+  if (matrix_free_) {
+    tree_delassus(model, data);  // S alone
+    own_delassus_blocks();
+    for (int l = 0; l < limit_count(); ++l) {
+      R(l) = settings_.regularization * limit_diagonal_(l);
+      limit_diagonal_(l) += R(l);
+    }
+    for (int c = 0; c < contact_count(); ++c) {
+      Eigen::Matrix3d& block = own_blocks_[static_cast<std::size_t>(c)];
+      const double regularization = settings_.regularization * smallest_eigenvalue_measure(block);
+      R.segment<rows_per_contact>(normal_row(c)).setConstant(regularization);
+      block.diagonal().array() += regularization;
+    }
+    multiply_jacobian(velocity_before_.head(rows), data.v);
+    return;
+  }
   if (has_row_dof_spans()) {
     tree_delassus(model, data);
   } else {
@@ -407,7 +489,6 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
       G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
     }
   }
-  auto R = regularization_.head(rows);
   for (int l = 0; l < limit_count(); ++l) R(l) = settings_.regularization * G(l, l);
   for (int c = 0; c < contact_count(); ++c) {
     const int first = normal_row(c);
@@ -421,6 +502,13 @@ PARTRACE_DECL void ContactProblem::assemble(const Model& model, const Data& data
 PARTRACE_DECL double ContactProblem::impulse_work() const {
   const int rows = active_row_count();
   double work = 0.0;
+  if (!delassus_formed_) {
+    multiply_delassus(impulse_.head(rows), product_rows_.head(rows), product_dofs_);
+    for (int i = 0; i < rows; ++i) {
+      if (impulse_(i) != 0.0) work += impulse_(i) * (free_row_velocity_(i) + 0.5 * product_rows_(i));
+    }
+    return work;
+  }
   for (int i = 0; i < rows; ++i) {
     if (impulse_(i) == 0.0) continue;
     work += impulse_(i) * (free_row_velocity_(i) + 0.5 * delassus_.row(i).head(rows).dot(impulse_.head(rows)));
@@ -536,7 +624,8 @@ PARTRACE_DECL void ContactProblem::align_tangents_with_free_velocity() {
     const DofRange dofs = row_dofs(first);
     rotate(jacobian_.row(first).segment(dofs.first, dofs.size()), jacobian_.row(second).segment(dofs.first, dofs.size()));
     rotate(scaled_jacobian_.row(first).segment(dofs.first, dofs.size()), scaled_jacobian_.row(second).segment(dofs.first, dofs.size()));
-    turn_delassus_rows_and_columns(c, cosine, sine);
+    if (delassus_formed_) turn_delassus_rows_and_columns(c, cosine, sine);
+    if (matrix_free_) turn_own_block(c, cosine, sine);
     rotate(free_row_velocity_.segment<1>(first), free_row_velocity_.segment<1>(second));
     rotate(velocity_before_.segment<1>(first), velocity_before_.segment<1>(second));
     ContactConstraint& contact = contacts_[c];

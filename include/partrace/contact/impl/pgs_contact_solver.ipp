@@ -23,7 +23,10 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       held_rhs_(Eigen::VectorXd::Zero(problem.row_capacity())),
       held_correction_(Eigen::VectorXd::Zero(problem.row_capacity())),
       row_entry_dofs_(static_cast<std::size_t>(problem.dof_count())),
-      row_entries_(problem.dof_count()) {
+      row_entries_(problem.dof_count()),
+      product_dofs_(Eigen::VectorXd::Zero(problem.dof_count())),
+      sweep_dofs_(Eigen::VectorXd::Zero(problem.dof_count())),
+      product_(Eigen::VectorXd::Zero(problem.row_capacity())) {
   if (options_.max_sweeps < 1)
     throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
   if (options_.cold_restart_sweeps < 0) {
@@ -38,7 +41,6 @@ PARTRACE_DECL ContactSolveReport PgsContactSolver::solve(ContactProblem& problem
   if (rows == 0) return {true, 0.0, 0, false};
   const int nl = problem.limit_count();
   const int nc = problem.active_contact_count();
-  const auto G = problem.active_delassus();
   auto x = problem.impulse().head(rows);
   if (options_.warm_start) {
     problem.warm_start();
@@ -51,12 +53,11 @@ PARTRACE_DECL ContactSolveReport PgsContactSolver::solve(ContactProblem& problem
   for (int l = 0; l < nl; ++l) b(l) -= problem.target()(l);
   for (int c = 0; c < nc; ++c) b(problem.normal_row(c)) -= problem.target()(problem.normal_row(c));
   double stopping_impulse = 0.0;
-  for (int l = 0; l < nl; ++l) stopping_impulse = std::max(stopping_impulse, -b(l) / G(l, l));
+  for (int l = 0; l < nl; ++l) stopping_impulse = std::max(stopping_impulse, -b(l) / problem.delassus_diagonal(l));
   for (int c = 0; c < nc; ++c) {
     const int row = problem.normal_row(c);
-    stopping_impulse = std::max(stopping_impulse, -b(row) / G(row, row));
-    const int tangent = problem.tangent_row(c);
-    inverse_blocks_[c] = G.block<2, 2>(tangent, tangent).inverse();
+    stopping_impulse = std::max(stopping_impulse, -b(row) / problem.delassus_diagonal(row));
+    inverse_blocks_[c] = problem.tangent_block(c).inverse();
   }
   double residual = std::numeric_limits<double>::infinity();
   if (options_.warm_start && active_set_solves(problem, b, stopping_impulse, residual)) return report(true, residual, 0);
