@@ -1042,4 +1042,57 @@ TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and
   CHECK((formed - dense).cwiseAbs().maxCoeff() <= 1e-12 * scale);
 }
 
+// While the pyramid settles some of its contacts slide, and the active-set system of those modes
+// is solved in the dofs (PgsContactSolver::solve_sliding_modes_in_dofs, Woodbury's identity on
+// the non-symmetric system) instead of by a dense elimination over its ~450 unknowns. A copy of
+// such a step's problem is solved again from its warm start both ways: left unformed, through
+// the dofs (G stays unformed), and with G formed, by the dense elimination; the two answers agree.
+TEST_CASE("mjcf: the pyramid's sliding modes solved in the dofs agree with the dense elimination") {
+  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
+  contact::ContactSettings settings;
+  settings.max_contacts = 384;
+  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  TimeStepper<> stepper(imported.world);
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  Unactuated passive;
+  const double dt = description.timestep;
+  // The first step after which a loaded contact's friction lies on its polygon's boundary (the
+  // solver's own test of a sliding mode).
+  const contact::FrictionPolygon polygon(settings.friction_edges);
+  const auto slides = [&](const contact::ContactProblem& problem) {
+    for (int c = 0; c < problem.active_contact_count(); ++c) {
+      const double normal = problem.impulse()(problem.normal_row(c));
+      const Eigen::Vector2d friction = problem.impulse().segment<2>(problem.tangent_row(c));
+      if (normal > 0.0 && polygon.place(friction, problem.contacts()[c].friction * normal, 1e-9).kind != contact::FrictionPolygon::Place::inside) {
+        return true;
+      }
+    }
+    return false;
+  };
+  // A step whose G stayed unformed (its first steps' ~70 touching rows are eliminated densely,
+  // which forms G: see PgsContactSolver::sliding_dofs_cost_less).
+  const auto wanted = [&](const contact::ContactProblem& problem) { return slides(problem) && !problem.delassus_formed(); };
+  long k = 0;
+  for (; k < 300 && !wanted(stepper.contact_problem()); ++k) {
+    REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+  }
+  REQUIRE(wanted(stepper.contact_problem()));
+  contact::ContactProblem through_dofs = stepper.contact_problem();
+  contact::ContactProblem dense = stepper.contact_problem();
+  (void)dense.delassus();  // formed: the dense elimination
+  contact::PgsContactSolver dofs_solver(through_dofs);
+  contact::PgsContactSolver dense_solver(dense);
+  const contact::ContactSolveReport by_dofs = dofs_solver.solve(through_dofs);
+  const contact::ContactSolveReport by_elimination = dense_solver.solve(dense);
+  INFO("step " << k << ": " << through_dofs.active_row_count() << " rows");
+  REQUIRE(by_dofs.solved);
+  REQUIRE(by_elimination.solved);
+  CHECK_FALSE(through_dofs.delassus_formed());
+  // Both are eliminations of a system that the redundant corners, held apart only by the 1e-6
+  // regularisation, make ill-conditioned (about 1e8): measured 7e-9 of the largest impulse apart
+  // at step 7, against the solvers' acceptance of 1e-5.
+  const Eigen::VectorXd difference = through_dofs.impulse() - dense.impulse();
+  CHECK(difference.cwiseAbs().maxCoeff() <= 1e-7 * dense.impulse().cwiseAbs().maxCoeff());
+}
+
 }  // namespace test_mjcf

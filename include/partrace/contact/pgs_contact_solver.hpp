@@ -326,6 +326,7 @@ class PgsContactSolver {
   // the impulses written into `y` (every row). False when that system is singular.
   template <typename Offset, typename Vector>
   bool solve_sliding_modes(const ContactProblem& problem, const Offset& b, int unknowns, Vector& y) {
+    if (!problem.delassus_formed() && sliding_dofs_cost_less(problem, unknowns) && solve_sliding_modes_in_dofs(problem, b, unknowns, y)) return true;
     const auto G = problem.active_delassus();
     auto A = mode_matrix_.topLeftCorner(unknowns, unknowns);
     auto z = held_rhs_.head(unknowns);
@@ -360,6 +361,135 @@ class PgsContactSolver {
       for (int q = 0; q < column.row_count; ++q) y(column.rows[q]) += column.weights[q] * z(u);
     }
     return true;
+  }
+
+  // solve_sliding_modes for a problem that leaves G unformed (a large island, see ContactProblem),
+  // in the dofs: with P the unknowns' conditions applied to S (row e: sum_p c_p S_row(p)), Q
+  // their impulse combinations (row u: sum_q w_q S_row(q)) and D = C R W, which is diagonal (a
+  // contact's unknowns share rows only where their weights are orthogonal: an edge's direction
+  // against its apothem), the system is A = D + P Q^T, so by Woodbury's identity
+  // A^-1 c = D^-1 (c - P s) with (I + Q^T D^-1 P) s = Q^T D^-1 c, a system of the island's dofs
+  // (LU with partial pivoting: it is not symmetric), followed by one step of iterative
+  // refinement against A through S, as in solve_held_rows_in_dofs. On the pyramid's ~450
+  // unknowns on 126 dofs this replaces a dense elimination of 450^3 / 3 multiply-adds. False
+  // (and the caller forms G) when some D_e is not positive or the dofs' system is singular.
+  template <typename Offset, typename Vector>
+  bool solve_sliding_modes_in_dofs(const ContactProblem& problem, const Offset& b, int unknowns, Vector& y) {
+    const DofRange dofs = problem.solver_dofs();
+    const auto R = problem.regularization();
+    auto diagonal = mode_diagonal_.head(unknowns);
+    for (int e = 0; e < unknowns; ++e) {
+      const ModeUnknown& unknown = mode_unknowns_[e];
+      double entry = 0.0;
+      for (int p = 0; p < unknown.condition_count; ++p) {
+        for (int q = 0; q < unknown.row_count; ++q) {
+          if (unknown.condition_rows[p] == unknown.rows[q]) entry += unknown.condition_weights[p] * unknown.weights[q] * R(unknown.rows[q]);
+        }
+      }
+      if (!(entry > 0.0)) return false;
+      diagonal(e) = entry;
+    }
+    // A combination of rows of S (one contact's: they share its trees' dofs), its nonzero
+    // entries and their dofs relative to dofs.first written to `at` and `values`; their count.
+    const auto combine = [&](const int* rows, const double* weights, int count, std::vector<int>& at, Eigen::VectorXd& values) {
+      int entries = 0;
+      for (const DofRange& span : problem.row_tree_dofs(rows[0])) {
+        for (int dof = span.first; dof < span.end; ++dof) {
+          double value = 0.0;
+          for (int k = 0; k < count; ++k) value += weights[k] * problem.scaled_entry(rows[k], dof);
+          if (value == 0.0) continue;
+          at[entries] = dof - dofs.first;
+          values(entries++) = value;
+        }
+      }
+      return entries;
+    };
+    const auto impulse_combination = [&](int u) {
+      const ModeUnknown& unknown = mode_unknowns_[u];
+      return combine(unknown.rows.data(), unknown.weights.data(), unknown.row_count, row_entry_dofs_, row_entries_);
+    };
+    const auto condition_combination = [&](int e) {
+      const ModeUnknown& unknown = mode_unknowns_[e];
+      return combine(unknown.condition_rows.data(), unknown.condition_weights.data(), unknown.condition_count, condition_entry_dofs_,
+                     condition_entries_);
+    };
+    auto K = dof_matrix_.topLeftCorner(dofs.size(), dofs.size());
+    K.setZero();
+    K.diagonal().setOnes();
+    for (int e = 0; e < unknowns; ++e) {
+      const int impulse_count = impulse_combination(e);
+      const int condition_count = condition_combination(e);
+      for (int i = 0; i < impulse_count; ++i) {
+        const double weighted = row_entries_(i) / diagonal(e);
+        for (int j = 0; j < condition_count; ++j) K(row_entry_dofs_[i], condition_entry_dofs_[j]) += weighted * condition_entries_(j);
+      }
+    }
+    if (!lu_in_place(K, dof_pivots_)) return false;
+    auto s = dof_vector_.head(dofs.size());
+    // z = A^-1 c, by the identity.
+    const auto solve = [&](const auto& c, auto& z) {
+      s.setZero();
+      for (int u = 0; u < unknowns; ++u) {
+        const int count = impulse_combination(u);
+        const double load = c(u) / diagonal(u);
+        for (int i = 0; i < count; ++i) s(row_entry_dofs_[i]) += load * row_entries_(i);
+      }
+      lu_solve(K, dof_pivots_, s);
+      for (int e = 0; e < unknowns; ++e) {
+        const int count = condition_combination(e);
+        double moved = 0.0;
+        for (int j = 0; j < count; ++j) moved += condition_entries_(j) * s(condition_entry_dofs_[j]);
+        z(e) = (c(e) - moved) / diagonal(e);
+      }
+    };
+    // The impulses of the unknowns' values z, in y.
+    const auto spread = [&](const auto& z) {
+      y.setZero();
+      for (int u = 0; u < unknowns; ++u) {
+        const ModeUnknown& column = mode_unknowns_[u];
+        for (int q = 0; q < column.row_count; ++q) y(column.rows[q]) += column.weights[q] * z(u);
+      }
+    };
+    auto c = held_rhs_.head(unknowns);
+    for (int e = 0; e < unknowns; ++e) {
+      const ModeUnknown& condition = mode_unknowns_[e];
+      double offset = 0.0;
+      for (int p = 0; p < condition.condition_count; ++p) offset += condition.condition_weights[p] * b(condition.condition_rows[p]);
+      c(e) = -offset;
+    }
+    auto z = mode_solution_.head(unknowns);
+    solve(c, z);
+    // One step of refinement: c - A z, with A z = C G W z through S.
+    spread(z);
+    auto product = product_.head(y.size());
+    problem.multiply_delassus(y, product, product_dofs_.head(problem.dof_count()));
+    for (int e = 0; e < unknowns; ++e) {
+      const ModeUnknown& condition = mode_unknowns_[e];
+      for (int p = 0; p < condition.condition_count; ++p) c(e) -= condition.condition_weights[p] * product(condition.condition_rows[p]);
+    }
+    auto correction = held_correction_.head(unknowns);
+    solve(c, correction);
+    z += correction;
+    spread(z);
+    return y.allFinite();
+  }
+
+  // True when the sliding modes' system solved in the dofs takes fewer than an eighth
+  // (dofs_cost_share) of the multiply-adds of the dense elimination over its unknowns
+  // (unknowns^3 / 3): the LU of the dofs' system (dofs^3 / 3) and each unknown's outer product
+  // over its contact's trees' dofs. So on the settled pyramid's ~450 unknowns, not on its first
+  // steps, whose ~70 touching rows are eliminated densely at less cost.
+  bool sliding_dofs_cost_less(const ContactProblem& problem, int unknowns) const {
+    const double count = unknowns;
+    const double dense = count * count * count / 3.0;
+    const double dofs = problem.solver_dofs().size();
+    double in_dofs = dofs * dofs * dofs / 3.0;
+    for (int u = 0; u < unknowns && dofs_cost_share * in_dofs < dense; ++u) {
+      double span = 0.0;
+      for (const DofRange& range : problem.row_tree_dofs(mode_unknowns_[u].rows[0])) span += range.size();
+      in_dofs += span * span + 4.0 * span;
+    }
+    return dofs_cost_share * in_dofs < dense;
   }
 
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
@@ -515,7 +645,16 @@ class PgsContactSolver {
   // Solves A z = y in place (y becomes z) by Gaussian elimination with partial pivoting; false
   // when a pivot is below 1e-13 of A's largest entry (a singular mode system).
   template <typename Matrix, typename Vector>
-  static bool solve_in_place(Matrix& A, Vector& y) {
+  bool solve_in_place(Matrix& A, Vector& y) {
+    if (!lu_in_place(A, mode_pivots_)) return false;
+    lu_solve(A, mode_pivots_, y);
+    return true;
+  }
+
+  // The LU factors with partial pivoting of the square matrix `A`, in place, its row swaps in
+  // `pivots` (row k swapped with pivots[k]); false at a pivot below 1e-13 of A's largest entry.
+  template <typename Matrix>
+  static bool lu_in_place(Matrix& A, std::vector<int>& pivots) {
     const Eigen::Index n = A.rows();
     const double smallest_pivot = 1e-13 * A.cwiseAbs().maxCoeff();
     for (Eigen::Index k = 0; k < n; ++k) {
@@ -523,20 +662,30 @@ class PgsContactSolver {
       const double pivot = A.col(k).tail(n - k).cwiseAbs().maxCoeff(&pivot_row);
       pivot_row += k;
       if (!(pivot > smallest_pivot)) return false;
-      if (pivot_row != k) {
-        A.row(k).swap(A.row(pivot_row));
-        std::swap(y(k), y(pivot_row));
-      }
+      pivots[static_cast<std::size_t>(k)] = static_cast<int>(pivot_row);
+      if (pivot_row != k) A.row(k).swap(A.row(pivot_row));
       const Eigen::Index rest = n - k - 1;
       if (rest == 0) break;
       A.col(k).tail(rest) /= A(k, k);
       A.bottomRightCorner(rest, rest).noalias() -= A.col(k).tail(rest) * A.row(k).tail(rest);
-      y.tail(rest) -= A.col(k).tail(rest) * y(k);
-    }
-    for (Eigen::Index k = n - 1; k >= 0; --k) {
-      y(k) = (y(k) - A.row(k).tail(n - k - 1).dot(y.tail(n - k - 1))) / A(k, k);
     }
     return true;
+  }
+
+  // Solves with lu_in_place's factors: `v` holds the right-hand side on entry, the solution on
+  // return. The row swaps first, then L column by column and U row by row: each entry takes the
+  // same operations in the same order as when eliminated alongside the matrix.
+  template <typename Matrix, typename Vector>
+  static void lu_solve(const Matrix& factors, const std::vector<int>& pivots, Vector& v) {
+    const Eigen::Index n = factors.rows();
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const int pivot_row = pivots[static_cast<std::size_t>(k)];
+      if (pivot_row != k) std::swap(v(k), v(pivot_row));
+    }
+    for (Eigen::Index k = 0; k + 1 < n; ++k) v.tail(n - k - 1) -= factors.col(k).tail(n - k - 1) * v(k);
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+      v(k) = (v(k) - factors.row(k).tail(n - k - 1).dot(v.tail(n - k - 1))) / factors(k, k);
+    }
   }
 
   // The friction impulse in the polygon of radius `limit` nearest, in the metric of the tangent
@@ -616,6 +765,13 @@ class PgsContactSolver {
   // Scratch of G's products through S when the problem leaves G unformed (ContactProblem::multiply_delassus).
   mutable Eigen::VectorXd product_dofs_;         // (nv) S^T x
   Eigen::VectorXd sweep_dofs_;                   // (nv) S^T x of the sweeps' impulses, kept up to date by each row's update
+  // The sliding modes' system in the dofs (solve_sliding_modes_in_dofs).
+  Eigen::VectorXd mode_diagonal_;                // (rows) D = C R W, one entry per unknown
+  Eigen::VectorXd mode_solution_;                // (rows) the unknowns' values
+  std::vector<int> condition_entry_dofs_;        // (nv) the dofs of one unknown's condition applied to S
+  Eigen::VectorXd condition_entries_;            // (nv) its entries
+  std::vector<int> dof_pivots_;                  // (nv) the row swaps of the dofs' LU factors
+  std::vector<int> mode_pivots_;                 // (rows) the row swaps of solve_in_place's LU factors
   Eigen::VectorXd product_;                      // (rows) G y of the dof route's refinement
 };
 

@@ -26,6 +26,12 @@ PARTRACE_DECL PgsContactSolver::PgsContactSolver(const ContactProblem& problem, 
       row_entries_(problem.dof_count()),
       product_dofs_(Eigen::VectorXd::Zero(problem.dof_count())),
       sweep_dofs_(Eigen::VectorXd::Zero(problem.dof_count())),
+      mode_diagonal_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      mode_solution_(Eigen::VectorXd::Zero(problem.row_capacity())),
+      condition_entry_dofs_(static_cast<std::size_t>(problem.dof_count())),
+      condition_entries_(problem.dof_count()),
+      dof_pivots_(static_cast<std::size_t>(problem.dof_count())),
+      mode_pivots_(static_cast<std::size_t>(problem.row_capacity())),
       product_(Eigen::VectorXd::Zero(problem.row_capacity())) {
   if (options_.max_sweeps < 1)
     throw std::invalid_argument("PgsContactSolver: max_sweeps = " + std::to_string(options_.max_sweeps) + "; need >= 1");
