@@ -7,6 +7,7 @@
 #include <partrace/compilation.hpp>
 #include <partrace/contact/contact_problem.hpp>
 #include <partrace/contact/contact_solve_report.hpp>
+#include <partrace/contact/dense_factorizations.hpp>
 #include <partrace/contact/friction_cone.hpp>
 
 #include <algorithm>
@@ -374,123 +375,14 @@ class PgsContactSolver {
   // unknowns on 126 dofs this replaces a dense elimination of 450^3 / 3 multiply-adds. False
   // (and the caller forms G) when some D_e is not positive or the dofs' system is singular.
   template <typename Offset, typename Vector>
-  bool solve_sliding_modes_in_dofs(const ContactProblem& problem, const Offset& b, int unknowns, Vector& y) {
-    const DofRange dofs = problem.solver_dofs();
-    const auto R = problem.regularization();
-    auto diagonal = mode_diagonal_.head(unknowns);
-    for (int e = 0; e < unknowns; ++e) {
-      const ModeUnknown& unknown = mode_unknowns_[e];
-      double entry = 0.0;
-      for (int p = 0; p < unknown.condition_count; ++p) {
-        for (int q = 0; q < unknown.row_count; ++q) {
-          if (unknown.condition_rows[p] == unknown.rows[q]) entry += unknown.condition_weights[p] * unknown.weights[q] * R(unknown.rows[q]);
-        }
-      }
-      if (!(entry > 0.0)) return false;
-      diagonal(e) = entry;
-    }
-    // A combination of rows of S (one contact's: they share its trees' dofs), its nonzero
-    // entries and their dofs relative to dofs.first written to `at` and `values`; their count.
-    const auto combine = [&](const int* rows, const double* weights, int count, std::vector<int>& at, Eigen::VectorXd& values) {
-      int entries = 0;
-      for (const DofRange& span : problem.row_tree_dofs(rows[0])) {
-        for (int dof = span.first; dof < span.end; ++dof) {
-          double value = 0.0;
-          for (int k = 0; k < count; ++k) value += weights[k] * problem.scaled_entry(rows[k], dof);
-          if (value == 0.0) continue;
-          at[entries] = dof - dofs.first;
-          values(entries++) = value;
-        }
-      }
-      return entries;
-    };
-    const auto impulse_combination = [&](int u) {
-      const ModeUnknown& unknown = mode_unknowns_[u];
-      return combine(unknown.rows.data(), unknown.weights.data(), unknown.row_count, row_entry_dofs_, row_entries_);
-    };
-    const auto condition_combination = [&](int e) {
-      const ModeUnknown& unknown = mode_unknowns_[e];
-      return combine(unknown.condition_rows.data(), unknown.condition_weights.data(), unknown.condition_count, condition_entry_dofs_,
-                     condition_entries_);
-    };
-    auto K = dof_matrix_.topLeftCorner(dofs.size(), dofs.size());
-    K.setZero();
-    K.diagonal().setOnes();
-    for (int e = 0; e < unknowns; ++e) {
-      const int impulse_count = impulse_combination(e);
-      const int condition_count = condition_combination(e);
-      for (int i = 0; i < impulse_count; ++i) {
-        const double weighted = row_entries_(i) / diagonal(e);
-        for (int j = 0; j < condition_count; ++j) K(row_entry_dofs_[i], condition_entry_dofs_[j]) += weighted * condition_entries_(j);
-      }
-    }
-    if (!lu_in_place(K, dof_pivots_)) return false;
-    auto s = dof_vector_.head(dofs.size());
-    // z = A^-1 c, by the identity.
-    const auto solve = [&](const auto& c, auto& z) {
-      s.setZero();
-      for (int u = 0; u < unknowns; ++u) {
-        const int count = impulse_combination(u);
-        const double load = c(u) / diagonal(u);
-        for (int i = 0; i < count; ++i) s(row_entry_dofs_[i]) += load * row_entries_(i);
-      }
-      lu_solve(K, dof_pivots_, s);
-      for (int e = 0; e < unknowns; ++e) {
-        const int count = condition_combination(e);
-        double moved = 0.0;
-        for (int j = 0; j < count; ++j) moved += condition_entries_(j) * s(condition_entry_dofs_[j]);
-        z(e) = (c(e) - moved) / diagonal(e);
-      }
-    };
-    // The impulses of the unknowns' values z, in y.
-    const auto spread = [&](const auto& z) {
-      y.setZero();
-      for (int u = 0; u < unknowns; ++u) {
-        const ModeUnknown& column = mode_unknowns_[u];
-        for (int q = 0; q < column.row_count; ++q) y(column.rows[q]) += column.weights[q] * z(u);
-      }
-    };
-    auto c = held_rhs_.head(unknowns);
-    for (int e = 0; e < unknowns; ++e) {
-      const ModeUnknown& condition = mode_unknowns_[e];
-      double offset = 0.0;
-      for (int p = 0; p < condition.condition_count; ++p) offset += condition.condition_weights[p] * b(condition.condition_rows[p]);
-      c(e) = -offset;
-    }
-    auto z = mode_solution_.head(unknowns);
-    solve(c, z);
-    // One step of refinement: c - A z, with A z = C G W z through S.
-    spread(z);
-    auto product = product_.head(y.size());
-    problem.multiply_delassus(y, product, product_dofs_.head(problem.dof_count()));
-    for (int e = 0; e < unknowns; ++e) {
-      const ModeUnknown& condition = mode_unknowns_[e];
-      for (int p = 0; p < condition.condition_count; ++p) c(e) -= condition.condition_weights[p] * product(condition.condition_rows[p]);
-    }
-    auto correction = held_correction_.head(unknowns);
-    solve(c, correction);
-    z += correction;
-    spread(z);
-    return y.allFinite();
-  }
+  bool solve_sliding_modes_in_dofs(const ContactProblem& problem, const Offset& b, int unknowns, Vector& y);
 
   // True when the sliding modes' system solved in the dofs takes fewer than an eighth
   // (dofs_cost_share) of the multiply-adds of the dense elimination over its unknowns
   // (unknowns^3 / 3): the LU of the dofs' system (dofs^3 / 3) and each unknown's outer product
   // over its contact's trees' dofs. So on the settled pyramid's ~450 unknowns, not on its first
   // steps, whose ~70 touching rows are eliminated densely at less cost.
-  bool sliding_dofs_cost_less(const ContactProblem& problem, int unknowns) const {
-    const double count = unknowns;
-    const double dense = count * count * count / 3.0;
-    const double dofs = problem.solver_dofs().size();
-    double in_dofs = dofs * dofs * dofs / 3.0;
-    for (int u = 0; u < unknowns && dofs_cost_share * in_dofs < dense; ++u) {
-      double span = 0.0;
-      for (const DofRange& range : problem.row_tree_dofs(mode_unknowns_[u].rows[0])) span += range.size();
-      in_dofs += span * span + 4.0 * span;
-    }
-    return dofs_cost_share * in_dofs < dense;
-  }
+  bool sliding_dofs_cost_less(const ContactProblem& problem, int unknowns) const;
 
   // The active-set system when no contact slides: the unknowns not held still are zero, and the
   // held rows' block of G (G_HH x_H = -b_H) is symmetric positive definite, G being regularised,
@@ -507,7 +399,7 @@ class PgsContactSolver {
       for (int i = j; i < held; ++i) block(i, j) = G(held_rows_[i], held_rows_[j]);  // the lower triangle, all the factorisation reads
     }
     for (int i = 0; i < held; ++i) y(i) = y(held_rows_[i]);  // held_rows_[i] >= i: nothing read is overwritten
-    if (!cholesky_in_place(block)) return false;
+    if (!detail::cholesky_in_place(block)) return false;
     auto solution = y.head(held);
     block.template triangularView<Eigen::Lower>().solveInPlace(solution);
     block.template triangularView<Eigen::Lower>().transpose().solveInPlace(solution);
@@ -530,19 +422,7 @@ class PgsContactSolver {
   // That is so when the held rows far outnumber the dofs they move: a pyramid of boxes resting on
   // redundant corners (21 boxes: 430 rows on 126 dofs, an eighteenth), not a robot's few feet on
   // its tree.
-  bool dofs_cost_less(const ContactProblem& problem, int held) const {
-    const double rows = held;
-    const double dense = rows * rows * rows / 6.0;
-    const double dofs = problem.solver_dofs().size();
-    double in_dofs = dofs * dofs * dofs / 6.0;
-    for (int i = 0; i < held && dofs_cost_share * in_dofs < dense; ++i) {
-      const int row = held_rows_[i];
-      if (!(problem.regularization()(row) > 0.0)) return false;
-      const double span = problem.row_dofs(row).size();
-      in_dofs += 0.5 * span * span + 2.0 * span;
-    }
-    return dofs_cost_share * in_dofs < dense;
-  }
+  bool dofs_cost_less(const ContactProblem& problem, int held) const;
 
   // The held rows' system solved in the dofs: with S = J L^-1 D^-1/2, so that G = S S^T + R (R
   // the diagonal regularisation), Woodbury's identity gives G_HH^-1 c = R_H^-1 (c - S_H u) with
@@ -553,139 +433,15 @@ class PgsContactSolver {
   // itself follows, with the same factors. y as in solve_held_rows; false when the factorisation
   // fails.
   template <typename Vector>
-  bool solve_held_rows_in_dofs(const ContactProblem& problem, int held, Vector& y) {
-    const DofRange dofs = problem.solver_dofs();
-    const auto R = problem.regularization();
-    auto K = dof_matrix_.topLeftCorner(dofs.size(), dofs.size());
-    auto u = dof_vector_.head(dofs.size());
-    // Row `row`'s nonzero entries of S and their dofs (relative to dofs.first), ascending.
-    const auto gather = [&](int row) {
-      int count = 0;
-      for (const DofRange& span : problem.row_tree_dofs(row)) {
-        for (int dof = span.first; dof < span.end; ++dof) {
-          const double entry = problem.scaled_entry(row, dof);
-          if (entry == 0.0) continue;
-          row_entry_dofs_[count] = dof - dofs.first;
-          row_entries_(count++) = entry;
-        }
-      }
-      return count;
-    };
-    K.setZero();
-    K.diagonal().setOnes();
-    for (int i = 0; i < held; ++i) {
-      const int row = held_rows_[i];
-      const int count = gather(row);
-      const double weight = 1.0 / R(row);
-      for (int p = 0; p < count; ++p) {
-        const double weighted = weight * row_entries_(p);
-        auto column = K.col(row_entry_dofs_[p]);
-        for (int q = p; q < count; ++q) column(row_entry_dofs_[q]) += weighted * row_entries_(q);
-      }
-    }
-    if (!cholesky_in_place(K)) return false;
-    // z = G_HH^-1 c on the held rows, by the identity.
-    const auto solve = [&](const auto& c, auto& z) {
-      u.setZero();
-      for (int i = 0; i < held; ++i) {
-        const int row = held_rows_[i];
-        const int count = gather(row);
-        const double load = c(row) / R(row);
-        for (int p = 0; p < count; ++p) u(row_entry_dofs_[p]) += load * row_entries_(p);
-      }
-      K.template triangularView<Eigen::Lower>().solveInPlace(u);
-      K.template triangularView<Eigen::Lower>().transpose().solveInPlace(u);
-      for (int i = 0; i < held; ++i) {
-        const int row = held_rows_[i];
-        const int count = gather(row);
-        double moved = 0.0;
-        for (int p = 0; p < count; ++p) moved += row_entries_(p) * u(row_entry_dofs_[p]);
-        z(row) = (c(row) - moved) / R(row);
-      }
-    };
-    auto c = held_rhs_.head(y.size());
-    auto correction = held_correction_.head(y.size());
-    c = y;
-    solve(c, y);
-    if (problem.delassus_formed()) {
-      const auto G = problem.active_delassus();
-      for (int i = 0; i < held; ++i) {
-        const int row = held_rows_[i];
-        c(row) -= G.col(row).dot(y);  // y is zero off the held rows
-      }
-    } else {
-      auto product = product_.head(y.size());
-      problem.multiply_delassus(y, product, product_dofs_.head(problem.dof_count()));
-      for (int i = 0; i < held; ++i) c(held_rows_[i]) -= product(held_rows_[i]);
-    }
-    solve(c, correction);
-    for (int i = 0; i < held; ++i) y(held_rows_[i]) += correction(held_rows_[i]);
-    return true;
-  }
-
-  // The Cholesky factor L of the symmetric positive definite `block` (read from its lower
-  // triangle), written over that triangle; false at a pivot that is not positive. Left-looking, one
-  // column at a time from the columns before it: on the contact problems' sizes (12 to 100 rows)
-  // it takes two thirds of the time of Eigen's blocked LLT, whose packing for its matrix products
-  // does not pay at these sizes (measured 4.4 against 6.5 us at 48 rows, SSE2).
-  template <typename Block>
-  static bool cholesky_in_place(Block& block) {
-    const Eigen::Index n = block.rows();
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (j > 0) block.col(j).tail(n - j).noalias() -= block.block(j, 0, n - j, j) * block.row(j).head(j).transpose();
-      const double pivot = block(j, j);
-      if (!(pivot > 0.0)) return false;
-      const double root = std::sqrt(pivot);
-      block(j, j) = root;
-      block.col(j).tail(n - j - 1) /= root;
-    }
-    return true;
-  }
+  bool solve_held_rows_in_dofs(const ContactProblem& problem, int held, Vector& y);
 
   // Solves A z = y in place (y becomes z) by Gaussian elimination with partial pivoting; false
   // when a pivot is below 1e-13 of A's largest entry (a singular mode system).
   template <typename Matrix, typename Vector>
   bool solve_in_place(Matrix& A, Vector& y) {
-    if (!lu_in_place(A, mode_pivots_)) return false;
-    lu_solve(A, mode_pivots_, y);
+    if (!detail::lu_in_place(A, mode_pivots_)) return false;
+    detail::lu_solve(A, mode_pivots_, y);
     return true;
-  }
-
-  // The LU factors with partial pivoting of the square matrix `A`, in place, its row swaps in
-  // `pivots` (row k swapped with pivots[k]); false at a pivot below 1e-13 of A's largest entry.
-  template <typename Matrix>
-  static bool lu_in_place(Matrix& A, std::vector<int>& pivots) {
-    const Eigen::Index n = A.rows();
-    const double smallest_pivot = 1e-13 * A.cwiseAbs().maxCoeff();
-    for (Eigen::Index k = 0; k < n; ++k) {
-      Eigen::Index pivot_row = 0;
-      const double pivot = A.col(k).tail(n - k).cwiseAbs().maxCoeff(&pivot_row);
-      pivot_row += k;
-      if (!(pivot > smallest_pivot)) return false;
-      pivots[static_cast<std::size_t>(k)] = static_cast<int>(pivot_row);
-      if (pivot_row != k) A.row(k).swap(A.row(pivot_row));
-      const Eigen::Index rest = n - k - 1;
-      if (rest == 0) break;
-      A.col(k).tail(rest) /= A(k, k);
-      A.bottomRightCorner(rest, rest).noalias() -= A.col(k).tail(rest) * A.row(k).tail(rest);
-    }
-    return true;
-  }
-
-  // Solves with lu_in_place's factors: `v` holds the right-hand side on entry, the solution on
-  // return. The row swaps first, then L column by column and U row by row: each entry takes the
-  // same operations in the same order as when eliminated alongside the matrix.
-  template <typename Matrix, typename Vector>
-  static void lu_solve(const Matrix& factors, const std::vector<int>& pivots, Vector& v) {
-    const Eigen::Index n = factors.rows();
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const int pivot_row = pivots[static_cast<std::size_t>(k)];
-      if (pivot_row != k) std::swap(v(k), v(pivot_row));
-    }
-    for (Eigen::Index k = 0; k + 1 < n; ++k) v.tail(n - k - 1) -= factors.col(k).tail(n - k - 1) * v(k);
-    for (Eigen::Index k = n - 1; k >= 0; --k) {
-      v(k) = (v(k) - factors.row(k).tail(n - k - 1).dot(v.tail(n - k - 1))) / factors(k, k);
-    }
   }
 
   // The friction impulse in the polygon of radius `limit` nearest, in the metric of the tangent
@@ -776,6 +532,9 @@ class PgsContactSolver {
 };
 
 }  // namespace partrace::contact
+
+// The dof routes' member templates, defined apart (always included: templates).
+#include <partrace/contact/detail/pgs_dof_routes.hpp>
 
 #ifndef PARTRACE_SEPARATE_COMPILATION
 #include <partrace/contact/impl/pgs_contact_solver.ipp>

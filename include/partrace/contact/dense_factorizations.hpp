@@ -1,0 +1,72 @@
+#pragma once
+/// \file
+/// Dense factorisations sized for contact problems (tens to a few hundred unknowns), in place on
+/// Eigen blocks and without allocation: Cholesky for the held rows' symmetric systems, LU with
+/// partial pivoting (factors and row swaps kept, so one factorisation serves several solves) for
+/// the sliding modes' systems.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace partrace::contact::detail {
+
+// The Cholesky factor L of the symmetric positive definite `block` (read from its lower
+// triangle), written over that triangle; false at a pivot that is not positive. Left-looking, one
+// column at a time from the columns before it: on the contact problems' sizes (12 to 100 rows)
+// it takes two thirds of the time of Eigen's blocked LLT, whose packing for its matrix products
+// does not pay at these sizes (measured 4.4 against 6.5 us at 48 rows, SSE2).
+template <typename Block>
+inline bool cholesky_in_place(Block& block) {
+  const Eigen::Index n = block.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (j > 0) block.col(j).tail(n - j).noalias() -= block.block(j, 0, n - j, j) * block.row(j).head(j).transpose();
+    const double pivot = block(j, j);
+    if (!(pivot > 0.0)) return false;
+    const double root = std::sqrt(pivot);
+    block(j, j) = root;
+    block.col(j).tail(n - j - 1) /= root;
+  }
+  return true;
+}
+
+// The LU factors with partial pivoting of the square matrix `A`, in place, its row swaps in
+// `pivots` (row k swapped with pivots[k]); false at a pivot below 1e-13 of A's largest entry.
+template <typename Matrix>
+inline bool lu_in_place(Matrix& A, std::vector<int>& pivots) {
+  const Eigen::Index n = A.rows();
+  const double smallest_pivot = 1e-13 * A.cwiseAbs().maxCoeff();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index pivot_row = 0;
+    const double pivot = A.col(k).tail(n - k).cwiseAbs().maxCoeff(&pivot_row);
+    pivot_row += k;
+    if (!(pivot > smallest_pivot)) return false;
+    pivots[static_cast<std::size_t>(k)] = static_cast<int>(pivot_row);
+    if (pivot_row != k) A.row(k).swap(A.row(pivot_row));
+    const Eigen::Index rest = n - k - 1;
+    if (rest == 0) break;
+    A.col(k).tail(rest) /= A(k, k);
+    A.bottomRightCorner(rest, rest).noalias() -= A.col(k).tail(rest) * A.row(k).tail(rest);
+  }
+  return true;
+}
+
+// Solves with lu_in_place's factors: `v` holds the right-hand side on entry, the solution on
+// return. The row swaps first, then L column by column and U row by row: each entry takes the
+// same operations in the same order as when eliminated alongside the matrix.
+template <typename Matrix, typename Vector>
+inline void lu_solve(const Matrix& factors, const std::vector<int>& pivots, Vector& v) {
+  const Eigen::Index n = factors.rows();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int pivot_row = pivots[static_cast<std::size_t>(k)];
+    if (pivot_row != k) std::swap(v(k), v(pivot_row));
+  }
+  for (Eigen::Index k = 0; k + 1 < n; ++k) v.tail(n - k - 1) -= factors.col(k).tail(n - k - 1) * v(k);
+  for (Eigen::Index k = n - 1; k >= 0; --k) {
+    v(k) = (v(k) - factors.row(k).tail(n - k - 1).dot(v.tail(n - k - 1))) / factors(k, k);
+  }
+}
+
+}  // namespace partrace::contact::detail
