@@ -53,6 +53,11 @@ namespace partrace::contact {
 /// arbitrarily by the sweeps, some of it onto the polygon's edge, when the box as a whole sticks).
 /// When that fails too on a large problem, or on the sweep budget's last try, the modes are
 /// iterated: read off each failed answer made admissible and solved again (iterate_modes).
+///
+/// A problem that leaves G unformed (a large single island: ContactProblem::delassus_formed) is
+/// solved without it: the sweeps, residuals and mode iterations take G's row products through
+/// S (ContactProblem::multiply_delassus), and the active-set systems are solved in the dofs
+/// (detail/pgs_dof_routes.hpp) when that costs less than forming and eliminating G's block.
 class PgsContactSolver {
  public:
   /// Settings: sweeps and the acceptance tolerance (relative).
