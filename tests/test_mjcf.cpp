@@ -942,16 +942,27 @@ TEST_CASE("mjcf: comparisons with MuJoCo") { MESSAGE("skipped: MuJoCo is not ins
 
 namespace test_mjcf {
 
+// benchmarks/mujoco/box_pyramid.xml loaded with room for its contact points (at most 8 per
+// touching pair), for the pyramid tests below.
+contact::ContactSettings pyramid_settings() {
+  contact::ContactSettings settings;
+  settings.max_contacts = 384;
+  return settings;
+}
+struct LoadedPyramid {
+  mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
+  contact::ContactSettings settings = pyramid_settings();
+  mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+};
+
 // The 21-box pyramid of benchmarks/mujoco/box_pyramid.xml: one island of ~450 rows, statically
 // indeterminate, whose steps the sweeps could not settle (each fell back to the tolerant sweeps).
 // With the active-set solve iterating on its modes (PgsContactSolver::iterate_modes) every solve
 // is answered without a fallback, the boxes stay put, and the ground carries the pyramid's
 // weight: over a step the normal impulse on the ground is m g dt, to 1 %.
 TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight on the ground") {
-  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
-  contact::ContactSettings settings;
-  settings.max_contacts = 384;
-  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  const LoadedPyramid pyramid;
+  const auto& [description, settings, imported] = pyramid;
   TimeStepper<> stepper(imported.world);
   const Eigen::VectorXd start = description.default_qpos();
   State x{start, Eigen::VectorXd::Zero(description.nv())};
@@ -998,10 +1009,8 @@ TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight 
 // the mass matrix (independently of the tree-sparse S), plus the regularisation; G formed on
 // demand afterwards is the same operator; and the steps that never form it allocate nothing.
 TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and S's products are J M^-1 J^T's") {
-  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
-  contact::ContactSettings settings;
-  settings.max_contacts = 384;
-  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  const LoadedPyramid pyramid;
+  const auto& [description, settings, imported] = pyramid;
   TimeStepper<> stepper(imported.world);
   State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
   Unactuated passive;
@@ -1048,10 +1057,8 @@ TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and
 // such a step's problem is solved again from its warm start both ways: left unformed, through
 // the dofs (G stays unformed), and with G formed, by the dense elimination; the two answers agree.
 TEST_CASE("mjcf: the pyramid's sliding modes solved in the dofs agree with the dense elimination") {
-  const mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
-  contact::ContactSettings settings;
-  settings.max_contacts = 384;
-  const mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  const LoadedPyramid pyramid;
+  const auto& [description, settings, imported] = pyramid;
   TimeStepper<> stepper(imported.world);
   State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
   Unactuated passive;
