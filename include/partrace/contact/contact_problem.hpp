@@ -407,8 +407,9 @@ class ContactProblem {
   // times nv. Needs S zero outside the rows' trees.
   void tree_delassus(const Model& model, const Data& data);
 
-  // G = S S^T for a one-tree problem of few rows, as a sum of outer products of S's columns that
-  // skips the zero entries (the dofs a row's bodies do not hang from).
+  // G = S S^T for a one-tree problem of few rows: each entry of the lower triangle the dot
+  // product of two rows of S (contiguous, S being row-major) over the dofs where the first is not
+  // zero (a row's bodies hang from some of the tree's dofs only), mirrored to the upper.
   void small_delassus();
 
   // Rows up to which small_delassus is used rather than Eigen's blocked rank update, and the
@@ -531,6 +532,7 @@ class ContactProblem {
   std::vector<int> tree_rows_;            // (<= 2 rows) the rows of each tree, ascending, tree by tree; tree_delassus
   std::vector<int> row_first_dof_;        // (rows; several trees only) first dof of each row's span; set_row_dof_spans
   std::vector<int> row_end_dof_;          // (rows) one past its last dof
+  std::vector<int> small_delassus_dofs_;  // (nv) the dofs where a row of S is not zero; small_delassus
   std::vector<DofRange> row_tree_spans_;  // (2 rows) each row's trees' dofs, ascending (the second empty for one tree); set_row_dof_spans
   int spanned_rows_ = 0;                  // rows whose spans J and S hold; set_row_dof_spans
   mutable int delassus_rows_ = 0;         // rows of G that tree_delassus or form_delassus filled last; clear_island_blocks
