@@ -13,6 +13,64 @@
 
 namespace partrace::contact::detail {
 
+// Systems up to this size are factored by plain loops: for a few contacts (a walker's 3 rows, a
+// quadruped's 12) the set-up of Eigen's matrix-vector kernel, once per column, costs more than
+// the arithmetic (a walker's 3 x 3 factorisation and its two solves took 2 % of its step).
+inline constexpr Eigen::Index small_cholesky_rows = 16;
+
+// cholesky_in_place for at most small_cholesky_rows rows. Each entry takes the same operations
+// in the same order as Eigen's column-major matrix-vector kernel takes them for the update in
+// cholesky_in_place (below 128 columns: the row's products summed in column order from zero,
+// then subtracted), so both give the same bits.
+template <typename Block>
+inline bool small_cholesky_in_place(Block& block) {
+  const Eigen::Index n = block.rows();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = j; i < n; ++i) {
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < j; ++k) sum += block(i, k) * block(j, k);
+      block(i, j) -= sum;
+    }
+    const double pivot = block(j, j);
+    if (!(pivot > 0.0)) return false;
+    const double root = std::sqrt(pivot);
+    block(j, j) = root;
+    for (Eigen::Index i = j + 1; i < n; ++i) block(i, j) /= root;
+  }
+  return true;
+}
+
+// Solves L L^T x = v in place with L from cholesky_in_place (the lower triangle of `factor`):
+// `v` holds the right-hand side on entry, x on return. Up to small_solve_rows rows by plain loops
+// in the order of Eigen's triangular kernels (forward: each non-zero entry divided, then taken
+// from those below it; backward: a row's products, at most three, summed in order, subtracted,
+// and a non-zero entry divided), so the bits are those of Eigen's solves, which take larger
+// systems.
+inline constexpr Eigen::Index small_solve_rows = 4;
+
+template <typename Factor, typename Vector>
+inline void cholesky_solve_in_place(const Factor& factor, Vector& v) {
+  const Eigen::Index n = factor.rows();
+  if (n > small_solve_rows) {
+    factor.template triangularView<Eigen::Lower>().solveInPlace(v);
+    factor.template triangularView<Eigen::Lower>().transpose().solveInPlace(v);
+    return;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (v(i) == 0.0) continue;
+    v(i) /= factor(i, i);
+    for (Eigen::Index s = i + 1; s < n; ++s) v(s) -= v(i) * factor(s, i);
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    if (i + 1 < n) {
+      double sum = factor(i + 1, i) * v(i + 1);
+      for (Eigen::Index k = i + 2; k < n; ++k) sum += factor(k, i) * v(k);
+      v(i) -= sum;
+    }
+    if (v(i) != 0.0) v(i) /= factor(i, i);
+  }
+}
+
 // The Cholesky factor L of the symmetric positive definite `block` (read from its lower
 // triangle), written over that triangle; false at a pivot that is not positive. Left-looking, one
 // column at a time from the columns before it: on the contact problems' sizes (12 to 100 rows)
@@ -21,6 +79,7 @@ namespace partrace::contact::detail {
 template <typename Block>
 inline bool cholesky_in_place(Block& block) {
   const Eigen::Index n = block.rows();
+  if (n <= small_cholesky_rows) return small_cholesky_in_place(block);
   for (Eigen::Index j = 0; j < n; ++j) {
     if (j > 0) block.col(j).tail(n - j).noalias() -= block.block(j, 0, n - j, j) * block.row(j).head(j).transpose();
     const double pivot = block(j, j);

@@ -406,8 +406,7 @@ class PgsContactSolver {
     for (int i = 0; i < held; ++i) y(i) = y(held_rows_[i]);  // held_rows_[i] >= i: nothing read is overwritten
     if (!detail::cholesky_in_place(block)) return false;
     auto solution = y.head(held);
-    block.template triangularView<Eigen::Lower>().solveInPlace(solution);
-    block.template triangularView<Eigen::Lower>().transpose().solveInPlace(solution);
+    detail::cholesky_solve_in_place(block, solution);
     // Back to the rows, from the last: row held_rows_[i] >= i, and the rows between are zero.
     int row = static_cast<int>(y.size()) - 1;
     for (int i = held - 1; i >= 0; --i) {
