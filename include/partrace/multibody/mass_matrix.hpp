@@ -156,7 +156,11 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
         for (const int j : model.ancestors_of_dof(i)) row[j - first_dof] -= H(i, j) * entry;
       }
     }
-    for (int i = first_dof; i < end_dof; ++i) A.col(i - first_dof) *= 1.0 / std::sqrt(H(i, i));
+    for (int i = first_dof; i < end_dof; ++i) {
+      const double scale = 1.0 / std::sqrt(H(i, i));
+      double* entry = A.derived().data() + (i - first_dof);  // column i - first_dof, a row apart
+      for (Eigen::Index r = 0; r < A.rows(); ++r, entry += stride) *entry *= scale;
+    }
   } else {
     for (int i = end_dof - 1; i >= first_dof; --i) {
       for (const int j : model.ancestors_of_dof(i)) A.col(j - first_dof) -= H(i, j) * A.col(i - first_dof);

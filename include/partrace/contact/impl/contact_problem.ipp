@@ -379,12 +379,37 @@ PARTRACE_DECL void ContactProblem::small_delassus() {
     for (int k = 0; k < dofs; ++k) {
       if (row_j[k] != 0.0) nonzero[count++] = k;
     }
-    for (int i = j; i < rows; ++i) {
+    const auto store = [&](int i, double entry) {  // G(i, j) and its mirror G(j, i)
+      g[j * stride + i] = entry;
+      g[i * stride + j] = entry;
+    };
+    // Four entries at a time, each summed in dof order on its own: independent sums the
+    // processor overlaps, the same bits as one at a time.
+    int i = j;
+    for (; i + 4 <= rows; i += 4) {
+      const double* row_0 = scaled_jacobian_.row(i).data();
+      const double* row_1 = scaled_jacobian_.row(i + 1).data();
+      const double* row_2 = scaled_jacobian_.row(i + 2).data();
+      const double* row_3 = scaled_jacobian_.row(i + 3).data();
+      double entry_0 = 0.0, entry_1 = 0.0, entry_2 = 0.0, entry_3 = 0.0;
+      for (int n = 0; n < count; ++n) {
+        const int k = nonzero[n];
+        const double s = row_j[k];
+        entry_0 += s * row_0[k];
+        entry_1 += s * row_1[k];
+        entry_2 += s * row_2[k];
+        entry_3 += s * row_3[k];
+      }
+      store(i, entry_0);
+      store(i + 1, entry_1);
+      store(i + 2, entry_2);
+      store(i + 3, entry_3);
+    }
+    for (; i < rows; ++i) {
       const double* row_i = scaled_jacobian_.row(i).data();
       double entry = 0.0;
       for (int n = 0; n < count; ++n) entry += row_j[nonzero[n]] * row_i[nonzero[n]];
-      g[j * stride + i] = entry;
-      g[i * stride + j] = entry;
+      store(i, entry);
     }
   }
 }
