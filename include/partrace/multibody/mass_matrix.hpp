@@ -147,8 +147,29 @@ void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int
     // operations on its own entries, in the same order as column by column (an entry's updates
     // come from the dofs below it, last first, each final by then), so the result is the same to
     // the bit while the work stays within one row instead of striding across all of them.
+    // Rows are taken three at a time (a contact's normal and tangent rows share their pattern of
+    // zeros), their updates interleaved: independent chains the processor overlaps, each row's
+    // operations the same and in the same order as alone.
     const Eigen::Index stride = A.outerStride();
-    for (Eigen::Index r = 0; r < A.rows(); ++r) {
+    Eigen::Index r = 0;
+    for (; r + 3 <= A.rows(); r += 3) {
+      double* const row_0 = A.derived().data() + r * stride;  // dof k at row_0[k - first_dof]
+      double* const row_1 = row_0 + stride;
+      double* const row_2 = row_1 + stride;
+      for (int i = end_dof - 1; i >= first_dof; --i) {
+        const double entry_0 = row_0[i - first_dof];
+        const double entry_1 = row_1[i - first_dof];
+        const double entry_2 = row_2[i - first_dof];
+        if (entry_0 == 0.0 && entry_1 == 0.0 && entry_2 == 0.0) continue;
+        for (const int j : model.ancestors_of_dof(i)) {
+          const double factor = H(i, j);
+          if (entry_0 != 0.0) row_0[j - first_dof] -= factor * entry_0;
+          if (entry_1 != 0.0) row_1[j - first_dof] -= factor * entry_1;
+          if (entry_2 != 0.0) row_2[j - first_dof] -= factor * entry_2;
+        }
+      }
+    }
+    for (; r < A.rows(); ++r) {
       double* const row = A.derived().data() + r * stride;  // dof k at row[k - first_dof]
       for (int i = end_dof - 1; i >= first_dof; --i) {
         const double entry = row[i - first_dof];
