@@ -21,7 +21,8 @@ inline constexpr Eigen::Index small_cholesky_rows = 16;
 // cholesky_in_place for at most small_cholesky_rows rows. Each entry takes the same operations
 // in the same order as Eigen's column-major matrix-vector kernel takes them for the update in
 // cholesky_in_place (below 128 columns: the row's products summed in column order from zero,
-// then subtracted), so both give the same bits.
+// then subtracted), so both give the same bits (checked with the Release flags, SSE2 without
+// FMA, on every benchmark scene; a build that contracts a * b + c may differ in the last bit).
 template <typename Block>
 inline bool small_cholesky_in_place(Block& block) {
   const Eigen::Index n = block.rows();
