@@ -949,10 +949,19 @@ contact::ContactSettings pyramid_settings() {
   settings.max_contacts = 384;
   return settings;
 }
-struct LoadedPyramid {
+
+// The pyramid loaded so, stepped passively from its file's pose at rest: the three tests' common
+// start.
+struct SteppedPyramid {
   mjcf::ModelDescription description = mjcf::load_model(std::string(PARTRACE_BENCHMARK_MJCF) + "/box_pyramid.xml");
   contact::ContactSettings settings = pyramid_settings();
   mjcf::ImportedWorld imported = mjcf::build_world(description, settings);
+  TimeStepper<> stepper{imported.world};
+  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
+  Unactuated passive;
+
+  // Step k (from time k dt, dt the file's timestep).
+  StepStatus step(long k) { return stepper.step(passive, x, static_cast<double>(k) * description.timestep, description.timestep); }
 };
 
 // The 21-box pyramid of benchmarks/mujoco/box_pyramid.xml: one island of ~450 rows, statically
@@ -961,26 +970,26 @@ struct LoadedPyramid {
 // is answered without a fallback, the boxes stay put, and the ground carries the pyramid's
 // weight: over a step the normal impulse on the ground is m g dt, to 1 %.
 TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight on the ground") {
-  const LoadedPyramid pyramid;
-  const auto& [description, settings, imported] = pyramid;
-  TimeStepper<> stepper(imported.world);
+  SteppedPyramid pyramid;
+  const mjcf::ModelDescription& description = pyramid.description;
+  const World& world = pyramid.imported.world;
+  const TimeStepper<>& stepper = pyramid.stepper;
+  const State& x = pyramid.x;
   const Eigen::VectorXd start = description.default_qpos();
-  State x{start, Eigen::VectorXd::Zero(description.nv())};
-  Unactuated passive;
   const double dt = description.timestep;
-  const int ground = imported.world.collision().geom_index("ground");
-  std::vector<double> impulse(static_cast<std::size_t>(imported.world.collision().geom_count()));
+  const int ground = world.collision().geom_index("ground");
+  std::vector<double> impulse(static_cast<std::size_t>(world.collision().geom_count()));
   double mass = 0.0;
-  for (const Body& body : imported.world.model().bodies) mass += body.inertia.mass();
+  for (const Body& body : world.model().bodies) mass += body.inertia.mass();
   const long steps = 150;
-  for (long k = 0; k < steps; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+  for (long k = 0; k < steps; ++k) REQUIRE(pyramid.step(k) == StepStatus::ok);
   stepper.normal_impulse_per_geom(impulse);
-  const double weight_impulse = mass * imported.world.model().gravity.norm() * dt;
+  const double weight_impulse = mass * world.model().gravity.norm() * dt;
   INFO("fallbacks " << stepper.statistics().solver_fallbacks << " of " << stepper.statistics().contact_solves << " solves; ground impulse "
                     << impulse[static_cast<std::size_t>(ground)] << " N s against m g dt " << weight_impulse);
   CHECK(stepper.statistics().solver_fallbacks == 0);
   CHECK(std::abs(impulse[static_cast<std::size_t>(ground)] - weight_impulse) <= 0.01 * weight_impulse);
-  for (const Body& body : imported.world.model().bodies) {
+  for (const Body& body : world.model().bodies) {
     const Eigen::Vector3d moved = x.q.segment<3>(body.q_index) - start.segment<3>(body.q_index);
     CHECK(moved.norm() < 1e-3);
   }
@@ -991,7 +1000,7 @@ TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight 
   int fewest_held = stepper.contact_problem().row_capacity();
   int checked = 0;
   for (long k = 0; k < 20; ++k) {
-    REQUIRE(stepper.step(passive, x, static_cast<double>(steps + k) * dt, dt) == StepStatus::ok);
+    REQUIRE(pyramid.step(steps + k) == StepStatus::ok);
     const test::HeldRowsError error = test::held_rows_error(stepper.contact_problem());
     if (error.sliding) continue;
     ++checked;
@@ -1009,18 +1018,14 @@ TEST_CASE("mjcf: a 21-box pyramid rests on exact active-set answers, its weight 
 // the mass matrix (independently of the tree-sparse S), plus the regularisation; G formed on
 // demand afterwards is the same operator; and the steps that never form it allocate nothing.
 TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and S's products are J M^-1 J^T's") {
-  const LoadedPyramid pyramid;
-  const auto& [description, settings, imported] = pyramid;
-  TimeStepper<> stepper(imported.world);
-  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
-  Unactuated passive;
-  const double dt = description.timestep;
-  for (long k = 0; k < 30; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+  SteppedPyramid pyramid;
+  for (long k = 0; k < 30; ++k) REQUIRE(pyramid.step(k) == StepStatus::ok);
   {
     const test::AllocationCounter allocations;
-    for (long k = 30; k < 40; ++k) REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
+    for (long k = 30; k < 40; ++k) REQUIRE(pyramid.step(k) == StepStatus::ok);
     CHECK(allocations.count() == 0);
   }
+  const TimeStepper<>& stepper = pyramid.stepper;
   const contact::ContactProblem& problem = stepper.contact_problem();
   REQUIRE(problem.island_count() == 1);
   REQUIRE(problem.row_count() >= 400);
@@ -1057,15 +1062,11 @@ TEST_CASE("mjcf: the pyramid's island is solved through S without forming G, and
 // such a step's problem is solved again from its warm start both ways: left unformed, through
 // the dofs (G stays unformed), and with G formed, by the dense elimination; the two answers agree.
 TEST_CASE("mjcf: the pyramid's sliding modes solved in the dofs agree with the dense elimination") {
-  const LoadedPyramid pyramid;
-  const auto& [description, settings, imported] = pyramid;
-  TimeStepper<> stepper(imported.world);
-  State x{description.default_qpos(), Eigen::VectorXd::Zero(description.nv())};
-  Unactuated passive;
-  const double dt = description.timestep;
+  SteppedPyramid pyramid;
+  const TimeStepper<>& stepper = pyramid.stepper;
   // The first step after which a loaded contact's friction lies on its polygon's boundary (the
   // solver's own test of a sliding mode).
-  const contact::FrictionPolygon polygon(settings.friction_edges);
+  const contact::FrictionPolygon polygon(pyramid.settings.friction_edges);
   const auto slides = [&](const contact::ContactProblem& problem) {
     for (int c = 0; c < problem.active_contact_count(); ++c) {
       const double normal = problem.impulse()(problem.normal_row(c));
@@ -1080,9 +1081,7 @@ TEST_CASE("mjcf: the pyramid's sliding modes solved in the dofs agree with the d
   // which forms G: see PgsContactSolver::sliding_dofs_cost_less).
   const auto wanted = [&](const contact::ContactProblem& problem) { return slides(problem) && !problem.delassus_formed(); };
   long k = 0;
-  for (; k < 300 && !wanted(stepper.contact_problem()); ++k) {
-    REQUIRE(stepper.step(passive, x, static_cast<double>(k) * dt, dt) == StepStatus::ok);
-  }
+  for (; k < 300 && !wanted(stepper.contact_problem()); ++k) REQUIRE(pyramid.step(k) == StepStatus::ok);
   REQUIRE(wanted(stepper.contact_problem()));
   contact::ContactProblem through_dofs = stepper.contact_problem();
   contact::ContactProblem dense = stepper.contact_problem();
