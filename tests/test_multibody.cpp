@@ -58,12 +58,13 @@ void unpack(const Model& model, const State& x, Eigen::VectorXd& q, Eigen::Vecto
   for (int i = 0; i < model.nv; ++i) v(i) = x[model.nq + i];
 }
 
-// A random configuration: joint angles in [-1, 1] rad, a random unit quaternion for free joints.
+// A random configuration: joint angles in [-1, 1] rad, a random unit quaternion for free and ball joints.
 Eigen::VectorXd random_configuration(const Model& model, std::mt19937_64& random) {
   Eigen::VectorXd q(model.nq);
   for (int i = 0; i < model.nq; ++i) q(i) = uniform(random, -1.0, 1.0);
   for (const Body& body : model.bodies) {
     if (body.joint_type == JointType::free) q.segment<4>(body.q_index + 3).normalize();
+    if (body.joint_type == JointType::ball) q.segment<4>(body.q_index).normalize();
   }
   return q;
 }
@@ -245,6 +246,65 @@ TEST_CASE("the mass matrix is symmetric positive definite and RNEA equals M a + 
       Eigen::VectorXd x = a;
       solve_mass_matrix(model, data, x);
       CHECK((x - M.llt().solve(a)).cwiseAbs().maxCoeff() < 1e-9 * (1.0 + x.cwiseAbs().maxCoeff()));
+    }
+  }
+}
+
+// Every joint type on one tree (free, ball, prismatic, revolute about a tilted axis), under a
+// gravity that is not along a world axis: the gravity_forces check's model.
+Model mixed_joint_tree() {
+  ModelBuilder builder;
+  builder.set_gravity(Vector3(1.5, -2.0, -9.0));
+  builder.add_body("torso", "world", JointSpec::free("root"), SpatialInertia(4.0, Vector3(0.05, -0.02, 0.1), Vector3(0.3, 0.2, 0.25).asDiagonal()));
+  builder.add_body("shoulder", "torso", JointSpec::ball("shoulder_ball", Transform::from_translation(Vector3(0.2, 0.1, 0.3))),
+                   SpatialInertia(1.2, Vector3(0.0, 0.0, -0.15), Vector3(0.02, 0.02, 0.01).asDiagonal()));
+  builder.add_body("slider", "shoulder", JointSpec::prismatic("slide", Vector3(0.0, 0.6, 0.8), Transform::from_translation(Vector3(0, 0, -0.3))),
+                   SpatialInertia(0.7, Vector3(0.04, 0.0, 0.0), Vector3(0.01, 0.01, 0.01).asDiagonal()));
+  builder.add_body("forearm", "slider", JointSpec::revolute("elbow", Vector3(1.0, 2.0, -2.0).normalized(), Transform::from_translation(Vector3(0.1, 0, 0))),
+                   SpatialInertia(0.9, Vector3(0.12, 0.03, 0.0), Vector3(0.01, 0.03, 0.03).asDiagonal()));
+  builder.add_body("tail", "torso", JointSpec::revolute("tail_hinge", Vector3::UnitY(), Transform::from_translation(Vector3(-0.25, 0, 0))),
+                   SpatialInertia(0.5, Vector3(-0.1, 0.0, 0.0), Vector3(0.002, 0.004, 0.004).asDiagonal()));
+  return builder.build();
+}
+
+// The potential energy of the weights (J): minus the sum over the bodies of m g . c.
+double potential_energy(const Model& model, Data& data, const Eigen::VectorXd& q) {
+  update_poses(model, data, q);
+  double energy = 0.0;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const SpatialInertia& inertia = model.bodies[i].inertia;
+    energy -= model.gravity.dot(data.X_world[i].rotation * inertia.first_moment() + inertia.mass() * data.X_world[i].translation);
+  }
+  return energy;
+}
+
+TEST_CASE("gravity forces are inverse dynamics at rest and the gradient of the weights' potential energy") {
+  std::mt19937_64 random(12);
+  std::vector<Model> trees = test_trees();
+  trees.push_back(mixed_joint_tree());
+  for (const Model& model : trees) {
+    CAPTURE(model.nv);
+    Data data(model);
+    Data probe(model);
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::VectorXd q = random_configuration(model, random);
+      forward_kinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+      const Eigen::VectorXd rnea = bias_forces(model, data);  // Newton-Euler at zero velocity: g(q)
+      const Eigen::VectorXd gravity = gravity_forces(model, data);
+      const double scale = 1.0 + rnea.cwiseAbs().maxCoeff();
+      CHECK((gravity - rnea).cwiseAbs().maxCoeff() < 1e-12 * scale);
+      // dV/dq along each dof's velocity direction, by central differences of step 1e-6 (error
+      // about 1e-12 of the curvature, and 1e-10 from rounding the energy).
+      const double step = 1e-6;
+      Eigen::VectorXd ahead(model.nq);
+      Eigen::VectorXd behind(model.nq);
+      for (int dof = 0; dof < model.nv; ++dof) {
+        const Eigen::VectorXd direction = Eigen::VectorXd::Unit(model.nv, dof);
+        integrate_configuration(model, q, direction, step, ahead);
+        integrate_configuration(model, q, direction, -step, behind);
+        const double slope = (potential_energy(model, probe, ahead) - potential_energy(model, probe, behind)) / (2.0 * step);
+        CHECK(gravity(dof) == doctest::Approx(slope).epsilon(1e-7).scale(scale));
+      }
     }
   }
 }

@@ -64,9 +64,30 @@ inline const Eigen::VectorXd& bias_forces(const Model& model, Data& data) {
   return data.bias_forces;
 }
 
-/// Gravity forces g(q) alone, for gravity compensation. Fills and returns `data.tau`; needs poses.
+/// Gravity forces g(q) alone (N m or N per dof), for gravity compensation: what inverse dynamics
+/// gives at zero velocity and acceleration, found from the subtrees' masses and first moments
+/// instead of a Newton-Euler pass. The weight of the subtree a joint carries, m g at its centre of
+/// mass c, is the world-frame wrench (moment about the world origin first) [m c x g; m g]; the
+/// wrenches sum up the tree, and each dof's entry is minus its projection in the joint's body frame.
+/// Fills and returns `data.tau`; `data.body_force` is left holding each subtree's weight (world
+/// frame). Needs poses (update_poses or forward_kinematics).
 inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
-  detail::newton_euler(model, data, static_cast<const double*>(nullptr), nullptr, nullptr);
+  for (int i = 0; i < model.body_count(); ++i) {
+    const SpatialInertia& inertia = model.bodies[i].inertia;
+    const Transform& X_WB = data.X_world[i];
+    const Vector3 first_moment = X_WB.rotation * inertia.first_moment() + inertia.mass() * X_WB.translation;
+    data.body_force[i] = spatial(first_moment.cross(model.gravity), inertia.mass() * model.gravity);
+  }
+  for (int i = model.body_count() - 1; i >= 0; --i) {
+    const Body& body = model.bodies[i];
+    if (body.nv > 0) {
+      const Vector6 weight_in_body = data.X_world[i].inverse_act_force(data.body_force[i]);
+      for (int k = 0; k < body.nv; ++k) {
+        data.tau(body.v_index + k) = -detail::project_force(body.joint_type, body.joint_axis, data.joint_rotation[i], k, weight_in_body);
+      }
+    }
+    if (body.parent != world_index) data.body_force[body.parent] += data.body_force[i];
+  }
   return data.tau;
 }
 
