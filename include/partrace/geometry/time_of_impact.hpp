@@ -182,13 +182,15 @@ class TimeOfImpact {
     for (auto j = chain_.rbegin(); j != chain_.rend(); ++j) {
       const Body& body = model.bodies[*j];
       integrate_joint(body, q, v, time, q_);
-      const Transform X_parent = body.joint_placement * partrace::detail::joint_motion(body.joint_type, body.joint_axis, q_.data() + body.q_index);
-      X_world = body.parent == world_index ? X_parent : X_world * X_parent;
+      partrace::detail::pose_in_parent(body, q_.data() + body.q_index, X_parent_, free_joint_rotation_);
+      X_world = body.parent == world_index ? X_parent_ : X_world * X_parent_;
     }
     return X_world * geom.X_BG;
   }
 
   Eigen::VectorXd q_;       // (nq) the joints of one chain after `time`; geom_pose_at
+  Transform X_parent_;             // one body's pose in its parent; geom_pose_at
+  Matrix3 free_joint_rotation_;    // a free joint's R_JB, unused; geom_pose_at
   std::vector<int> chain_;  // bodies from a geom's body to the root; geom_pose_at
 };
 

@@ -6,9 +6,46 @@
 #include <partrace/math/spatial.hpp>
 #include <partrace/multibody/data.hpp>
 
+#include <cmath>
+
 namespace partrace {
 
 namespace detail {
+
+// The index (0, 1 or 2) of the coordinate axis that the unit vector `axis` lies along (+ or -),
+// or -1 when it lies along none.
+inline int coordinate_axis_index(const Vector3& axis) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(axis(k)) == 1.0 && axis((k + 1) % 3) == 0.0 && axis((k + 2) % 3) == 0.0) return k;
+  }
+  return -1;
+}
+
+// X_PB = joint_placement * X_JB of `body` at its joint coordinates `q`, written to `X_PB`; a free
+// joint's R_JB also goes to `joint_rotation` (which is left alone otherwise). A revolute joint
+// about a coordinate axis k (the most common joint) composes only the rotation's non-zero
+// entries: with (i, j, k) cyclic, R_JB's columns i and j are c e_i + s e_j and -s e_i + c e_j
+// (s = sin(angle) times the axis' sign) and its (k, k) entry is (1 - c) + c, as Eigen's
+// angle-axis formula has them, and each product column sums the same two terms as the general
+// 3 x 3 product, so the pose has the general path's bits (but for the sign of a zero).
+inline void pose_in_parent(const Body& body, const double* q, Transform& X_PB, Matrix3& joint_rotation) {
+  const int k = body.joint_type == JointType::revolute ? coordinate_axis_index(body.joint_axis) : -1;
+  if (k < 0) {
+    const Transform X_JB = joint_motion(body.joint_type, body.joint_axis, q);
+    X_PB = body.joint_placement * X_JB;
+    if (body.joint_type == JointType::free) joint_rotation = X_JB.rotation;
+    return;
+  }
+  const int i = (k + 1) % 3;
+  const int j = (k + 2) % 3;
+  const double s = std::sin(q[0]) * body.joint_axis(k);
+  const double c = std::cos(q[0]);
+  const Matrix3& P = body.joint_placement.rotation;
+  X_PB.rotation.col(i) = P.col(i) * c + P.col(j) * s;
+  X_PB.rotation.col(j) = P.col(i) * -s + P.col(j) * c;
+  X_PB.rotation.col(k) = P.col(k) * ((1.0 - c) + c);
+  X_PB.translation = body.joint_placement.translation;
+}
 
 // Body twists (body frame) for joint velocity `v` at the poses already in `data` (X_parent,
 // joint_rotation): writes `velocity` (one per body).
@@ -52,10 +89,8 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<
   data.v = v;
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
-    const Transform X_JB = detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
-    data.X_parent[i] = body.joint_placement * X_JB;
+    detail::pose_in_parent(body, data.q.data() + body.q_index, data.X_parent[i], data.joint_rotation[i]);
     data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
-    if (body.joint_type == JointType::free) data.joint_rotation[i] = X_JB.rotation;
   }
   detail::body_velocities(model, data, data.v, data.velocity, data.velocity_product);
 }
@@ -67,10 +102,8 @@ void update_poses(const Model& model, Data& data, const Eigen::MatrixBase<Config
   data.q = q;
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& body = model.bodies[i];
-    const Transform X_JB = detail::joint_motion(body.joint_type, body.joint_axis, data.q.data() + body.q_index);
-    data.X_parent[i] = body.joint_placement * X_JB;
+    detail::pose_in_parent(body, data.q.data() + body.q_index, data.X_parent[i], data.joint_rotation[i]);
     data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
-    if (body.joint_type == JointType::free) data.joint_rotation[i] = X_JB.rotation;
   }
 }
 
