@@ -53,7 +53,7 @@ struct Data {
   std::vector<Vector6> velocity_product;    ///< (bodies) v x (S qdot), the velocity-product acceleration; forward_kinematics
   std::vector<Vector6> acceleration;        ///< (bodies) spatial acceleration incl. gravity offset; inverse_dynamics
   std::vector<Vector6> body_force;          ///< (bodies) net spatial force transmitted by the joint; inverse_dynamics
-  std::vector<SpatialInertia> composite_inertia;  ///< (bodies) inertia of the subtree, body frame; mass_matrix
+  std::vector<SpatialInertia> composite_inertia;  ///< (bodies) inertia of the subtree, body frame (a body without a dof at or above it: its own); mass_matrix
   Eigen::MatrixXd mass_matrix;              ///< (nv x nv) joint-space inertia incl. armature, symmetric; mass_matrix
   Eigen::MatrixXd mass_matrix_factor;       ///< (nv x nv) tree-sparse L^T D L factors of the mass matrix; factor_mass_matrix
   Eigen::VectorXd bias_forces;              ///< (nv) C(q, v) v + g(q); bias_forces

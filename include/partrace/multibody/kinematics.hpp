@@ -22,13 +22,18 @@ inline int coordinate_axis_index(const Vector3& axis) {
 }
 
 // X_PB = joint_placement * X_JB of `body` at its joint coordinates `q`, written to `X_PB`; a free
-// joint's R_JB also goes to `joint_rotation` (which is left alone otherwise). A revolute joint
-// about a coordinate axis k (the most common joint) composes only the rotation's non-zero
-// entries: with (i, j, k) cyclic, R_JB's columns i and j are c e_i + s e_j and -s e_i + c e_j
-// (s = sin(angle) times the axis' sign) and its (k, k) entry is (1 - c) + c, as Eigen's
-// angle-axis formula has them, and each product column sums the same two terms as the general
-// 3 x 3 product, so the pose has the general path's bits (but for the sign of a zero).
+// joint's R_JB also goes to `joint_rotation` (which is left alone otherwise). A fixed joint's pose
+// is its placement. A revolute joint about a coordinate axis k (the most common joint) composes
+// only the rotation's non-zero entries: with (i, j, k) cyclic, R_JB's columns i and j are
+// c e_i + s e_j and -s e_i + c e_j (s = sin(angle) times the axis' sign) and its (k, k) entry is
+// (1 - c) + c, as Eigen's angle-axis formula has them, and each product column sums the same two
+// terms as the general 3 x 3 product, so the pose has the general path's bits (but for the sign
+// of a zero).
 inline void pose_in_parent(const Body& body, const double* q, Transform& X_PB, Matrix3& joint_rotation) {
+  if (body.joint_type == JointType::fixed) {
+    X_PB = body.joint_placement;  // times the identity
+    return;
+  }
   const int k = body.joint_type == JointType::revolute ? coordinate_axis_index(body.joint_axis) : -1;
   if (k < 0) {
     const Transform X_JB = joint_motion(body.joint_type, body.joint_axis, q);

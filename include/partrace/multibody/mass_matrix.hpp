@@ -11,15 +11,26 @@
 namespace partrace {
 
 /// Composite-rigid-body algorithm: fills `data.mass_matrix` (nv x nv, symmetric, armature on the
-/// diagonal) and `data.composite_inertia`. Needs the poses from forward_kinematics.
+/// diagonal) and `data.composite_inertia` (of the bodies with a dof at or above them; the others
+/// keep their own inertia). Needs the poses from forward_kinematics.
 inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
   Eigen::MatrixXd& M = data.mass_matrix;
+  // Whether body b or one of its ancestors has a dof: the composite inertia of a body that has
+  // none (a base welded to the world) and the forces carried up into it are never read.
+  const auto carries_dofs = [&model](int b) {
+    for (; b != world_index; b = model.bodies[b].parent) {
+      if (model.bodies[b].nv > 0) return true;
+    }
+    return false;
+  };
   for (int i = 0; i < model.body_count(); ++i) data.composite_inertia[i] = model.bodies[i].inertia;
   for (int i = model.body_count() - 1; i >= 0; --i) {
     const Body& body = model.bodies[i];
-    if (body.parent != world_index) {
+    if (body.parent != world_index && carries_dofs(body.parent)) {
       data.composite_inertia[body.parent] += data.composite_inertia[i].expressed_in(data.X_parent[i]);
     }
+    // The dofs on the path from i's parent to the root, each an entry of M in every row of i.
+    const std::size_t ancestor_dofs = body.nv > 0 ? model.ancestors_of_dof(body.v_index).size() : 0;
     for (int k = 0; k < body.nv; ++k) {
       const int row = body.v_index + k;
       // F: the spatial force needed to accelerate the subtree of i along dof `row`, carried up
@@ -30,7 +41,8 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
         M(row, body.v_index + kk) = entry;
         M(body.v_index + kk, row) = entry;
       }
-      for (int j = i; model.bodies[j].parent != world_index;) {
+      std::size_t entries_left = ancestor_dofs;
+      for (int j = i; entries_left > 0;) {
         force = data.X_parent[j].act_force(force);
         j = model.bodies[j].parent;
         const Body& ancestor = model.bodies[j];
@@ -39,6 +51,7 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
           M(row, ancestor.v_index + kk) = entry;
           M(ancestor.v_index + kk, row) = entry;
         }
+        entries_left -= static_cast<std::size_t>(ancestor.nv);
       }
     }
   }
