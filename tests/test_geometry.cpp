@@ -709,8 +709,9 @@ TEST_CASE("speed bounds: no point of a geom on a turning chain outruns geom_moti
     const double horizon = trial < 10 ? 0.02 : 0.002;  // s: h Omega up to about 1, and about 0.1
     forward_kinematics(model, data, q, v);
     const Transform X_WG = data.X_world[geom.body] * geom.X_BG;
-    const double first_order = geom_speed_bound(model, data, geom, X_WG, v);
-    const double bound = geom_motion_speed_bound(model, geom, data.velocity[geom.body], first_order, v, horizon);
+    const GeomPathSpeeds path = geom_path_speeds(model, data, geom, X_WG, v);
+    const double first_order = path.speed;
+    const double bound = geom_motion_speed_bound(geom, data.velocity[geom.body], path, horizon);
     const int samples = 2000;
     const double delta = horizon / samples;
     double fastest = 0.0;
@@ -749,8 +750,9 @@ TEST_CASE("speed bounds: no point of a geom on a turning chain outruns geom_moti
   Data still_data(still);
   const Eigen::Vector2d rates(5.0, -5.0);
   forward_kinematics(still, still_data, Eigen::Vector2d(0.3, 0.2), rates);
-  const double first_order = geom_speed_bound(still, still_data, tip, still_data.X_world[tip.body] * tip.X_BG, rates);
-  const double motion = geom_motion_speed_bound(still, tip, still_data.velocity[tip.body], first_order, rates, 1e-3);
+  const GeomPathSpeeds path = geom_path_speeds(still, still_data, tip, still_data.X_world[tip.body] * tip.X_BG, rates);
+  const double first_order = path.speed;
+  const double motion = geom_motion_speed_bound(tip, still_data.velocity[tip.body], path, 1e-3);
   CHECK(first_order == doctest::Approx(2.0 * 5.0 * 0.65));      // two joints, each 5 rad/s at 0.6 m + the 0.05 m radius
   CHECK(motion == doctest::Approx(3.0 * 10.0 * first_order * 1e-3 * (1.0 + 10.0 * 1e-3)));  // no speed now: the second-order term, Omega = 10 rad/s
 }

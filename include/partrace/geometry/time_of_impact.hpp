@@ -16,6 +16,47 @@
 
 namespace partrace::geometry {
 
+/// The sums over the joints on a geom's path that its speed bounds are made of (see
+/// geom_speed_bound and geom_motion_speed_bound), found in one walk from its body up the tree.
+struct GeomPathSpeeds {
+  double speed = 0.0;    ///< geom_speed_bound (m/s)
+  double turning = 0.0;  ///< the sum of the |qdot| of the path's rotational dofs (rad/s)
+};
+
+/// geom_speed_bound and the turning rate of `geom`'s path, in one walk (see GeomPathSpeeds).
+template <typename Velocity>
+GeomPathSpeeds geom_path_speeds(const Model& model, const Data& data, const Geom& geom, const Transform& X_WG,
+                                const Eigen::MatrixBase<Velocity>& v, int relative_to = world_index) {
+  GeomPathSpeeds sums;
+  if (geom.body == world_index) return sums;
+  const double radius = bounding_radius(geom.shape);
+  for (int j = geom.body; j != relative_to; j = model.bodies[j].parent) {
+    const Body& body = model.bodies[j];
+    const auto lever = [&] { return (X_WG.translation - data.X_world[j].translation).norm() + radius; };
+    switch (body.joint_type) {
+      case JointType::fixed: break;
+      case JointType::revolute:
+        sums.speed += std::abs(v(body.v_index)) * lever();
+        sums.turning += std::abs(v(body.v_index));
+        break;
+      case JointType::prismatic: sums.speed += std::abs(v(body.v_index)); break;
+      case JointType::free: {
+        const double arm = lever();
+        for (int k = 0; k < 3; ++k) sums.speed += std::abs(v(body.v_index + k)) * arm + std::abs(v(body.v_index + 3 + k));
+        sums.turning += v.template segment<3>(body.v_index).cwiseAbs().sum();
+        break;
+      }
+      case JointType::ball: {
+        const double arm = lever();
+        for (int k = 0; k < 3; ++k) sums.speed += std::abs(v(body.v_index + k)) * arm;
+        sums.turning += v.template segment<3>(body.v_index).cwiseAbs().sum();
+        break;
+      }
+    }
+  }
+  return sums;
+}
+
 /// An upper bound (m/s) on the speed of every point of geom `geom` (world pose `X_WG`) while the
 /// tree moves with joint velocity `v` from the poses in `data`: each revolute dof on the path to
 /// the root adds |qdot| times the distance from its axis origin to the geom centre plus the
@@ -31,25 +72,7 @@ namespace partrace::geometry {
 template <typename Velocity>
 double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, const Transform& X_WG,
                         const Eigen::MatrixBase<Velocity>& v, int relative_to = world_index) {
-  if (geom.body == world_index) return 0.0;
-  const double radius = bounding_radius(geom.shape);
-  double bound = 0.0;
-  for (int j = geom.body; j != relative_to; j = model.bodies[j].parent) {
-    const Body& body = model.bodies[j];
-    const double lever = (X_WG.translation - data.X_world[j].translation).norm() + radius;
-    switch (body.joint_type) {
-      case JointType::fixed: break;
-      case JointType::revolute: bound += std::abs(v(body.v_index)) * lever; break;
-      case JointType::prismatic: bound += std::abs(v(body.v_index)); break;
-      case JointType::free:
-        for (int k = 0; k < 3; ++k) bound += std::abs(v(body.v_index + k)) * lever + std::abs(v(body.v_index + 3 + k));
-        break;
-      case JointType::ball:
-        for (int k = 0; k < 3; ++k) bound += std::abs(v(body.v_index + k)) * lever;
-        break;
-    }
-  }
-  return bound;
+  return geom_path_speeds(model, data, geom, X_WG, v, relative_to).speed;
 }
 
 /// A bound (m/s) on the speed of every point of geom `geom` over `horizon` (s) of the tree moving
@@ -58,32 +81,20 @@ double geom_speed_bound(const Model& model, const Data& data, const Geom& geom, 
 ///     |v_c| + |omega| radius + 3 Omega B horizon (1 + Omega horizon),
 ///
 /// where `twist` is its body's twist along v (body frame, angular first), v_c its centre's velocity
-/// and omega the body's angular velocity, `speed_bound` is B = geom_speed_bound and Omega the sum
-/// of the |qdot| of the rotational dofs on its path to the root. The last term bounds how much the
-/// speed changes: the velocity of a point p is the sum over the path's joints j of
-/// qdot_j u_j x (p - o_j), whose rate is at most |qdot_j| (2 Omega |p - o_j| + B) for each, in all
-/// at most 3 Omega B, with the levers growing by at most B t over the step (the factor 1 + Omega
-/// horizon). Where the joints' motions cancel (a limb jittering at rest, a body turning slowly
-/// about a far axis) this is far below B, which sums every dof's speed. Static geoms give 0.
-template <typename Velocity>
-double geom_motion_speed_bound(const Model& model, const Geom& geom, const Vector6& twist, double speed_bound,
-                               const Eigen::MatrixBase<Velocity>& v, double horizon) {
+/// and omega the body's angular velocity, `path.speed` is B = geom_speed_bound and `path.turning`
+/// Omega, the sum of the |qdot| of the rotational dofs on its path to the root (both from
+/// geom_path_speeds). The last term bounds how much the speed changes: the velocity of a point p
+/// is the sum over the path's joints j of qdot_j u_j x (p - o_j), whose rate is at most
+/// |qdot_j| (2 Omega |p - o_j| + B) for each, in all at most 3 Omega B, with the levers growing by
+/// at most B t over the step (the factor 1 + Omega horizon). Where the joints' motions cancel (a
+/// limb jittering at rest, a body turning slowly about a far axis) this is far below B, which
+/// sums every dof's speed. Static geoms give 0.
+inline double geom_motion_speed_bound(const Geom& geom, const Vector6& twist, const GeomPathSpeeds& path, double horizon) {
   if (geom.body == world_index) return 0.0;
-  double turning = 0.0;
-  for (int j = geom.body; j != world_index; j = model.bodies[j].parent) {
-    const Body& body = model.bodies[j];
-    switch (body.joint_type) {
-      case JointType::revolute: turning += std::abs(v(body.v_index)); break;
-      case JointType::free:
-      case JointType::ball: turning += v.template segment<3>(body.v_index).cwiseAbs().sum(); break;
-      case JointType::fixed:
-      case JointType::prismatic: break;
-    }
-  }
   const Vector3 omega = twist.head<3>();
   const Vector3 centre_velocity = twist.tail<3>() + omega.cross(geom.X_BG.translation);
   return centre_velocity.norm() + omega.norm() * bounding_radius(geom.shape) +
-         3.0 * turning * speed_bound * horizon * (1.0 + turning * horizon);
+         3.0 * path.turning * path.speed * horizon * (1.0 + path.turning * horizon);
 }
 
 /// An upper bound (m/s) on how fast the distance between geoms `a` (world pose `X_a`) and `b`

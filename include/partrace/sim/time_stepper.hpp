@@ -379,10 +379,11 @@ class TimeStepper {
     double fastest = 0.0;
     detail::body_twists(model, data_, velocity_next_, twist_);
     for (int g = 0; g < collision.geom_count(); ++g) {
-      const double speed = geometry::geom_speed_bound(model, data_, geoms[g], geom_poses_[g], velocity_next_);
-      geom_speed_[g] = speed > 0.0 && std::isfinite(speed) ? std::min(speed, geometry::geom_motion_speed_bound(model, geoms[g], twist_[geoms[g].body],
-                                                                                              speed, velocity_next_, h))
-                                            : speed;
+      const geometry::GeomPathSpeeds path = geometry::geom_path_speeds(model, data_, geoms[g], geom_poses_[g], velocity_next_);
+      const double speed = path.speed;
+      geom_speed_[g] = speed > 0.0 && std::isfinite(speed)
+                           ? std::min(speed, geometry::geom_motion_speed_bound(geoms[g], twist_[geoms[g].body], path, h))
+                           : speed;
       if (std::isfinite(geom_speed_[g])) fastest = std::max(fastest, geom_speed_[g]);
     }
     double earliest = h;
