@@ -13,6 +13,9 @@ namespace partrace {
 
 /// Per-particle workspace for a Model. Each field says which algorithm fills it; all spatial
 /// quantities of a body are in that body's frame unless the name says world.
+/// A dense matrix stored row after row.
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct Data {
   /// Sizes every buffer for `model`; the model must outlive nothing here (Data keeps no reference).
   explicit Data(const Model& model)
@@ -27,7 +30,7 @@ struct Data {
         body_force(model.body_count(), Vector6::Zero()),
         composite_inertia(model.body_count()),
         mass_matrix(Eigen::MatrixXd::Zero(model.nv, model.nv)),
-        mass_matrix_factor(Eigen::MatrixXd::Zero(model.nv, model.nv)),
+        mass_matrix_factor(RowMajorMatrix::Zero(model.nv, model.nv)),
         bias_forces(Eigen::VectorXd::Zero(model.nv)),
         tau(Eigen::VectorXd::Zero(model.nv)),
         qdd(Eigen::VectorXd::Zero(model.nv)),
@@ -55,7 +58,9 @@ struct Data {
   std::vector<Vector6> body_force;          ///< (bodies) net spatial force transmitted by the joint; inverse_dynamics
   std::vector<SpatialInertia> composite_inertia;  ///< (bodies) inertia of the subtree, body frame (a body without a dof at or above it: its own); mass_matrix
   Eigen::MatrixXd mass_matrix;              ///< (nv x nv) joint-space inertia incl. armature, symmetric; mass_matrix
-  Eigen::MatrixXd mass_matrix_factor;       ///< (nv x nv) tree-sparse L^T D L factors of the mass matrix; factor_mass_matrix
+  /// (nv x nv) tree-sparse L^T D L factors of the mass matrix, stored by rows (a dof's row of L
+  /// holds its ancestors' entries); factor_mass_matrix
+  RowMajorMatrix mass_matrix_factor;
   Eigen::VectorXd bias_forces;              ///< (nv) C(q, v) v + g(q); bias_forces
   Eigen::VectorXd tau;                      ///< (nv) generalised force; inverse_dynamics
   Eigen::VectorXd qdd;                      ///< (nv) generalised acceleration; forward_dynamics

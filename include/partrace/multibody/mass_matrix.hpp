@@ -62,8 +62,8 @@ inline const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
 /// Factors `data.mass_matrix` as L^T D L exploiting the tree's sparsity (Featherstone's LTDL):
 /// `data.mass_matrix_factor` holds D on its diagonal and L below it. Needs mass_matrix. Throws
 /// std::runtime_error if the matrix is not positive definite (a degenerate model).
-inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data) {
-  Eigen::MatrixXd& H = data.mass_matrix_factor;
+inline const RowMajorMatrix& factor_mass_matrix(const Model& model, Data& data) {
+  RowMajorMatrix& H = data.mass_matrix_factor;
   // Only the entries (k, k) and (k, ancestor of k) of either matrix are ever non-zero, so only
   // they are copied: the rest of the lower triangle (most of it for a model of many trees, such
   // as 22 humanoids, whose dense copy cost 8 % of a step) stays zero from Data's construction.
@@ -71,8 +71,9 @@ inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data)
     H(k, k) = data.mass_matrix(k, k);
     for (const int i : model.ancestors_of_dof(k)) H(k, i) = data.mass_matrix(k, i);
   }
-  // Row k's entries lie one column (stride) apart; the ancestors of ancestor i of k are the rest
-  // of k's list after i.
+  // Row k's entries are contiguous; the ancestors of ancestor i of k are the rest of k's list
+  // after i, and when that list is one run of consecutive dofs (a chain), they are the dofs
+  // below i down to its last one.
   const Eigen::Index stride = H.outerStride();
   for (int k = model.nv - 1; k >= 0; --k) {
     const double pivot = H(k, k);
@@ -80,14 +81,20 @@ inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data)
       throw std::runtime_error("factor_mass_matrix: the mass matrix is not positive definite at dof " + std::to_string(k));
     }
     const std::span<const int> ancestors = model.ancestors_of_dof(k);
-    double* const row_k = H.data() + k;
+    if (ancestors.empty()) continue;
+    const bool chain = ancestors.front() - ancestors.back() == static_cast<int>(ancestors.size()) - 1;
+    double* const row_k = H.data() + k * stride;
     for (std::size_t m = 0; m < ancestors.size(); ++m) {
       const int i = ancestors[m];
-      const double ratio = row_k[i * stride] / pivot;
-      double* const row_i = H.data() + i;
-      row_i[i * stride] -= ratio * row_k[i * stride];
-      for (std::size_t n = m + 1; n < ancestors.size(); ++n) row_i[ancestors[n] * stride] -= ratio * row_k[ancestors[n] * stride];
-      row_k[i * stride] = ratio;
+      const double ratio = row_k[i] / pivot;
+      double* const row_i = H.data() + i * stride;
+      row_i[i] -= ratio * row_k[i];
+      if (chain) {
+        for (int j = i - 1; j >= ancestors.back(); --j) row_i[j] -= ratio * row_k[j];
+      } else {
+        for (std::size_t n = m + 1; n < ancestors.size(); ++n) row_i[ancestors[n]] -= ratio * row_k[ancestors[n]];
+      }
+      row_k[i] = ratio;
     }
   }
   return H;
@@ -97,7 +104,7 @@ inline const Eigen::MatrixXd& factor_mass_matrix(const Model& model, Data& data)
 /// Works on a vector or on each column of a matrix with nv rows.
 template <typename Derived>
 void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& x) {
-  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  const RowMajorMatrix& H = data.mass_matrix_factor;
   if (x.rows() != model.nv) {
     throw std::invalid_argument("solve_mass_matrix: right-hand side has " + std::to_string(x.rows()) +
                                 " rows, the model expects " + std::to_string(model.nv));
@@ -129,7 +136,7 @@ void solve_mass_matrix(const Model& model, const Data& data, Eigen::MatrixBase<D
 /// of each of its dofs among them), as a Jacobian's rows are zero outside their bodies' trees.
 template <typename Derived>
 void scale_tree_by_inverse_mass_factor(const Model& model, const Data& data, int first_dof, Eigen::MatrixBase<Derived>& A) {
-  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  const RowMajorMatrix& H = data.mass_matrix_factor;
   const int end_dof = first_dof + static_cast<int>(A.cols());
   if (first_dof < 0 || end_dof > model.nv) {
     throw std::invalid_argument("scale_tree_by_inverse_mass_factor: dofs " + std::to_string(first_dof) + " to " + std::to_string(end_dof - 1) +
@@ -219,7 +226,7 @@ void scale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::M
 /// M^-1 A^T y = L^-1 D^-1/2 (A L^-1 D^-1/2)^T y.
 template <typename Derived>
 void unscale_by_inverse_mass_factor(const Model& model, const Data& data, Eigen::MatrixBase<Derived>& x) {
-  const Eigen::MatrixXd& H = data.mass_matrix_factor;
+  const RowMajorMatrix& H = data.mass_matrix_factor;
   if (x.rows() != model.nv) {
     throw std::invalid_argument("unscale_by_inverse_mass_factor: the vector has " + std::to_string(x.rows()) + " rows, the model expects " +
                                 std::to_string(model.nv));
