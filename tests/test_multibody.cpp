@@ -278,6 +278,38 @@ double potential_energy(const Model& model, Data& data, const Eigen::VectorXd& q
   return energy;
 }
 
+TEST_CASE("a revolute joint about a coordinate axis gets the general product's pose, to the bit") {
+  // Each signed coordinate axis, placed by a rotation about that axis (as the arm's joints are),
+  // by a general rotation and by none, at angles over several turns: pose_in_parent's shortcut
+  // must equal joint_placement * joint_motion exactly (== counts -0 and +0 as equal).
+  std::mt19937_64 random(13);
+  int checked = 0;
+  for (int k = 0; k < 3; ++k) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vector3 axis = sign * Vector3::Unit(k);
+      const Vector3 tilted = Vector3(uniform(random, -1, 1), uniform(random, -1, 1), uniform(random, -1, 1)).normalized();
+      for (const Matrix3& placement_rotation :
+           {Matrix3(Matrix3::Identity()), rotation_about(axis, uniform(random, -3, 3)), rotation_about(tilted, uniform(random, -3, 3))}) {
+        Body body;
+        body.joint_type = JointType::revolute;
+        body.joint_axis = axis;
+        body.joint_placement = {placement_rotation, Vector3(uniform(random, -1, 1), uniform(random, -1, 1), uniform(random, -1, 1))};
+        for (int trial = 0; trial < 50; ++trial) {
+          const double angle = uniform(random, -20.0, 20.0);
+          const Transform general = body.joint_placement * detail::joint_motion(body.joint_type, body.joint_axis, &angle);
+          Transform shortcut;
+          Matrix3 unused = Matrix3::Identity();
+          detail::pose_in_parent(body, &angle, shortcut, unused);
+          CHECK(shortcut.rotation == general.rotation);
+          CHECK(shortcut.translation == general.translation);
+          ++checked;
+        }
+      }
+    }
+  }
+  CHECK(checked == 900);
+}
+
 TEST_CASE("gravity forces are inverse dynamics at rest and the gradient of the weights' potential energy") {
   std::mt19937_64 random(12);
   std::vector<Model> trees = test_trees();
