@@ -710,7 +710,6 @@ TEST_CASE("speed bounds: no point of a geom on a turning chain outruns geom_moti
     forward_kinematics(model, data, q, v);
     const Transform X_WG = data.X_world[geom.body] * geom.X_BG;
     const GeomPathSpeeds path = geom_path_speeds(model, data, geom, X_WG, v);
-    const double first_order = path.speed;
     const double bound = geom_motion_speed_bound(geom, data.velocity[geom.body], path, horizon);
     const int samples = 2000;
     const double delta = horizon / samples;
