@@ -11,11 +11,11 @@
 
 namespace partrace {
 
-/// Per-particle workspace for a Model. Each field says which algorithm fills it; all spatial
-/// quantities of a body are in that body's frame unless the name says world.
 /// A dense matrix stored row after row.
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+/// Per-particle workspace for a Model. Each field says which algorithm fills it; all spatial
+/// quantities of a body are in that body's frame unless the name says world.
 struct Data {
   /// Sizes every buffer for `model`; the model must outlive nothing here (Data keeps no reference).
   explicit Data(const Model& model)
