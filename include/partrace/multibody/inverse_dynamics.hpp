@@ -68,9 +68,11 @@ inline const Eigen::VectorXd& bias_forces(const Model& model, Data& data) {
 /// gives at zero velocity and acceleration, found from the subtrees' masses and first moments
 /// instead of a Newton-Euler pass. The weight of the subtree a joint carries, m g at its centre of
 /// mass c, is the world-frame wrench (moment about the world origin first) [m c x g; m g]; the
-/// wrenches sum up the tree, and each dof's entry is minus its projection in the joint's body frame.
-/// Fills and returns `data.tau`; `data.body_force` is left holding each subtree's weight (world
-/// frame). Needs poses (update_poses or forward_kinematics).
+/// wrenches sum up the tree, and each dof's entry is minus its projection on the joint: for a
+/// revolute (prismatic) joint, on its axis turned into the world, of the moment about the joint's
+/// origin (of the force); for a free or ball joint, in its body frame. Fills and returns
+/// `data.tau`; `data.body_force` is left holding each subtree's weight (world frame). Needs poses
+/// (update_poses or forward_kinematics).
 inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
   for (int i = 0; i < model.body_count(); ++i) {
     const SpatialInertia& inertia = model.bodies[i].inertia;
@@ -80,13 +82,26 @@ inline const Eigen::VectorXd& gravity_forces(const Model& model, Data& data) {
   }
   for (int i = model.body_count() - 1; i >= 0; --i) {
     const Body& body = model.bodies[i];
-    if (body.nv > 0) {
-      const Vector6 weight_in_body = data.X_world[i].inverse_act_force(data.body_force[i]);
-      for (int k = 0; k < body.nv; ++k) {
-        data.tau(body.v_index + k) = -detail::project_force(body.joint_type, body.joint_axis, data.joint_rotation[i], k, weight_in_body);
+    const Transform& X_WB = data.X_world[i];
+    const Vector6& weight = data.body_force[i];
+    switch (body.joint_type) {
+      case JointType::fixed: break;
+      case JointType::revolute: {
+        const Vector3 moment_about_joint = weight.head<3>() - X_WB.translation.cross(weight.tail<3>());
+        data.tau(body.v_index) = -(X_WB.rotation * body.joint_axis).dot(moment_about_joint);
+        break;
+      }
+      case JointType::prismatic: data.tau(body.v_index) = -(X_WB.rotation * body.joint_axis).dot(weight.tail<3>()); break;
+      case JointType::free:
+      case JointType::ball: {
+        const Vector6 weight_in_body = X_WB.inverse_act_force(weight);
+        for (int k = 0; k < body.nv; ++k) {
+          data.tau(body.v_index + k) = -detail::project_force(body.joint_type, body.joint_axis, data.joint_rotation[i], k, weight_in_body);
+        }
+        break;
       }
     }
-    if (body.parent != world_index) data.body_force[body.parent] += data.body_force[i];
+    if (body.parent != world_index) data.body_force[body.parent] += weight;
   }
   return data.tau;
 }
