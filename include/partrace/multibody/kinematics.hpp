@@ -52,6 +52,15 @@ inline void pose_in_parent(const Body& body, const double* q, Transform& X_PB, M
   X_PB.translation = body.joint_placement.translation;
 }
 
+// X_parent, X_world and joint_rotation of every body from the configuration in `data.q`, root first.
+inline void compose_poses(const Model& model, Data& data) {
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& body = model.bodies[i];
+    pose_in_parent(body, data.q.data() + body.q_index, data.X_parent[i], data.joint_rotation[i]);
+    data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
+  }
+}
+
 // Body twists (body frame) for joint velocity `v` at the poses already in `data` (X_parent,
 // joint_rotation): writes `velocity` (one per body).
 template <typename VelocityVector>
@@ -92,11 +101,7 @@ void forward_kinematics(const Model& model, Data& data, const Eigen::MatrixBase<
   detail::check_size(v, model.nv, "v", "forward_kinematics");
   data.q = q;
   data.v = v;
-  for (int i = 0; i < model.body_count(); ++i) {
-    const Body& body = model.bodies[i];
-    detail::pose_in_parent(body, data.q.data() + body.q_index, data.X_parent[i], data.joint_rotation[i]);
-    data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
-  }
+  detail::compose_poses(model, data);
   detail::body_velocities(model, data, data.v, data.velocity, data.velocity_product);
 }
 
@@ -105,11 +110,7 @@ template <typename ConfigVector>
 void update_poses(const Model& model, Data& data, const Eigen::MatrixBase<ConfigVector>& q) {
   detail::check_size(q, model.nq, "q", "update_poses");
   data.q = q;
-  for (int i = 0; i < model.body_count(); ++i) {
-    const Body& body = model.bodies[i];
-    detail::pose_in_parent(body, data.q.data() + body.q_index, data.X_parent[i], data.joint_rotation[i]);
-    data.X_world[i] = body.parent == world_index ? data.X_parent[i] : data.X_world[body.parent] * data.X_parent[i];
-  }
+  detail::compose_poses(model, data);
 }
 
 /// World position (m) of a point fixed in body `body` at `point_in_body` (body frame); needs poses.
